@@ -1,0 +1,11 @@
+# cfd-coupler: the DEM <-> CFD exchange library (MPI only in its interface).
+add_library(jkrcoupler SHARED src/intercomm.cpp)
+target_include_directories(jkrcoupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(jkrcoupler PUBLIC MPI::MPI_CXX)
+target_compile_options(jkrcoupler PRIVATE -Wall -Wextra)
+set_target_properties(jkrcoupler PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS jkrcoupler LIBRARY DESTINATION lib)
+
+if(JKRFLOW_BUILD_OPENFOAM)
+  add_subdirectory(openfoam)
+endif()

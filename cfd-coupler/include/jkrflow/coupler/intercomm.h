@@ -1,0 +1,45 @@
+// Setting up the DEM <-> CFD intercommunicator: the DEM side spawns the solver (so the solver gets
+// an MPI_COMM_WORLD of its own, which OpenFOAM's Pstream requires: DESIGN.md §2), then both sides
+// exchange a versioned Hello. Every wait has a timeout and sleeps between polls, so a dead or
+// silent peer ends the run with an error instead of a hang, and a waiting side leaves the CPU free.
+#pragma once
+
+#include "jkrflow/coupler/protocol.h"
+
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+namespace jkrflow {
+namespace coupler {
+
+struct SpawnRequest {
+  std::string command;              // executable (absolute, relative, or found on PATH)
+  std::vector<std::string> args;    // its arguments
+  int nprocs = 1;                   // number of solver ranks
+};
+
+/// Collective over `local`: start the peer program and return the intercommunicator to it.
+/// Throws CouplingError (on every rank of `local`) if the program is missing or fails to start.
+MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root = 0);
+
+/// On the spawned side: the intercommunicator to the parent; throws if not started by spawn.
+MPI_Comm parent_intercomm();
+
+/// Collective over `local` (and the peer's side): exchange Hellos between the two roots, share the
+/// peer's Hello with every local rank, and check it. Returns the peer's Hello.
+/// Throws CouplingError naming the cause (wrong magic, version mismatch, unexpected role, timeout).
+Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s = 60.0,
+                std::int32_t my_version = protocol_version);
+
+/// Wait for a request to complete, sleeping with back-off between polls (50 us .. 5 ms) so the
+/// waiting side does not spin a core the other side needs. Returns false on timeout (the request
+/// is then cancelled). timeout_s <= 0: wait forever.
+bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status = MPI_STATUS_IGNORE);
+
+/// Collective: disconnect and free the intercommunicator.
+void disconnect(MPI_Comm &inter);
+
+}  // namespace coupler
+}  // namespace jkrflow

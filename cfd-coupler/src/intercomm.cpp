@@ -1,0 +1,176 @@
+#include "jkrflow/coupler/intercomm.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <sstream>
+#include <thread>
+
+namespace jkrflow {
+namespace coupler {
+
+const char *role_name(std::int32_t role)
+{
+  switch (static_cast<Role>(role)) {
+    case Role::dem: return "DEM (LAMMPS)";
+    case Role::cfd: return "CFD solver";
+  }
+  return "unknown";
+}
+
+namespace {
+
+bool is_executable(const std::string &path) { return access(path.c_str(), X_OK) == 0; }
+
+// Resolve a command the way a shell would: a name with a '/' as given, otherwise along PATH.
+std::string resolve_command(const std::string &command)
+{
+  if (command.find('/') != std::string::npos) return is_executable(command) ? command : std::string();
+  const char *path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + command;
+    if (is_executable(candidate)) return candidate;
+  }
+  return std::string();
+}
+
+// Every rank learns rank root's verdict: an error message (empty: fine).
+void share_error(std::string &message, MPI_Comm comm, int root)
+{
+  int n = static_cast<int>(message.size());
+  MPI_Bcast(&n, 1, MPI_INT, root, comm);
+  message.resize(n);
+  if (n > 0) MPI_Bcast(&message[0], n, MPI_CHAR, root, comm);
+}
+
+}  // namespace
+
+bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status)
+{
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto pause = std::chrono::microseconds(50);
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, status);
+    if (done) return true;
+    if (timeout_s > 0.0 && std::chrono::duration<double>(clock::now() - start).count() > timeout_s) {
+      MPI_Cancel(&request);
+      MPI_Request_free(&request);
+      return false;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(5000));
+  }
+}
+
+MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
+{
+  int me;
+  MPI_Comm_rank(local, &me);
+
+  std::string error, resolved;
+  if (me == root) {
+    if (request.nprocs < 1)
+      error = "number of solver ranks must be >= 1 (got " + std::to_string(request.nprocs) + ")";
+    else if ((resolved = resolve_command(request.command)).empty())
+      error = "solver '" + request.command + "' not found or not executable (PATH searched)";
+  }
+  share_error(error, local, root);
+  if (!error.empty()) throw CouplingError(error);
+
+  // Failures to start come back as error codes instead of aborting the whole job.
+  MPI_Comm comm;
+  MPI_Comm_dup(local, &comm);
+  MPI_Comm_set_errhandler(comm, MPI_ERRORS_RETURN);
+
+  std::vector<std::string> args = request.args;
+  std::vector<char *> argv;
+  for (auto &a : args) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+
+  MPI_Comm inter = MPI_COMM_NULL;
+  std::vector<int> codes(request.nprocs, MPI_SUCCESS);
+  const int rc = MPI_Comm_spawn(me == root ? &resolved[0] : nullptr, me == root ? argv.data() : nullptr,
+                                request.nprocs, MPI_INFO_NULL, root, comm, &inter, codes.data());
+  MPI_Comm_free(&comm);
+
+  if (me == root) {
+    int failed = 0;
+    for (int c : codes) failed += (c != MPI_SUCCESS);
+    if (rc != MPI_SUCCESS || failed) {
+      char text[MPI_MAX_ERROR_STRING];
+      int len = 0;
+      MPI_Error_string(rc != MPI_SUCCESS ? rc : MPI_ERR_SPAWN, text, &len);
+      error = "could not start '" + resolved + "' on " + std::to_string(request.nprocs) +
+              " rank(s): " + std::string(text, len);
+    }
+  }
+  share_error(error, local, root);
+  if (!error.empty()) throw CouplingError(error);
+  return inter;
+}
+
+MPI_Comm parent_intercomm()
+{
+  MPI_Comm parent = MPI_COMM_NULL;
+  MPI_Comm_get_parent(&parent);
+  if (parent == MPI_COMM_NULL)
+    throw CouplingError("this program was not started by a jkrflow DEM run (no MPI parent): "
+                        "it is spawned by LAMMPS's fix cfd/couple");
+  return parent;
+}
+
+Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s, std::int32_t my_version)
+{
+  int me, nlocal;
+  MPI_Comm_rank(local, &me);
+  MPI_Comm_size(local, &nlocal);
+
+  Hello mine;
+  mine.version = my_version;
+  mine.role = static_cast<std::int32_t>(my_role);
+  mine.nranks = nlocal;
+  Hello peer;
+  const int n = sizeof(Hello) / sizeof(std::int32_t);
+
+  std::string error;
+  if (me == 0) {
+    // Both roots send first and then receive, so neither waits on the other to speak.
+    MPI_Request send, recv;
+    MPI_Isend(&mine, n, MPI_INT32_T, 0, tag_hello, inter, &send);
+    MPI_Irecv(&peer, n, MPI_INT32_T, 0, tag_hello, inter, &recv);
+    if (!wait_for(recv, timeout_s)) {
+      error = "no answer from the peer within " + std::to_string(timeout_s) +
+              " s during the handshake (did it start, or did it die?)";
+    } else if (peer.magic != protocol_magic) {
+      error = "the peer is not a jkrflow program (bad handshake magic)";
+    } else if (peer.version != mine.version) {
+      error = "protocol version mismatch: this " + std::string(role_name(mine.role)) + " speaks v" +
+              std::to_string(mine.version) + ", the peer " + role_name(peer.role) + " speaks v" +
+              std::to_string(peer.version) + " (build both from the same jkrflow)";
+    } else if (peer.role == mine.role || (peer.role != 1 && peer.role != 2)) {
+      error = std::string("unexpected peer role '") + role_name(peer.role) + "'";
+    }
+    if (!wait_for(send, error.empty() ? timeout_s : 1.0)) {
+      if (error.empty()) error = "the peer did not take the handshake within the timeout";
+    }
+  }
+  share_error(error, local, 0);
+  if (!error.empty()) throw CouplingError(error);
+  MPI_Bcast(&peer, n, MPI_INT32_T, 0, local);
+  return peer;
+}
+
+void disconnect(MPI_Comm &inter)
+{
+  if (inter != MPI_COMM_NULL) MPI_Comm_disconnect(&inter);
+  inter = MPI_COMM_NULL;
+}
+
+}  // namespace coupler
+}  // namespace jkrflow

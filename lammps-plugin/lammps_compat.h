@@ -1,0 +1,30 @@
+// Guards for the LAMMPS API changes between the 2021 stable release (Debian 12) and current
+// LAMMPS. JKRFLOW_LAMMPS_VERSION (e.g. 20210929) is derived from version.h by CMake.
+#pragma once
+
+#ifndef JKRFLOW_LAMMPS_VERSION
+#error "JKRFLOW_LAMMPS_VERSION must be defined (CMake derives it from LAMMPS's version.h)"
+#endif
+
+#include "neighbor.h"
+#if JKRFLOW_LAMMPS_VERSION < 20220324
+#include "neigh_request.h"
+#endif
+
+namespace jkrflow {
+
+// A half neighbor list with contact history, cut off by the pair cutoff (not by r_i + r_j + skin,
+// which would drop JKR contacts stretched in tension beyond the skin: DESIGN.md §2b).
+template <class Requestor>
+inline void request_history_list(LAMMPS_NS::Neighbor *neighbor, Requestor *self, int instance)
+{
+#if JKRFLOW_LAMMPS_VERSION < 20220324
+  int irequest = neighbor->request(self, instance);
+  neighbor->requests[irequest]->history = 1;
+#else
+  (void) instance;
+  neighbor->add_request(self, LAMMPS_NS::NeighConst::REQ_HISTORY);
+#endif
+}
+
+}  // namespace jkrflow

@@ -1,0 +1,78 @@
+// JKR normal contact law (DESIGN-physics.md §1): pure functions of plain numbers, no LAMMPS types.
+// Used by pair_style jkr/rolling, fix wall/jkr and the unit tests alike.
+//
+// Conventions: R effective radius, E effective modulus 1/E = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j,
+// gamma the surface energy density (work of adhesion 2*gamma), delta the overlap (negative when
+// separated), a the contact radius. Forces are repulsive-positive.
+#pragma once
+
+#include <cmath>
+
+namespace jkrflow {
+namespace jkr {
+
+constexpr double pi = 3.14159265358979323846;
+
+/// Effective modulus of two elastic bodies (a rigid wall: pass E_j = +inf).
+inline double effective_modulus(double Ei, double nui, double Ej, double nuj)
+{
+  return 1.0 / ((1.0 - nui * nui) / Ei + (1.0 - nuj * nuj) / Ej);
+}
+
+/// Effective radius 1/R = 1/r_i + 1/r_j (a plane wall: pass r_j = +inf).
+inline double effective_radius(double ri, double rj)
+{
+  return std::isinf(rj) ? ri : ri * rj / (ri + rj);
+}
+
+/// Characteristic values of one contact, computed once per contact (they depend on R, E, gamma only).
+struct Scales {
+  double Fc;      // pull-off force 3*pi*gamma*R
+  double a0;      // equilibrium contact radius (F = 0)
+  double deltaC;  // critical overlap: a contact breaks when delta < -deltaC
+};
+
+inline Scales scales(double R, double E, double gamma)
+{
+  Scales s;
+  s.Fc = 3.0 * pi * gamma * R;
+  s.a0 = std::cbrt(9.0 * pi * gamma * R * R / E);
+  s.deltaC = s.a0 * s.a0 / (2.0 * std::cbrt(6.0) * R);
+  return s;
+}
+
+/// Overlap for a contact radius: delta(a) = a^2/R - 2*sqrt(pi*gamma*a/E).
+inline double overlap(double a, double R, double E, double gamma)
+{
+  return a * a / R - 2.0 * std::sqrt(pi * gamma * a / E);
+}
+
+/// Elastic JKR force for a contact radius: 4Ea^3/(3R) - 4*sqrt(pi*gamma*E)*a^(3/2).
+inline double force(double a, double R, double E, double gamma)
+{
+  return 4.0 * E * a * a * a / (3.0 * R) - 4.0 * std::sqrt(pi * gamma * E) * a * std::sqrt(a);
+}
+
+/// Contact radius for an overlap: the physical root of the JKR quartic, in closed form.
+/// Valid for -deltaC <= delta (the stable branch); gamma > 0.
+inline double contact_radius(double delta, double R, double E, double gamma)
+{
+  const double R2 = R * R, R3 = R2 * R, R4 = R2 * R2, E3 = E * E * E;
+  const double d2 = delta * delta, d3 = d2 * delta;
+  const double g2R4E = gamma * gamma * R4 * E;
+  const double pi2 = pi * pi;
+  const double t1 = 27.0 * pi2 * g2R4E;
+  const double t2 = 8.0 * d3 * R3 * E3;
+  const double t3 = 3.0 * std::sqrt(3.0) * pi * std::sqrt(g2R4E * (t1 + 16.0 * d3 * R3 * E3));
+  const double t4 = std::cbrt(t1 + t2 + t3);
+  const double t5 = 4.0 * d2 * R2 * E / t4 + t4 / E;
+  const double C = (4.0 * delta * R + 2.0 * t5) / 3.0;
+  const double sC = std::sqrt(C);
+  return 0.5 * (sC + std::sqrt(4.0 * delta * R - C + 8.0 * pi * gamma * R2 / (E * sC)));
+}
+
+/// Hertz limit (gamma = 0): a = sqrt(R*delta), F = 4/3 E sqrt(R) delta^(3/2).
+inline double hertz_contact_radius(double delta, double R) { return std::sqrt(R * delta); }
+
+}  // namespace jkr
+}  // namespace jkrflow

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Fetch and unpack Debian's source packages of LAMMPS and OpenFOAM into DEST (default build/deps/src),
+# and make OpenFOAM's lnInclude/ link folders (what wmakeLnInclude does) for the libraries the
+# solver compiles against. Idempotent: an unpacked tree is reused.
+set -euo pipefail
+DEST=${1:-build/deps/src}
+mkdir -p "$DEST"
+DEST=$(cd "$DEST" && pwd)
+
+fetch() {  # fetch PACKAGE -> prints the unpacked directory
+  local pkg=$1 dir
+  dir=$(find "$DEST" -maxdepth 1 -type d -name "${pkg}-*" | head -1)
+  if [ -n "$dir" ] && [ -f "$dir/.jkrflow-unpacked" ]; then echo "$dir"; return; fi
+  rm -rf "$DEST/$pkg-dl" && mkdir -p "$DEST/$pkg-dl"
+  (cd "$DEST/$pkg-dl" && apt-get source --download-only -qq "$pkg" >/dev/null) || {
+    echo "fetch-sources: 'apt-get source $pkg' failed: is a deb-src entry configured? (scripts/install-deps.sh adds one)" >&2
+    exit 1; }
+  local dsc
+  dsc=$(ls "$DEST/$pkg-dl"/*.dsc | head -1)
+  (cd "$DEST" && dpkg-source --no-check -x "$dsc" >/dev/null)
+  dir=$(find "$DEST" -maxdepth 1 -type d -name "${pkg}-*" ! -name "$pkg-dl" | head -1)
+  touch "$dir/.jkrflow-unpacked"
+  rm -rf "$DEST/$pkg-dl"
+  echo "$dir"
+}
+
+LMP_DIR=$(fetch lammps)
+FOAM_DIR=$(fetch openfoam)
+
+# lnInclude for each OpenFOAM library the solver needs.
+FOAM_LIBS=(
+  OpenFOAM OSspecific/POSIX finiteVolume meshTools fvOptions sampling
+  TurbulenceModels/turbulenceModels TurbulenceModels/incompressible
+  transportModels transportModels/incompressible transportModels/twoPhaseMixture
+  dynamicMesh surfMesh fileFormats lagrangian/basic
+)
+for lib in "${FOAM_LIBS[@]}"; do
+  d="$FOAM_DIR/src/$lib"
+  [ -d "$d" ] || { echo "fetch-sources: OpenFOAM source has no src/$lib" >&2; exit 1; }
+  [ -f "$d/lnInclude/.jkrflow-done" ] && continue
+  rm -rf "$d/lnInclude" && mkdir -p "$d/lnInclude"
+  # Link every header and template source below the library (skipping other lnInclude folders).
+  find "$d" -path "$d/lnInclude" -prune -o -path '*/lnInclude' -prune -o \
+       -type f \( -name '*.H' -o -name '*.C' -o -name '*.h' -o -name '*.hxx' \) -print |
+  while read -r f; do ln -sf "$f" "$d/lnInclude/$(basename "$f")"; done
+  touch "$d/lnInclude/.jkrflow-done"
+done
+
+echo "LAMMPS_SOURCE_DIR=$LMP_DIR"
+echo "OPENFOAM_SOURCE_DIR=$FOAM_DIR"

@@ -1,0 +1,59 @@
+# The whole suite runs under CTest: C++ unit tests (GoogleTest), coupler tests under MPI,
+# LAMMPS-level tests (lmp + the plugin), OpenFOAM-level tests, and pytest for python/.
+find_package(GTest REQUIRED)
+find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)   # Debian's, with numpy/h5py
+find_program(MPIEXEC_BIN NAMES mpiexec mpirun REQUIRED)
+
+# Open MPI refuses root without these; on 2 cores the spawn tests need more ranks than cores.
+set(JKRFLOW_MPI_ENV
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  OMPI_MCA_btl_vader_single_copy_mechanism=none)
+set(JKRFLOW_TEST_ENV ${JKRFLOW_MPI_ENV}
+  JKRFLOW_LMP=${LAMMPS_EXECUTABLE} JKRFLOW_PLUGIN=$<TARGET_FILE:jkrflow>
+  PYTHONPATH=${CMAKE_SOURCE_DIR}/python PYTHONDONTWRITEBYTECODE=1)
+
+# --- C++ unit tests of the pure laws
+add_executable(test_models unit/test_jkr_contact.cpp)
+target_link_libraries(test_models PRIVATE jkrflow_models GTest::gtest_main)
+gtest_discover_tests(test_models TEST_PREFIX "unit.")
+
+# --- cfd-coupler: spawn + versioned hello, with 1 and 2 parent ranks
+add_executable(coupler_test_peer coupler/test_peer.cpp)
+target_link_libraries(coupler_test_peer PRIVATE jkrcoupler)
+add_executable(test_spawn_hello coupler/test_spawn_hello.cpp)
+target_link_libraries(test_spawn_hello PRIVATE jkrcoupler GTest::gtest)
+target_compile_definitions(test_spawn_hello PRIVATE JKRFLOW_TEST_PEER="$<TARGET_FILE:coupler_test_peer>")
+add_dependencies(test_spawn_hello coupler_test_peer)
+foreach(np 1 2)
+  add_test(NAME coupler.spawn_hello.np${np}
+           COMMAND ${MPIEXEC_BIN} -np ${np} --oversubscribe $<TARGET_FILE:test_spawn_hello>)
+  set_tests_properties(coupler.spawn_hello.np${np} PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 180)
+endforeach()
+add_test(NAME coupler.spawn_hello.singleton COMMAND $<TARGET_FILE:test_spawn_hello>)
+set_tests_properties(coupler.spawn_hello.singleton PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 180)
+
+# --- LAMMPS-level: the plugin loads into the built lmp, and its physics runs
+add_test(NAME lammps.plugin_load
+         COMMAND ${LAMMPS_EXECUTABLE} -log none -echo none -var plugin $<TARGET_FILE:jkrflow>
+                 -in ${CMAKE_CURRENT_SOURCE_DIR}/lammps/plugin_load.lmp)
+set_tests_properties(lammps.plugin_load PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "pair style plugin jkr/rolling")
+add_test(NAME lammps.bad_coefficient_is_named
+         COMMAND ${LAMMPS_EXECUTABLE} -log none -echo none -var plugin $<TARGET_FILE:jkrflow>
+                 -in ${CMAKE_CURRENT_SOURCE_DIR}/lammps/bad_modulus.lmp)
+set_tests_properties(lammps.bad_coefficient_is_named PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "Young's modulus E = -1 must be > 0")
+add_test(NAME lammps.collision COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps)
+set_tests_properties(lammps.collision PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 600)
+
+# --- OpenFOAM-level: lesDemFoam on a tiny periodic LES channel, against Debian's pimpleFoam
+if(JKRFLOW_BUILD_OPENFOAM)
+  add_test(NAME openfoam.lesDemFoam_tiny_channel
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
+  set_tests_properties(openfoam.lesDemFoam_tiny_channel PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+endif()
+
+# --- python/
+add_test(NAME python.unit COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python.unit PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 300)
