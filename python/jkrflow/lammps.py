@@ -1,0 +1,58 @@
+"""Running the LAMMPS that loads the jkrflow plugin.
+
+The lmp and jkrflow.so used are, in order: the JKRFLOW_LMP / JKRFLOW_PLUGIN environment variables
+(set by the test suite), or the ones built in <repo>/build by the README's commands.
+"""
+import os
+import pathlib
+import subprocess
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+# Open MPI refuses to run as root without these (DESIGN.md §2).
+MPI_ENV = {
+    "OMPI_ALLOW_RUN_AS_ROOT": "1",
+    "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+    "OMPI_MCA_rmaps_base_oversubscribe": "1",
+}
+
+
+def lmp_executable():
+    path = os.environ.get("JKRFLOW_LMP") or str(REPO / "build" / "deps" / "lammps-build" / "lmp")
+    if not os.access(path, os.X_OK):
+        raise FileNotFoundError(f"jkrflow: no LAMMPS executable at {path} (build first: see README.md)")
+    return path
+
+
+def plugin_path():
+    path = os.environ.get("JKRFLOW_PLUGIN") or str(REPO / "build" / "jkrflow.so")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"jkrflow: no plugin at {path} (build first: see README.md)")
+    return path
+
+
+def run(input_text, workdir, variables=None, timeout=600):
+    """Run lmp on an input script in workdir; return its screen output. Raises on failure."""
+    workdir = pathlib.Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    script = workdir / "in.lmp"
+    script.write_text(input_text)
+    cmd = [lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", script.name,
+           "-var", "plugin", plugin_path()]
+    for name, value in (variables or {}).items():
+        cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
+    env = dict(os.environ, **MPI_ENV)
+    proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        raise RuntimeError(f"lmp failed ({proc.returncode}) in {workdir}:\n{proc.stdout[-3000:]}\n{proc.stderr[-2000:]}")
+    return proc.stdout
+
+
+def results(output, tag="JKRFLOW_RESULT"):
+    """Parse 'TAG key value key value ...' lines printed by an input into a dict of floats."""
+    out = {}
+    for line in output.splitlines():
+        if line.startswith(tag):
+            words = line.split()[1:]
+            out.update({k: float(v) for k, v in zip(words[::2], words[1::2])})
+    return out
