@@ -11,8 +11,9 @@ BUILD=${1:-build}
 t0=$(date +%s)
 bash scripts/install-deps.sh
 # shellcheck disable=SC2086
-cmake -S . -B "$BUILD" -D CMAKE_BUILD_TYPE=Release ${JKRFLOW_CMAKE_ARGS:-} >"$BUILD.configure.log" 2>&1 || {
-  cat "$BUILD.configure.log"; echo "bootstrap: CMake configure failed (log above)" >&2; exit 1; }
-grep -E "^-- jkrflow:" "$BUILD.configure.log" || true
+mkdir -p "$BUILD"
+cmake -S . -B "$BUILD" -D CMAKE_BUILD_TYPE=Release ${JKRFLOW_CMAKE_ARGS:-} >"$BUILD/configure.log" 2>&1 || {
+  cat "$BUILD/configure.log"; echo "bootstrap: CMake configure failed (log above)" >&2; exit 1; }
+grep -E "^-- jkrflow:" "$BUILD/configure.log" || true
 cmake --build "$BUILD" -j"$(nproc)"
 echo "bootstrap: ready in $(( $(date +%s) - t0 )) s (build tree: $BUILD)"
