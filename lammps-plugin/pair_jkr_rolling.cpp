@@ -38,7 +38,7 @@ static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
 
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
     Pair(lmp), youngs(nullptr), poisson(nullptr), restitution(nullptr), gamma(nullptr),
-    Eeff(nullptr), beta(nullptr), maxrad(nullptr), fix_history(nullptr), size_history(1)
+    Eeff(nullptr), beta(nullptr), maxrad(nullptr), any_adhesive(false), any_damped(false), fix_history(nullptr), size_history(1)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
@@ -141,6 +141,7 @@ void PairJKRRolling::init_style()
     error->all(FLERR, "pair_style jkr/rolling requires ghost atoms to store velocity: use 'comm_modify vel yes'");
 
   jkrflow::request_history_list(neighbor, this, instance_me);
+  any_adhesive = any_damped = false;   // set by init_one for every type pair
 
   if (fix_history == nullptr) {
     const std::string cmd = fmt::format("{}{} all NEIGH_HISTORY {}", HISTORY_ID, instance_me, size_history);
@@ -182,6 +183,9 @@ double PairJKRRolling::init_one(int i, int j)
   restitution[j][i] = restitution[i][j];
   gamma[j][i] = gamma[i][j];
 
+  any_adhesive |= gamma[i][j] > 0.0;
+  any_damped |= beta[i][j] != 0.0;
+
   double cut = maxrad[i] + maxrad[j];
   if (gamma[i][j] > 0.0 && maxrad[i] > 0.0 && maxrad[j] > 0.0) {
     // deltaC grows with R (as R^(1/3)): the largest pair of this type pair bounds it.
@@ -194,17 +198,11 @@ double PairJKRRolling::init_one(int i, int j)
 void PairJKRRolling::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  // The feature set is fixed per run: a scene without adhesion or damping pays for neither.
-  bool adhesive = false, damped = false;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      adhesive |= gamma[i][j] > 0.0;
-      damped |= beta[i][j] != 0.0;
-    }
-  if (adhesive) {
-    if (damped) eval<true, true>(); else eval<true, false>();
+  // The feature set is fixed per run at init: a scene without adhesion or damping pays for neither.
+  if (any_adhesive) {
+    if (any_damped) eval<true, true>(); else eval<true, false>();
   } else {
-    if (damped) eval<false, true>(); else eval<false, false>();
+    if (any_damped) eval<false, true>(); else eval<false, false>();
   }
 }
 

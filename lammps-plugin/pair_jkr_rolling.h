@@ -30,6 +30,7 @@ class PairJKRRolling : public Pair {
   // Per type pair, derived at init_one: effective modulus, damping beta, and the cutoff margin.
   double **Eeff, **beta;
   double *maxrad;    // largest radius of each type, for the cutoff
+  bool any_adhesive, any_damped;   // feature set of the run, fixed at init (see compute)
 
   FixNeighHistory *fix_history;
   int size_history;
