@@ -1,7 +1,8 @@
 # cfd-coupler: the DEM <-> CFD exchange library (MPI only in its interface).
-add_library(jkrcoupler SHARED src/intercomm.cpp)
+find_package(Threads REQUIRED)
+add_library(jkrcoupler SHARED src/intercomm.cpp src/watchdog.cpp)
 target_include_directories(jkrcoupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(jkrcoupler PUBLIC MPI::MPI_CXX)
+target_link_libraries(jkrcoupler PUBLIC MPI::MPI_CXX PRIVATE Threads::Threads)
 target_compile_options(jkrcoupler PRIVATE -Wall -Wextra)
 set_target_properties(jkrcoupler PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 install(TARGETS jkrcoupler LIBRARY DESTINATION lib)

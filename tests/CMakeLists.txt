@@ -4,10 +4,11 @@ find_package(GTest REQUIRED)
 find_program(PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)   # Debian's, with numpy/h5py
 find_program(MPIEXEC_BIN NAMES mpiexec mpirun REQUIRED)
 
-# Open MPI refuses root without these; on 2 cores the spawn tests need more ranks than cores.
+# Open MPI refuses root without these; on 2 cores the spawn tests need more ranks than cores, and
+# waiting ranks should yield the CPU to the working ones.
 set(JKRFLOW_MPI_ENV
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-  OMPI_MCA_btl_vader_single_copy_mechanism=none)
+  OMPI_MCA_mpi_yield_when_idle=1 OMPI_MCA_btl_vader_single_copy_mechanism=none)
 set(JKRFLOW_TEST_ENV ${JKRFLOW_MPI_ENV}
   JKRFLOW_LMP=${LAMMPS_EXECUTABLE} JKRFLOW_PLUGIN=$<TARGET_FILE:jkrflow>
   PYTHONPATH=${CMAKE_SOURCE_DIR}/python PYTHONDONTWRITEBYTECODE=1)
@@ -29,6 +30,12 @@ foreach(np 1 2)
            COMMAND ${MPIEXEC_BIN} -np ${np} --oversubscribe $<TARGET_FILE:test_spawn_hello>)
   set_tests_properties(coupler.spawn_hello.np${np} PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 180)
 endforeach()
+# A solver that never joins MPI: the watchdog turns the would-be hang into a named error.
+add_executable(coupler_spawn_not_mpi coupler/spawn_not_mpi.cpp)
+target_link_libraries(coupler_spawn_not_mpi PRIVATE jkrcoupler)
+add_test(NAME coupler.spawn_of_non_mpi_program_ends_with_error COMMAND $<TARGET_FILE:coupler_spawn_not_mpi>)
+set_tests_properties(coupler.spawn_of_non_mpi_program_ends_with_error PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}"
+  TIMEOUT 60 PASS_REGULAR_EXPRESSION "starting the solver '[^']*sleep' \\(MPI_Comm_spawn\\) did not finish within 3 s")
 add_test(NAME coupler.spawn_hello.singleton COMMAND $<TARGET_FILE:test_spawn_hello>)
 set_tests_properties(coupler.spawn_hello.singleton PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 180)
 

@@ -1,4 +1,5 @@
 #include "jkrflow/coupler/intercomm.h"
+#include "jkrflow/coupler/watchdog.h"
 
 #include <unistd.h>
 
@@ -95,8 +96,13 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
 
   MPI_Comm inter = MPI_COMM_NULL;
   std::vector<int> codes(request.nprocs, MPI_SUCCESS);
-  const int rc = MPI_Comm_spawn(me == root ? &resolved[0] : nullptr, me == root ? argv.data() : nullptr,
-                                request.nprocs, MPI_INFO_NULL, root, comm, &inter, codes.data());
+  int rc;
+  {
+    Watchdog guard("starting the solver '" + (me == root ? resolved : request.command) + "' (MPI_Comm_spawn)",
+                   request.start_timeout_s);
+    rc = MPI_Comm_spawn(me == root ? &resolved[0] : nullptr, me == root ? argv.data() : nullptr,
+                        request.nprocs, MPI_INFO_NULL, root, comm, &inter, codes.data());
+  }
   MPI_Comm_free(&comm);
 
   if (me == root) {
@@ -166,9 +172,12 @@ Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s, 
   return peer;
 }
 
-void disconnect(MPI_Comm &inter)
+void disconnect(MPI_Comm &inter, double timeout_s)
 {
-  if (inter != MPI_COMM_NULL) MPI_Comm_disconnect(&inter);
+  if (inter != MPI_COMM_NULL) {
+    Watchdog guard("disconnecting from the peer (MPI_Comm_disconnect)", timeout_s);
+    MPI_Comm_disconnect(&inter);
+  }
   inter = MPI_COMM_NULL;
 }
 

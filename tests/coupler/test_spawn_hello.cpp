@@ -10,6 +10,9 @@ namespace cpl = jkrflow::coupler;
 
 namespace {
 
+// A test peer starts in about 0.3 s; past this the watchdog ends the test with a named error.
+constexpr double kStartTimeout = 30.0;
+
 int world_size()
 {
   int n;
@@ -29,6 +32,7 @@ void spawn_and_check(int nchildren)
   cpl::SpawnRequest req;
   req.command = JKRFLOW_TEST_PEER;
   req.nprocs = nchildren;
+  req.start_timeout_s = kStartTimeout;
   MPI_Comm inter = cpl::spawn_peer(req, MPI_COMM_WORLD);
   ASSERT_NE(inter, MPI_COMM_NULL);
 
@@ -69,6 +73,7 @@ TEST(SpawnHello, VersionMismatchIsAClearErrorOnEveryRank)
   cpl::SpawnRequest req;
   req.command = JKRFLOW_TEST_PEER;
   req.args = {"--protocol", std::to_string(cpl::protocol_version + 98)};
+  req.start_timeout_s = kStartTimeout;
   MPI_Comm inter = cpl::spawn_peer(req, MPI_COMM_WORLD);
   std::string what;
   try {

@@ -18,10 +18,13 @@ struct SpawnRequest {
   std::string command;              // executable (absolute, relative, or found on PATH)
   std::vector<std::string> args;    // its arguments
   int nprocs = 1;                   // number of solver ranks
+  double start_timeout_s = 120.0;   // the solver must join (MPI_Init) within this; <= 0: no limit
 };
 
 /// Collective over `local`: start the peer program and return the intercommunicator to it.
-/// Throws CouplingError (on every rank of `local`) if the program is missing or fails to start.
+/// Throws CouplingError (on every rank of `local`) if the program is missing or fails to start;
+/// ends the process with a message if it has not joined within request.start_timeout_s
+/// (e.g. a program that never calls MPI_Init).
 MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root = 0);
 
 /// On the spawned side: the intercommunicator to the parent; throws if not started by spawn.
@@ -38,8 +41,8 @@ Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s =
 /// is then cancelled). timeout_s <= 0: wait forever.
 bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status = MPI_STATUS_IGNORE);
 
-/// Collective: disconnect and free the intercommunicator.
-void disconnect(MPI_Comm &inter);
+/// Collective: disconnect and free the intercommunicator (guarded by a watchdog of timeout_s).
+void disconnect(MPI_Comm &inter, double timeout_s = 60.0);
 
 }  // namespace coupler
 }  // namespace jkrflow
