@@ -25,10 +25,18 @@ add_executable(test_spawn_hello coupler/test_spawn_hello.cpp)
 target_link_libraries(test_spawn_hello PRIVATE jkrcoupler GTest::gtest)
 target_compile_definitions(test_spawn_hello PRIVATE JKRFLOW_TEST_PEER="$<TARGET_FILE:coupler_test_peer>")
 add_dependencies(test_spawn_hello coupler_test_peer)
-foreach(np 1 2)
-  add_test(NAME coupler.spawn_hello.np${np}
-           COMMAND ${MPIEXEC_BIN} -np ${np} --oversubscribe $<TARGET_FILE:test_spawn_hello>)
-  set_tests_properties(coupler.spawn_hello.np${np} PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 180)
+# One spawn per process (a fresh mpirun per case): a run spawns its solver once, and it keeps
+# the upstream intermittent spawn hang of Open MPI 4.1.4 + PMIx 4.2 (openpmix issue 2735) rarer.
+set(_spawn_cases OneChild TwoChildrenHaveTheirOwnWorld VersionMismatchIsAClearErrorOnEveryRank
+                 MissingSolverIsNamed ZeroRanksRejected)
+foreach(case ${_spawn_cases})
+  foreach(np 1 2)
+    add_test(NAME coupler.${case}.np${np}
+             COMMAND ${MPIEXEC_BIN} -np ${np} --oversubscribe $<TARGET_FILE:test_spawn_hello>
+                     --gtest_filter=SpawnHello.${case})
+    set_tests_properties(coupler.${case}.np${np} PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 120
+                         FAIL_REGULAR_EXPRESSION "0 tests, listed below|Running 0 tests")
+  endforeach()
 endforeach()
 # A solver that never joins MPI: the watchdog turns the would-be hang into a named error.
 add_executable(coupler_spawn_not_mpi coupler/spawn_not_mpi.cpp)
@@ -36,8 +44,9 @@ target_link_libraries(coupler_spawn_not_mpi PRIVATE jkrcoupler)
 add_test(NAME coupler.spawn_of_non_mpi_program_ends_with_error COMMAND $<TARGET_FILE:coupler_spawn_not_mpi>)
 set_tests_properties(coupler.spawn_of_non_mpi_program_ends_with_error PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}"
   TIMEOUT 60 PASS_REGULAR_EXPRESSION "starting the solver '[^']*sleep' \\(MPI_Comm_spawn\\) did not finish within 3 s")
-add_test(NAME coupler.spawn_hello.singleton COMMAND $<TARGET_FILE:test_spawn_hello>)
-set_tests_properties(coupler.spawn_hello.singleton PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 180)
+# Without mpirun: LAMMPS run as a plain program (a singleton) spawns the solver too.
+add_test(NAME coupler.OneChild.singleton COMMAND $<TARGET_FILE:test_spawn_hello> --gtest_filter=SpawnHello.OneChild)
+set_tests_properties(coupler.OneChild.singleton PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 120)
 
 # --- LAMMPS-level: the plugin loads into the built lmp, and its physics runs
 add_test(NAME lammps.plugin_load
