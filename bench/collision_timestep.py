@@ -5,20 +5,19 @@ spheres (examples/collision/collision.in) at several time steps, measured agains
 
 For each number of steps per Hertz collision time t_c (at v0 = v_s): the relative error of e at
 v0/v_s = 1.1 and 2.0, the relative error of the sticking velocity found by bisection, and the
-wall time of one collision run. Writes collision_timestep.txt.
+LAMMPS loop time of one collision (8 us simulated; LAMMPS start-up excluded). Writes collision_timestep.txt.
 """
 import argparse
 import pathlib
 import sys
 import tempfile
-import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "python"))
 from jkrflow import collision, theory  # noqa: E402
 
 
-def measured_sticking_velocity(dt, v_s, work, iters=10):
-    lo, hi = 0.8 * v_s, 1.2 * v_s
+def measured_sticking_velocity(dt, v_s, work, iters=14):
+    lo, hi = 0.5 * v_s, 1.5 * v_s
     for k in range(iters):
         mid = 0.5 * (lo + hi)
         _, stuck = collision.collide(mid, work / f"b{k}", dt=dt, tend=8e-6)
@@ -38,21 +37,22 @@ def main():
         work = pathlib.Path(tmp)
         for n in [int(s) for s in args.steps.split(",")]:
             dt = t_c / n
-            errs = []
-            t0 = time.perf_counter()
+            errs, loops = [], []
             for q in (1.1, 2.0):
-                e, _ = collision.collide(q * v_s, work / f"n{n}q{q}", dt=dt, tend=8e-6)
-                errs.append(abs(e - theory.undamped_restitution(q * v_s, v_s)) / theory.undamped_restitution(q * v_s, v_s))
-            wall = (time.perf_counter() - t0) / 2
+                r = collision.run_collision(q * v_s, work / f"n{n}q{q}", dt=dt, tend=8e-6)
+                et = theory.undamped_restitution(q * v_s, v_s)
+                errs.append(abs(r["e"] - et) / et)
+                loops.append(r["loop_time"] / r["steps"] * (8e-6 / dt))
+            wall = sum(loops) / len(loops)
             vs_err = abs(measured_sticking_velocity(dt, v_s, work / f"n{n}") - v_s) / v_s
             rows.append((n, dt, errs[0], errs[1], vs_err, wall))
             print(f"{n:5d} steps/t_c  dt={dt:.3e} s  err e(1.1)={errs[0]:.2e}  err e(2.0)={errs[1]:.2e}  "
-                  f"err v_s={vs_err:.2e}  wall/run={wall:.3f} s", flush=True)
+                  f"err v_s={vs_err:.2e}  loop/run={wall*1e3:.2f} ms", flush=True)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     lines = [f"# undamped JKR head-on collision, t_c(Hertz, v_s) = {t_c:.4e} s, v_s = {v_s:.5f} m/s, 8 us simulated per run",
-             "# steps_per_tc  dt[s]  rel_err_e(v0=1.1v_s)  rel_err_e(v0=2v_s)  rel_err_v_s(bisection 0.04%)  wall_per_run[s]"]
-    lines += [f"{n:6d}  {dt:.4e}  {a:.3e}  {b:.3e}  {c:.3e}  {w:.3f}" for n, dt, a, b, c, w in rows]
+             "# steps_per_tc  dt[s]  rel_err_e(v0=1.1v_s)  rel_err_e(v0=2v_s)  rel_err_v_s(bisection resolution 3e-5)  LAMMPS_loop_time_per_8us[ms]"]
+    lines += [f"{n:6d}  {dt:.4e}  {a:.3e}  {b:.3e}  {c:.3e}  {w*1e3:.2f}" for n, dt, a, b, c, w in rows]
     (out / "collision_timestep.txt").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'collision_timestep.txt'}")
 

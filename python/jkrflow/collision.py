@@ -24,8 +24,8 @@ def material_scales(d, rho, E, nu, gamma, **_):
     return R, Eeff, meff, theory.sticking_velocity(R, Eeff, gamma, meff)
 
 
-def collide(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):
-    """Run one collision; return (restitution, stuck). Restitution is vrel_after / v0."""
+def run_collision(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):
+    """Run one collision; return dict(e, stuck, loop_time [s], steps). e is vrel_after / v0."""
     params = dict(DEFAULTS, **material)
     out = lammps.run(INPUT.read_text(), workdir,
                      variables=dict(params, v0=v0, dt=dt, tend=tend))
@@ -33,7 +33,14 @@ def collide(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):
     if not res:
         raise RuntimeError(f"collision: no JKRFLOW_RESULT line in the output of {workdir}")
     stuck = not (res["gap"] > 0.0 and res["vrel"] > 0.0)
-    return (0.0 if stuck else res["vrel"] / v0), stuck
+    loop = lammps.loop_time(out)
+    return dict(e=0.0 if stuck else res["vrel"] / v0, stuck=stuck, loop_time=loop[0], steps=loop[1])
+
+
+def collide(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):
+    """Run one collision; return (restitution, stuck)."""
+    r = run_collision(v0, workdir, dt=dt, tend=tend, **material)
+    return r["e"], r["stuck"]
 
 
 def sweep(ratios, workroot, **material):

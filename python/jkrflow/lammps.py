@@ -56,3 +56,12 @@ def results(output, tag="JKRFLOW_RESULT"):
             words = line.split()[1:]
             out.update({k: float(v) for k, v in zip(words[::2], words[1::2])})
     return out
+
+
+def loop_time(output):
+    """(seconds, steps) of the last 'Loop time of T on P procs for N steps' line of a run."""
+    import re
+    m = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", output)
+    if not m:
+        raise RuntimeError("lmp output has no 'Loop time' line")
+    return float(m[-1][0]), int(m[-1][1])
