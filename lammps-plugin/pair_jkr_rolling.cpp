@@ -38,7 +38,8 @@ static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
 
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
     Pair(lmp), youngs(nullptr), poisson(nullptr), restitution(nullptr), gamma(nullptr),
-    Eeff(nullptr), beta(nullptr), maxrad(nullptr), any_adhesive(false), any_damped(false), fix_history(nullptr), size_history(1)
+    Eeff(nullptr), beta(nullptr), maxrad(nullptr), any_adhesive(false), any_damped(false),
+    fix_history(nullptr), size_history(1)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;

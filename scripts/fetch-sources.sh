@@ -8,17 +8,21 @@ mkdir -p "$DEST"
 DEST=$(cd "$DEST" && pwd)
 
 fetch() {  # fetch PACKAGE -> prints the unpacked directory
-  local pkg=$1 dir
-  dir=$(find "$DEST" -maxdepth 1 -type d -name "${pkg}-*" | head -1)
-  if [ -n "$dir" ] && [ -f "$dir/.jkrflow-unpacked" ]; then echo "$dir"; return; fi
-  rm -rf "$DEST/$pkg-dl" && mkdir -p "$DEST/$pkg-dl"
-  (cd "$DEST/$pkg-dl" && apt-get source --download-only -qq "$pkg" >/dev/null) || {
+  local pkg=$1 dir dsc
+  for dir in "$DEST/$pkg"-*/; do
+    dir=${dir%/}
+    [ -d "$dir" ] || continue
+    if [ -f "$dir/.jkrflow-unpacked" ]; then echo "$dir"; return; fi
+    rm -rf "$dir"   # left by an interrupted download or unpack
+  done
+  mkdir -p "$DEST/$pkg-dl"
+  (cd "$DEST/$pkg-dl" && apt-get source --download-only -qq "$pkg" >/dev/null 2>&1) || {
     echo "fetch-sources: 'apt-get source $pkg' failed: is a deb-src entry configured? (scripts/install-deps.sh adds one)" >&2
     exit 1; }
-  local dsc
   dsc=$(ls "$DEST/$pkg-dl"/*.dsc | head -1)
-  (cd "$DEST" && dpkg-source --no-check -x "$dsc" >/dev/null)
-  dir=$(find "$DEST" -maxdepth 1 -type d -name "${pkg}-*" ! -name "$pkg-dl" | head -1)
+  (cd "$DEST/$pkg-dl" && dpkg-source --no-check -x "$(basename "$dsc")" unpacked >/dev/null)
+  dir="$DEST/$(basename "$dsc" .dsc | tr '_' '-')"
+  mv "$DEST/$pkg-dl/unpacked" "$dir"
   touch "$dir/.jkrflow-unpacked"
   rm -rf "$DEST/$pkg-dl"
   echo "$dir"
