@@ -32,7 +32,11 @@ def run_collision(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):
     res = lammps.results(out)
     if not res:
         raise RuntimeError(f"collision: no JKRFLOW_RESULT line in the output of {workdir}")
-    stuck = not (res["gap"] > 0.0 and res["vrel"] > 0.0)
+    # A JKR contact holds in tension down to a gap of deltaC: a stuck pair oscillates inside it
+    # (undamped), a rebounded pair is beyond it and moving apart.
+    R, E, _, _ = material_scales(**params)
+    deltaC = theory.jkr_scales(R, E, params["gamma"])[2] if params["gamma"] > 0 else 0.0
+    stuck = not (res["gap"] > deltaC and res["vrel"] > 0.0)
     loop = lammps.loop_time(out)
     return dict(e=0.0 if stuck else res["vrel"] / v0, stuck=stuck, loop_time=loop[0], steps=loop[1])
 

@@ -12,8 +12,10 @@ def test_sticking_velocity_of_the_reference_pair():
     assert V_S == pytest.approx(0.07092, abs=1e-5)
 
 
-def test_undamped_jkr_contact_sticks_below_v_s(tmp_path):
-    e, stuck = collision.collide(0.9 * V_S, tmp_path)
+@pytest.mark.parametrize("ratio", [0.5, 0.75, 0.9, 0.99])
+def test_undamped_jkr_contact_sticks_below_v_s(tmp_path, ratio):
+    # Stuck: at the end the pair is still inside the tension range (gap <= deltaC).
+    e, stuck = collision.collide(ratio * V_S, tmp_path)
     assert stuck and e == 0.0
 
 
