@@ -88,7 +88,7 @@ def main(argv=None):
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     n = max(args.points, 2)
-    ratios = [0.5 + 3.0 * k / (n - 1) for k in range(n)] + [1.01, 1.1]
+    ratios = [0.5 + 3.0 * k / (n - 1) for k in range(n)] + [0.8, 0.9, 0.99, 1.01, 1.05, 1.1]
     ratios.sort()
     v_s, rows = sweep(ratios, out / "runs")
     lines = ["# v0/v_s  e_lammps  e_theory  outcome   (undamped JKR, v_s = %.5f m/s)" % v_s]
