@@ -4,10 +4,8 @@ sweep of impact speeds plotted against JKR theory.
     /usr/bin/python3 -m jkrflow.collision --out results/collision
 """
 import argparse
-import math
 import pathlib
 import sys
-import tempfile
 
 from . import lammps, theory
 

@@ -5,6 +5,7 @@ The lmp and jkrflow.so used are, in order: the JKRFLOW_LMP / JKRFLOW_PLUGIN envi
 """
 import os
 import pathlib
+import re
 import subprocess
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -60,7 +61,6 @@ def results(output, tag="JKRFLOW_RESULT"):
 
 def loop_time(output):
     """(seconds, steps) of the last 'Loop time of T on P procs for N steps' line of a run."""
-    import re
     m = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", output)
     if not m:
         raise RuntimeError("lmp output has no 'Loop time' line")
