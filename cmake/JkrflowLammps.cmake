@@ -10,16 +10,8 @@ option(LAMMPS_EXCEPTIONS "The host LAMMPS was built with -DLAMMPS_EXCEPTIONS=on 
 set(JKRFLOW_DEPS_DIR ${CMAKE_BINARY_DIR}/deps)
 
 if(NOT LAMMPS_SOURCE_DIR)
-  execute_process(
-    COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fetch-sources.sh ${JKRFLOW_DEPS_DIR}/src
-    OUTPUT_VARIABLE _fetch_out RESULT_VARIABLE _fetch_rc)
-  if(NOT _fetch_rc EQUAL 0)
-    message(FATAL_ERROR "jkrflow: fetching Debian's LAMMPS/OpenFOAM sources failed (run scripts/install-deps.sh first)")
-  endif()
-  string(REGEX MATCH "LAMMPS_SOURCE_DIR=([^\n]*)" _m "${_fetch_out}")
-  set(_lammps_root ${CMAKE_MATCH_1})
-  string(REGEX MATCH "OPENFOAM_SOURCE_DIR=([^\n]*)" _m "${_fetch_out}")
-  set(JKRFLOW_FETCHED_OPENFOAM_SOURCE_DIR ${CMAKE_MATCH_1})
+  include(JkrflowDebianSources)
+  jkrflow_fetch_debian_sources(_lammps_root _openfoam_root)
   set(LAMMPS_SOURCE_DIR ${_lammps_root}/src CACHE PATH "" FORCE)
 endif()
 if(NOT EXISTS ${LAMMPS_SOURCE_DIR}/lammps.h)

@@ -3,19 +3,16 @@
 # compiled with OpenFOAM's own flags (C++11, WM_DP, 32-bit labels): DESIGN.md §2 verified that this
 # gives results bit-identical to Debian's own solvers.
 # Own OpenFOAM v1912: -D OPENFOAM_SOURCE_DIR=<OpenFOAM> (with lnInclude/ made) -D OPENFOAM_LIB_DIR=...
-set(OPENFOAM_SOURCE_DIR "${JKRFLOW_FETCHED_OPENFOAM_SOURCE_DIR}" CACHE PATH "OpenFOAM v1912 source tree (headers)")
+set(OPENFOAM_SOURCE_DIR "" CACHE PATH "OpenFOAM v1912 source tree (headers)")
 set(OPENFOAM_LIB_DIR "/usr/lib" CACHE PATH "Folder holding libOpenFOAM.so and the other OpenFOAM libraries")
 set(OPENFOAM_BASHRC "/usr/share/openfoam/etc/bashrc" CACHE FILEPATH "OpenFOAM environment script")
 
 if(NOT OPENFOAM_SOURCE_DIR)
-  # A build that was given LAMMPS_SOURCE_DIR still fetches Debian's OpenFOAM headers.
-  execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fetch-sources.sh ${JKRFLOW_DEPS_DIR}/src
-                  OUTPUT_VARIABLE _fetch_out RESULT_VARIABLE _fetch_rc)
-  string(REGEX MATCH "OPENFOAM_SOURCE_DIR=([^\n]*)" _m "${_fetch_out}")
-  set(OPENFOAM_SOURCE_DIR ${CMAKE_MATCH_1} CACHE PATH "" FORCE)
+  include(JkrflowDebianSources)
+  jkrflow_fetch_debian_sources(_lammps_root _openfoam_root)
+  set(OPENFOAM_SOURCE_DIR ${_openfoam_root} CACHE PATH "" FORCE)
 endif()
-if(NOT EXISTS ${OPENFOAM_SOURCE_DIR}/src/OpenFOAM/lnInclude/fvCFD.H AND
-   NOT EXISTS ${OPENFOAM_SOURCE_DIR}/src/finiteVolume/lnInclude/fvCFD.H)
+if(NOT EXISTS ${OPENFOAM_SOURCE_DIR}/src/finiteVolume/lnInclude/fvCFD.H)
   message(FATAL_ERROR "jkrflow: OPENFOAM_SOURCE_DIR=${OPENFOAM_SOURCE_DIR} has no src/finiteVolume/lnInclude/fvCFD.H "
                       "(make the lnInclude folders: scripts/fetch-sources.sh does)")
 endif()

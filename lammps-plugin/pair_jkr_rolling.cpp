@@ -164,23 +164,19 @@ double PairJKRRolling::init_one(int i, int j)
     if (setflag[i][i] == 0 || setflag[j][j] == 0)
       error->all(FLERR, "pair_style jkr/rolling: no pair_coeff for types {} {} and none for {} {} or {} {} to mix from",
                  i, j, i, i, j, j);
-    // Unlike types: the contact of two different materials (effective-value formulas);
+    // Unlike types: the contact of two different materials (effective-value formula);
     // gamma and e of the interface as geometric means.
-    youngs[i][j] = -1.0;   // marks a mixed pair: Eeff comes from the two materials below
-    poisson[i][j] = 0.0;
+    Eeff[i][j] = jkr::effective_modulus(youngs[i][i], poisson[i][i], youngs[j][j], poisson[j][j]);
     restitution[i][j] = std::sqrt(restitution[i][i] * restitution[j][j]);
     gamma[i][j] = std::sqrt(gamma[i][i] * gamma[j][j]);
-  }
-  if (youngs[i][j] > 0.0)
+  } else {
+    // An explicit pair_coeff I J gives one material for both sides of the contact.
     Eeff[i][j] = jkr::effective_modulus(youngs[i][j], poisson[i][j], youngs[i][j], poisson[i][j]);
-  else
-    Eeff[i][j] = jkr::effective_modulus(youngs[i][i], poisson[i][i], youngs[j][j], poisson[j][j]);
+  }
   beta[i][j] = jkrflow::damping::beta(restitution[i][j]);
 
   Eeff[j][i] = Eeff[i][j];
   beta[j][i] = beta[i][j];
-  youngs[j][i] = youngs[i][j];
-  poisson[j][i] = poisson[i][j];
   restitution[j][i] = restitution[i][j];
   gamma[j][i] = gamma[i][j];
 

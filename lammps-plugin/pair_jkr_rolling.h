@@ -27,7 +27,7 @@ class PairJKRRolling : public Pair {
  protected:
   // Material of a type (pair_coeff I I) or of an explicitly given type pair (pair_coeff I J).
   double **youngs, **poisson, **restitution, **gamma;
-  // Per type pair, derived at init_one: effective modulus, damping beta, and the cutoff margin.
+  // Per type pair, derived at init_one: effective modulus and damping beta.
   double **Eeff, **beta;
   double *maxrad;    // largest radius of each type, for the cutoff
   bool any_adhesive, any_damped;   // feature set of the run, fixed at init (see compute)

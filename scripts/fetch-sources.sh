@@ -32,11 +32,10 @@ LMP_DIR=$(fetch lammps)
 FOAM_DIR=$(fetch openfoam)
 
 # lnInclude for each OpenFOAM library the solver needs.
+# (the include path of cmake/JkrflowOpenFOAM.cmake; keep the two lists together)
 FOAM_LIBS=(
   OpenFOAM OSspecific/POSIX finiteVolume meshTools fvOptions sampling
-  TurbulenceModels/turbulenceModels TurbulenceModels/incompressible
-  transportModels transportModels/incompressible transportModels/twoPhaseMixture
-  dynamicMesh surfMesh fileFormats lagrangian/basic
+  TurbulenceModels/turbulenceModels TurbulenceModels/incompressible transportModels/incompressible
 )
 for lib in "${FOAM_LIBS[@]}"; do
   d="$FOAM_DIR/src/$lib"
