@@ -28,3 +28,10 @@ inline void request_history_list(LAMMPS_NS::Neighbor *neighbor, Requestor *self,
 }
 
 }  // namespace jkrflow
+
+// Pair::transfer_history gained two type arguments with the 2023 granular refactor (8Feb2023).
+#if JKRFLOW_LAMMPS_VERSION < 20230208
+#define JKRFLOW_TRANSFER_HISTORY_ARGS double *source, double *target
+#else
+#define JKRFLOW_TRANSFER_HISTORY_ARGS double *source, double *target, int, int
+#endif

@@ -1,18 +1,16 @@
 /* ----------------------------------------------------------------------
    jkrflow: pair_style jkr/rolling
 
-   This version computes the normal contact: the JKR elastic force with hysteresis (a contact
-   forms at delta = 0 on approach and holds in tension until delta < -deltaC) and the
-   viscoelastic normal damping F = -2 sqrt(5/6) beta sqrt(2 E a m*) v_n. Tangential friction and
-   rolling resistance are not computed yet (the doc page says so). gamma = 0 takes the Hertz path
-   with no JKR work.
+   Sphere-sphere contacts of the paper's model. The loop here gathers the geometry of each pair
+   and hands it to jkrflow::contact::evaluate (models/contact.h), the one implementation of the
+   law that fix wall/jkr and the unit tests use too. Contact history (NEIGH_HISTORY, 9 values per
+   contact, layout in models/contact.h): the JKR scales cached at formation, the warm start of
+   the contact-radius solve, the tangential and the rolling displacement.
 ------------------------------------------------------------------------- */
 
 #include "pair_jkr_rolling.h"
 
-#include "lammps_compat.h"
-#include "models/damping.h"
-#include "models/jkr_contact.h"
+#include "models/stiffness.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -29,24 +27,28 @@
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <vector>
 
 using namespace LAMMPS_NS;
+namespace contact = jkrflow::contact;
 namespace jkr = jkrflow::jkr;
 
 static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
 
+const char *const PairJKRRolling::keywords[NMAT] = {"E", "nu", "e", "mu", "gamma", "hysteresis"};
+
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
-    Pair(lmp), youngs(nullptr), poisson(nullptr), restitution(nullptr), gamma(nullptr),
-    Eeff(nullptr), beta(nullptr), maxrad(nullptr), any_adhesive(false), any_damped(false),
-    fix_history(nullptr), size_history(1)
+    Pair(lmp), material(nullptr), ntypes1(0), maxrad(nullptr), minrad(nullptr), minmass(nullptr),
+    any_adhesive(false), any_damped(false), reduction(1.0), impact_velocity(0.0), min_steps(50.0),
+    warned_dt(0.0), check_overlap(false), reported(false), fix_history(nullptr)
 {
-  single_enable = 0;
+  single_enable = 1;
+  single_extra = 7;
+  svector = new double[single_extra];
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;
-  // History per contact: [0] the critical overlap deltaC, cached when the contact forms.
-  // Scalars keep their sign when a pair changes owner.
-  nondefault_history_transfer = 0;
+  beyond_contact = 1;   // contacts are held in tension beyond r_i + r_j
+  // The tangential displacement changes sign when a pair changes owner (transfer_history).
+  nondefault_history_transfer = 1;
   // Placeholder that keeps the history fix's place in the fix list (replaced in init_style).
   modify->add_fix(std::string(HISTORY_ID) + "_DUMMY" + std::to_string(instance_me) + " all DUMMY");
 }
@@ -54,80 +56,105 @@ PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
 PairJKRRolling::~PairJKRRolling()
 {
   if (copymode) return;
+  delete[] svector;
   const std::string id = std::string(HISTORY_ID) + (fix_history ? "" : "_DUMMY") + std::to_string(instance_me);
   if (modify->find_fix(id) >= 0) modify->delete_fix(id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(youngs);
-    memory->destroy(poisson);
-    memory->destroy(restitution);
-    memory->destroy(gamma);
-    memory->destroy(Eeff);
-    memory->destroy(beta);
+    memory->destroy(material);
     delete[] maxrad;
+    delete[] minrad;
+    delete[] minmass;
   }
 }
 
 void PairJKRRolling::allocate()
 {
   allocated = 1;
-  const int n = atom->ntypes + 1;
+  ntypes1 = atom->ntypes + 1;
+  const int n = ntypes1;
   memory->create(setflag, n, n, "pair:setflag");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(youngs, n, n, "pair:youngs");
-  memory->create(poisson, n, n, "pair:poisson");
-  memory->create(restitution, n, n, "pair:restitution");
-  memory->create(gamma, n, n, "pair:gamma");
-  memory->create(Eeff, n, n, "pair:Eeff");
-  memory->create(beta, n, n, "pair:beta");
+  memory->create(material, n, n, (int) NMAT, "pair:material");
+  laws.assign(n * n, contact::Law());
   maxrad = new double[n];
+  minrad = new double[n];
+  minmass = new double[n];
 }
+
+/* pair_style jkr/rolling [stiffness_reduction f] [impact_velocity v] [min_steps n] */
 
 void PairJKRRolling::settings(int narg, char **arg)
 {
-  if (narg > 0) error->all(FLERR, "Unknown pair_style jkr/rolling keyword: {}", arg[0]);
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg) error->all(FLERR, "pair_style jkr/rolling: keyword {} has no value", arg[iarg]);
+    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (strcmp(arg[iarg], "stiffness_reduction") == 0) {
+      if (!(v > 0.0 && v <= 1.0))
+        error->all(FLERR, "pair_style jkr/rolling: stiffness_reduction = {} must be in (0, 1]", v);
+      reduction = v;
+    } else if (strcmp(arg[iarg], "impact_velocity") == 0) {
+      if (!(v > 0.0)) error->all(FLERR, "pair_style jkr/rolling: impact_velocity = {} must be > 0", v);
+      impact_velocity = v;
+    } else if (strcmp(arg[iarg], "min_steps") == 0) {
+      if (!(v >= 1.0)) error->all(FLERR, "pair_style jkr/rolling: min_steps = {} must be >= 1", v);
+      min_steps = v;
+    } else {
+      error->all(FLERR, "pair_style jkr/rolling: unknown keyword {} (expected stiffness_reduction, "
+                 "impact_velocity, min_steps)", arg[iarg]);
+    }
+  }
 }
 
-/* pair_coeff I J E <Pa> nu <-> e <-> gamma <J/m^2> (keywords in any order, all required) */
+/* pair_coeff I J E <Pa> nu <-> e <-> mu <-> gamma <J/m^2> hysteresis <->
+   keywords in any order; hysteresis may be left out when gamma = 0 */
 
 void PairJKRRolling::coeff(int narg, char **arg)
 {
-  if (narg < 2) error->all(FLERR, "Incorrect args for pair_coeff jkr/rolling: expected I J E v nu v e v gamma v");
+  if (narg < 2)
+    error->all(FLERR, "Incorrect args for pair_coeff jkr/rolling: expected I J E v nu v e v mu v gamma v hysteresis v");
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  double E = -1.0, nu = -2.0, e = -1.0, g = -1.0;
-  bool haveE = false, havenu = false, havee = false, haveg = false;
+  static const char *const names[NMAT] = {"Young's modulus", "Poisson ratio", "restitution coefficient",
+                                          "sliding friction coefficient", "surface energy",
+                                          "adhesion hysteresis (Delta gamma / gamma)"};
+  double m[NMAT];
+  bool have[NMAT] = {false, false, false, false, false, false};
   for (int iarg = 2; iarg < narg; iarg += 2) {
+    int k = 0;
+    while (k < NMAT && strcmp(arg[iarg], keywords[k]) != 0) k++;
+    if (k == NMAT)
+      error->all(FLERR, "pair_coeff jkr/rolling: unknown keyword {} (expected E, nu, e, mu, gamma, hysteresis)", arg[iarg]);
     if (iarg + 1 >= narg) error->all(FLERR, "pair_coeff jkr/rolling: keyword {} has no value", arg[iarg]);
-    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (strcmp(arg[iarg], "E") == 0) { E = v; haveE = true; }
-    else if (strcmp(arg[iarg], "nu") == 0) { nu = v; havenu = true; }
-    else if (strcmp(arg[iarg], "e") == 0) { e = v; havee = true; }
-    else if (strcmp(arg[iarg], "gamma") == 0) { g = v; haveg = true; }
-    else error->all(FLERR, "pair_coeff jkr/rolling: unknown keyword {} (expected E, nu, e, gamma)", arg[iarg]);
+    m[k] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    have[k] = true;
   }
-  if (!haveE) error->all(FLERR, "pair_coeff jkr/rolling: missing Young's modulus 'E'");
-  if (!havenu) error->all(FLERR, "pair_coeff jkr/rolling: missing Poisson ratio 'nu'");
-  if (!havee) error->all(FLERR, "pair_coeff jkr/rolling: missing restitution coefficient 'e'");
-  if (!haveg) error->all(FLERR, "pair_coeff jkr/rolling: missing surface energy 'gamma'");
-  if (!(E > 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: Young's modulus E = {} must be > 0", E);
-  if (!(nu > -1.0 && nu <= 0.5)) error->all(FLERR, "pair_coeff jkr/rolling: Poisson ratio nu = {} must be in (-1, 0.5]", nu);
-  if (!(e > 0.0 && e <= 1.0)) error->all(FLERR, "pair_coeff jkr/rolling: restitution e = {} must be in (0, 1]", e);
-  if (!(g >= 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: surface energy gamma = {} must be >= 0", g);
+  if (have[GAMMA] && m[GAMMA] == 0.0 && !have[HYSTERESIS]) {   // no adhesion: no rolling resistance
+    m[HYSTERESIS] = 0.0;
+    have[HYSTERESIS] = true;
+  }
+  for (int k = 0; k < NMAT; k++)
+    if (!have[k]) error->all(FLERR, "pair_coeff jkr/rolling: missing {} '{}'", names[k], keywords[k]);
+  if (!(m[E_] > 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: Young's modulus E = {} must be > 0", m[E_]);
+  if (!(m[NU] > -1.0 && m[NU] <= 0.5))
+    error->all(FLERR, "pair_coeff jkr/rolling: Poisson ratio nu = {} must be in (-1, 0.5]", m[NU]);
+  if (!(m[RESTITUTION] > 0.0 && m[RESTITUTION] <= 1.0))
+    error->all(FLERR, "pair_coeff jkr/rolling: restitution e = {} must be in (0, 1]", m[RESTITUTION]);
+  if (!(m[MU] >= 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: friction mu = {} must be >= 0", m[MU]);
+  if (!(m[GAMMA] >= 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: surface energy gamma = {} must be >= 0", m[GAMMA]);
+  if (!(m[HYSTERESIS] >= 0.0))
+    error->all(FLERR, "pair_coeff jkr/rolling: hysteresis = {} must be >= 0", m[HYSTERESIS]);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      youngs[i][j] = E;
-      poisson[i][j] = nu;
-      restitution[i][j] = e;
-      gamma[i][j] = g;
+      for (int k = 0; k < NMAT; k++) material[i][j][k] = m[k];
       setflag[i][j] = 1;
       count++;
     }
@@ -136,65 +163,139 @@ void PairJKRRolling::coeff(int narg, char **arg)
 
 void PairJKRRolling::init_style()
 {
-  if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "pair_style jkr/rolling requires atom attributes radius and rmass (atom_style sphere)");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair_style jkr/rolling requires atom attributes radius, rmass, omega and torque (atom_style sphere)");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "pair_style jkr/rolling requires ghost atoms to store velocity: use 'comm_modify vel yes'");
+  if (!atom->tag_enable) error->all(FLERR, "pair_style jkr/rolling requires atom IDs (contact history)");
 
   jkrflow::request_history_list(neighbor, this, instance_me);
   any_adhesive = any_damped = false;   // set by init_one for every type pair
 
   if (fix_history == nullptr) {
-    const std::string cmd = fmt::format("{}{} all NEIGH_HISTORY {}", HISTORY_ID, instance_me, size_history);
+    const std::string cmd = fmt::format("{}{} all NEIGH_HISTORY {}", HISTORY_ID, instance_me,
+                                        (int) contact::HISTORY_SIZE);
     fix_history = (FixNeighHistory *) modify->replace_fix(
         std::string(HISTORY_ID) + "_DUMMY" + std::to_string(instance_me), cmd, 1);
     fix_history->pair = this;
   }
 
-  // Largest radius of each type present now: the neighbor cutoff must reach r_i + r_j + deltaC.
-  std::vector<double> onerad(atom->ntypes + 1, 0.0);
-  for (int i = 0; i < atom->nlocal; i++)
-    onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
-  MPI_Allreduce(&onerad[1], &maxrad[1], atom->ntypes, MPI_DOUBLE, MPI_MAX, world);
+  // Radii and masses of each type present now: the neighbor cutoff must reach r_i + r_j + deltaC
+  // for the largest, and the shortest collision (the time-step check) is that of the smallest.
+  const int n = atom->ntypes;
+  std::vector<double> lmax(n + 1, 0.0), lmin(n + 1, HUGE_VAL), lmass(n + 1, HUGE_VAL);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    lmax[t] = MAX(lmax[t], atom->radius[i]);
+    lmin[t] = MIN(lmin[t], atom->radius[i]);
+    lmass[t] = MIN(lmass[t], atom->rmass[i]);
+  }
+  MPI_Allreduce(&lmax[1], &maxrad[1], n, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&lmin[1], &minrad[1], n, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&lmass[1], &minmass[1], n, MPI_DOUBLE, MPI_MIN, world);
+  check_overlap = true;
 }
 
 double PairJKRRolling::init_one(int i, int j)
 {
+  double m[NMAT];
+  contact::Law &law = laws[i * ntypes1 + j];
+  const double f = reduction;
   if (setflag[i][j] == 0) {
     if (setflag[i][i] == 0 || setflag[j][j] == 0)
       error->all(FLERR, "pair_style jkr/rolling: no pair_coeff for types {} {} and none for {} {} or {} {} to mix from",
                  i, j, i, i, j, j);
-    // Unlike types: the contact of two different materials (effective-value formula);
-    // gamma and e of the interface as geometric means.
-    Eeff[i][j] = jkr::effective_modulus(youngs[i][i], poisson[i][i], youngs[j][j], poisson[j][j]);
-    restitution[i][j] = std::sqrt(restitution[i][i] * restitution[j][j]);
-    gamma[i][j] = std::sqrt(gamma[i][i] * gamma[j][j]);
+    // Unlike types: the contact of two different materials (effective-value formulas);
+    // the interface values e, mu, gamma, hysteresis as geometric means.
+    const double *mi = material[i][i], *mj = material[j][j];
+    for (int k = 0; k < NMAT; k++) m[k] = std::sqrt(mi[k] * mj[k]);
+    law.E = jkr::effective_modulus(f * mi[E_], mi[NU], f * mj[E_], mj[NU]);
+    law.G = jkrflow::friction::effective_shear_modulus(jkrflow::friction::shear_modulus(f * mi[E_], mi[NU]), mi[NU],
+                                                       jkrflow::friction::shear_modulus(f * mj[E_], mj[NU]), mj[NU]);
   } else {
     // An explicit pair_coeff I J gives one material for both sides of the contact.
-    Eeff[i][j] = jkr::effective_modulus(youngs[i][j], poisson[i][j], youngs[i][j], poisson[i][j]);
+    for (int k = 0; k < NMAT; k++) m[k] = material[i][j][k];
+    law.E = jkr::effective_modulus(f * m[E_], m[NU], f * m[E_], m[NU]);
+    const double G = jkrflow::friction::shear_modulus(f * m[E_], m[NU]);
+    law.G = jkrflow::friction::effective_shear_modulus(G, m[NU], G, m[NU]);
   }
-  beta[i][j] = jkrflow::damping::beta(restitution[i][j]);
+  law.beta = jkrflow::damping::beta(m[RESTITUTION]);
+  law.mu = m[MU];
+  law.gamma = jkrflow::stiffness::reduced_surface_energy(m[GAMMA], f);
+  law.hysteresis = m[HYSTERESIS];
+  laws[j * ntypes1 + i] = law;
 
-  Eeff[j][i] = Eeff[i][j];
-  beta[j][i] = beta[i][j];
-  restitution[j][i] = restitution[i][j];
-  gamma[j][i] = gamma[i][j];
+  if (f != 1.0 && comm->me == 0 && !reported)
+    utils::logmesg(lmp, "pair jkr/rolling: stiffness reduction {:g}: types {} {}: effective modulus "
+                   "{:.6g} -> {:.6g}, surface energy {:.6g} -> {:.6g} (gamma (E_mod/E)^(2/5), same sticking velocity)\n",
+                   f, i, j, law.E / f, law.E, m[GAMMA], law.gamma);
+  if (i == ntypes1 - 1 && j == ntypes1 - 1) reported = true;
 
-  any_adhesive |= gamma[i][j] > 0.0;
-  any_damped |= beta[i][j] != 0.0;
+  any_adhesive |= law.gamma > 0.0;
+  any_damped |= law.beta != 0.0;
 
   double cut = maxrad[i] + maxrad[j];
-  if (gamma[i][j] > 0.0 && maxrad[i] > 0.0 && maxrad[j] > 0.0) {
+  if (law.gamma > 0.0 && maxrad[i] > 0.0 && maxrad[j] > 0.0) {
     // deltaC grows with R (as R^(1/3)): the largest pair of this type pair bounds it.
     const double R = jkr::effective_radius(maxrad[i], maxrad[j]);
-    cut += jkr::scales(R, Eeff[i][j], gamma[i][j]).deltaC;
+    cut += jkr::scales(R, law.E, law.gamma).deltaC;
   }
   return cut;
+}
+
+/* At the start of every run: warn when the time step resolves the shortest collision of the scene
+   with fewer than min_steps steps. The collision time is the Hertz one at the impact velocity
+   (the keyword, or twice the fastest particle's speed, or the sticking velocity if larger) and,
+   for adhesive pairs, half the period of a stuck pair's oscillation about a0. */
+
+void PairJKRRolling::setup()
+{
+  double vmax = 0.0;
+  if (impact_velocity <= 0.0) {
+    double lv = 0.0;
+    double **v = atom->v;
+    for (int i = 0; i < atom->nlocal; i++) lv = MAX(lv, v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    MPI_Allreduce(&lv, &vmax, 1, MPI_DOUBLE, MPI_MAX, world);
+    vmax = 2.0 * std::sqrt(vmax);
+  }
+  double tmin = HUGE_VAL, vused = 0.0;
+  int ti = 0, tj = 0;
+  for (int i = 1; i < ntypes1; i++)
+    for (int j = i; j < ntypes1; j++) {
+      if (!(minrad[i] < HUGE_VAL && minrad[j] < HUGE_VAL)) continue;   // a type with no atoms
+      const contact::Law &law = laws[i * ntypes1 + j];
+      const double R = jkr::effective_radius(minrad[i], minrad[j]);
+      const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
+      double vimp = impact_velocity > 0.0 ? impact_velocity : vmax, tstuck = HUGE_VAL;
+      if (law.gamma > 0.0) {
+        const jkr::Scales sc = jkr::scales(R, law.E, law.gamma);
+        const double v_s = std::sqrt(2.0 * 0.93550 * sc.Fc * sc.deltaC / meff);
+        if (impact_velocity <= 0.0) vimp = MAX(vimp, v_s);
+        tstuck = jkr::pi * std::sqrt(meff / jkr::equilibrium_stiffness(sc.Fc, sc.deltaC));
+      }
+      if (!(vimp > 0.0)) continue;   // nothing moves and nothing sticks: no collision to resolve
+      const double t = MIN(jkrflow::stiffness::hertz_collision_time(meff, R, law.E, vimp), tstuck);
+      if (t < tmin) {
+        tmin = t;
+        vused = vimp;
+        ti = i;
+        tj = j;
+      }
+    }
+  const double dt = update->dt;
+  if (tmin < HUGE_VAL && tmin / dt < min_steps && dt != warned_dt && comm->me == 0) {
+    error->warning(FLERR, "pair jkr/rolling: time step {:.4g} resolves the shortest collision (types {} {}, "
+                   "t_c = {:.4g} at impact velocity {:.4g}) with {:.1f} steps, fewer than min_steps = {:g}: "
+                   "use timestep <= {:.4g} (see the doc page's error-against-time-step table)",
+                   dt, ti, tj, tmin, vused, tmin / dt, min_steps, tmin / min_steps);
+    warned_dt = dt;
+  }
 }
 
 void PairJKRRolling::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (check_overlap) check_initial_overlaps();
   // The feature set is fixed per run at init: a scene without adhesion or damping pays for neither.
   if (any_adhesive) {
     if (any_damped) eval<true, true>(); else eval<true, false>();
@@ -203,9 +304,63 @@ void PairJKRRolling::compute(int eflag, int vflag)
   }
 }
 
+/* Contacts that start (not yet in the history) deeper than the equilibrium overlap (delta(a0) =
+   1.2114 deltaC; 0 without adhesion) push apart at once: warn, naming the deepest. */
+
+void PairJKRRolling::check_initial_overlaps()
+{
+  check_overlap = false;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  int count = 0;
+  double worst = 0.0;
+  tagint wi = 0, wj = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int *touch = fix_history->firstflag[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (touch[jj]) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double delta = radius[i] + radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (delta <= 0.0) continue;
+      const contact::Law &law = laws[type[i] * ntypes1 + type[j]];
+      const double R = radius[i] * radius[j] / (radius[i] + radius[j]);
+      const double deq = law.gamma > 0.0 ? 1.2114 * jkr::scales(R, law.E, law.gamma).deltaC : 0.0;
+      if (delta <= deq) continue;
+      count++;
+      const double depth = delta / (radius[i] + radius[j]);
+      if (depth > worst) {
+        worst = depth;
+        wi = atom->tag[i];
+        wj = atom->tag[j];
+      }
+    }
+  }
+  int total = 0;
+  MPI_Allreduce(&count, &total, 1, MPI_INT, MPI_SUM, world);
+  struct { double v; int rank; } mine = {worst, comm->me}, top;
+  MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  tagint ids[2] = {wi, wj};
+  MPI_Bcast(ids, 2, MPI_LMP_TAGINT, top.rank, world);
+  if (total > 0 && comm->me == 0)
+    error->warning(FLERR, "pair jkr/rolling: {} contacts start deeper than the equilibrium overlap; the deepest, "
+                   "atoms {} and {}, overlaps by {:.3g} of r_i + r_j: they will push apart at the first steps",
+                   total, ids[0], ids[1], top.v);
+}
+
+void PairJKRRolling::non_finite(int i, int j, double delta)
+{
+  error->one(FLERR, "pair jkr/rolling: non-finite force or torque between atoms {} and {} at step {} "
+             "(overlap {:.6g}): check the time step, the materials and the initial positions",
+             atom->tag[i], atom->tag[j], update->ntimestep, delta);
+}
+
 template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -215,71 +370,117 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
+  const double dt = update->dt;
+  const bool want_energy = eflag_either;
+  const contact::Law *lawrow;
 
+  contact::Kinematics k;
+  contact::Result res;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
     const int *jlist = firstneigh[i];
     int *touch = firsttouch[i];
     double *history = firsthistory[i];
+    lawrow = &laws[type[i] * ntypes1];
 
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j][0], dely = yi - x[j][1], delz = zi - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radi + radius[j];
+      const double radj = radius[j], radsum = radi + radj;
       if (!touch[jj] && rsq >= radsum * radsum) continue;   // apart and never touched
 
-      const int jtype = type[j];
-      const double E = Eeff[itype][jtype], g = gamma[itype][jtype];
-      const double r = std::sqrt(rsq);
-      const double delta = radsum - r;
-      const double R = radi * radius[j] / radsum;
-      double *h = &history[size_history * jj];
+      const double r = std::sqrt(rsq), rinv = 1.0 / r;
+      k.n[0] = delx * rinv;
+      k.n[1] = dely * rinv;
+      k.n[2] = delz * rinv;
+      k.delta = radsum - r;
+      k.R = radi * radj / radsum;
+      k.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      k.ri = radi;
+      k.rj = radj;
+      for (int c = 0; c < 3; c++) {
+        k.v[c] = v[i][c] - v[j][c];
+        k.wsum[c] = radi * omega[i][c] + radj * omega[j][c];
+        k.wdiff[c] = omega[i][c] - omega[j][c];
+      }
+      if (!contact::evaluate<ADHESIVE, DAMPED>(lawrow[type[j]], k, dt, true, want_energy, touch[jj],
+                                               &history[contact::HISTORY_SIZE * jj], res))
+        continue;
+      if (!std::isfinite(res.f[0] + res.f[1] + res.f[2] + res.ti[0] + res.ti[1] + res.ti[2] + res.tj[0] +
+                         res.tj[1] + res.tj[2]))
+        non_finite(i, j, k.delta);
 
-      double a, fn;
-      if (ADHESIVE && g > 0.0) {
-        if (!touch[jj]) {                    // forms on approach at delta = 0
-          touch[jj] = 1;
-          h[0] = jkr::scales(R, E, g).deltaC;
-        } else if (delta < -h[0]) {          // necking: the contact breaks at -deltaC
-          touch[jj] = 0;
-          h[0] = 0.0;
-          continue;
+      for (int c = 0; c < 3; c++) {
+        f[i][c] += res.f[c];
+        torque[i][c] += res.ti[c];
+      }
+      if (newton_pair || j < nlocal)
+        for (int c = 0; c < 3; c++) {
+          f[j][c] -= res.f[c];
+          torque[j][c] += res.tj[c];
         }
-        a = jkr::contact_radius(delta, R, E, g);
-        fn = jkr::force(a, R, E, g);
-      } else {
-        if (delta <= 0.0) {
-          touch[jj] = 0;
-          continue;
-        }
-        touch[jj] = 1;
-        a = jkr::hertz_contact_radius(delta, R);
-        fn = 4.0 * E * a * a * a / (3.0 * R);
-      }
-
-      const double rinv = 1.0 / r;
-      if (DAMPED) {
-        const double vn = ((v[i][0] - v[j][0]) * delx + (v[i][1] - v[j][1]) * dely +
-                           (v[i][2] - v[j][2]) * delz) * rinv;
-        const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-        fn -= jkrflow::damping::coefficient(beta[itype][jtype], 2.0 * E * a, meff) * vn;
-      }
-
-      const double fx = fn * delx * rinv, fy = fn * dely * rinv, fz = fn * delz * rinv;
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, res.energy, 0.0, res.f[0], res.f[1], res.f[2], delx, dely, delz);
     }
   }
+}
+
+/* For compute pair/local: the contact's state as the last force computation left it (nothing is
+   advanced). svector: elastic normal force, total normal force, tangential force, sliding limit,
+   contact radius, rolling torque, overlap. fforce is the total normal force / r. */
+
+double PairJKRRolling::single(int i, int j, int itype, int jtype, double rsq, double, double, double &fforce)
+{
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  int jj = 0;
+  while (jj < jnum && (jlist[jj] & NEIGHMASK) != j) jj++;
+  if (jj == jnum) return 0.0;   // not a neighbor of i in the pair's list (i the ghost side)
+
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const double r = std::sqrt(rsq), rinv = 1.0 / r;
+  contact::Kinematics k;
+  for (int c = 0; c < 3; c++) {
+    k.n[c] = (x[i][c] - x[j][c]) * rinv;
+    k.v[c] = v[i][c] - v[j][c];
+    k.wsum[c] = radius[i] * omega[i][c] + radius[j] * omega[j][c];
+    k.wdiff[c] = omega[i][c] - omega[j][c];
+  }
+  k.delta = radius[i] + radius[j] - r;
+  k.R = radius[i] * radius[j] / (radius[i] + radius[j]);
+  k.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+  k.ri = radius[i];
+  k.rj = radius[j];
+  int touch = fix_history->firstflag[i][jj];
+  double h[contact::HISTORY_SIZE];
+  std::memcpy(h, &fix_history->firstvalue[i][contact::HISTORY_SIZE * jj], sizeof(h));
+  contact::Result res;
+  if (!contact::evaluate<true, true>(laws[itype * ntypes1 + jtype], k, update->dt, false, true, touch, h, res))
+    return 0.0;
+  fforce = res.fn * rinv;
+  svector[0] = res.fne;
+  svector[1] = res.fn;
+  svector[2] = res.ft;
+  svector[3] = res.flim;
+  svector[4] = res.a;
+  svector[5] = res.mroll;
+  svector[6] = k.delta;
+  return res.energy;
+}
+
+/* When the pair (i,j) is stored as (j,i) on another rank or after re-neighboring: the
+   tangential displacement of i relative to j changes sign; the JKR scales, the warm start and
+   the rolling displacement (v_r = -R (w_i - w_j) x n is symmetric) do not. */
+
+void PairJKRRolling::transfer_history(JKRFLOW_TRANSFER_HISTORY_ARGS)
+{
+  for (int m = 0; m < contact::HISTORY_SIZE; m++) target[m] = source[m];
+  for (int m = contact::H_SHEAR; m < contact::H_SHEAR + 3; m++) target[m] = -source[m];
 }
 
 void PairJKRRolling::write_restart(FILE *fp)
@@ -288,10 +489,7 @@ void PairJKRRolling::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        const double m[4] = {youngs[i][j], poisson[i][j], restitution[i][j], gamma[i][j]};
-        fwrite(m, sizeof(double), 4, fp);
-      }
+      if (setflag[i][j]) fwrite(material[i][j], sizeof(double), NMAT, fp);
     }
 }
 
@@ -305,16 +503,29 @@ void PairJKRRolling::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
-        double m[4];
-        if (me == 0) utils::sfread(FLERR, m, sizeof(double), 4, fp, nullptr, error);
-        MPI_Bcast(m, 4, MPI_DOUBLE, 0, world);
-        youngs[i][j] = m[0];
-        poisson[i][j] = m[1];
-        restitution[i][j] = m[2];
-        gamma[i][j] = m[3];
+        if (me == 0) utils::sfread(FLERR, material[i][j], sizeof(double), NMAT, fp, nullptr, error);
+        MPI_Bcast(material[i][j], NMAT, MPI_DOUBLE, 0, world);
       }
     }
 }
 
-void PairJKRRolling::write_restart_settings(FILE *) {}
-void PairJKRRolling::read_restart_settings(FILE *) {}
+void PairJKRRolling::write_restart_settings(FILE *fp)
+{
+  const double s[3] = {reduction, impact_velocity, min_steps};
+  fwrite(s, sizeof(double), 3, fp);
+}
+
+void PairJKRRolling::read_restart_settings(FILE *fp)
+{
+  double s[3];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 3, fp, nullptr, error);
+  MPI_Bcast(s, 3, MPI_DOUBLE, 0, world);
+  reduction = s[0];
+  impact_velocity = s[1];
+  min_steps = s[2];
+}
+
+double PairJKRRolling::memory_usage()
+{
+  return Pair::memory_usage() + (double) ntypes1 * ntypes1 * (NMAT * sizeof(double) + sizeof(contact::Law));
+}

@@ -1,10 +1,16 @@
 /* -*- c++ -*- -------------------------------------------------------------
-   jkrflow: pair_style jkr/rolling — JKR adhesive contact of spheres with hysteresis and
-   viscoelastic damping (DESIGN-physics.md §1). The law itself lives in models/.
+   jkrflow: pair_style jkr/rolling — the adhesive contact of the paper's model (DESIGN-physics.md
+   §1-4): JKR normal force with hysteresis, viscoelastic damping, tangential friction with the
+   adhesive Coulomb limit, Krijt rolling resistance. The law itself lives in models/contact.h.
 ------------------------------------------------------------------------- */
 #pragma once
 
+#include "lammps_compat.h"
+#include "models/contact.h"
+
 #include "pair.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 class FixNeighHistory;
@@ -19,24 +25,46 @@ class PairJKRRolling : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  void setup() override;
+  double single(int, int, int, int, double, double, double, double &) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
+  void transfer_history(JKRFLOW_TRANSFER_HISTORY_ARGS) override;
+  double memory_usage() override;
+
+  // For fix wall/jkr: the particle material of a type (as given, before stiffness reduction)
+  // and the reduction factor; valid once pair_coeff I I has been given.
+  bool has_material(int type) const { return allocated && setflag[type][type]; }
+  double youngs_modulus(int type) const { return material[type][type][E_]; }
+  double poisson_ratio(int type) const { return material[type][type][NU]; }
+  double stiffness_reduction() const { return reduction; }
 
  protected:
-  // Material of a type (pair_coeff I I) or of an explicitly given type pair (pair_coeff I J).
-  double **youngs, **poisson, **restitution, **gamma;
-  // Per type pair, derived at init_one: effective modulus and damping beta.
-  double **Eeff, **beta;
-  double *maxrad;    // largest radius of each type, for the cutoff
-  bool any_adhesive, any_damped;   // feature set of the run, fixed at init (see compute)
+  // Input material per type (pair_coeff I I) or per explicitly given type pair (pair_coeff I J).
+  enum { E_, NU, RESTITUTION, MU, GAMMA, HYSTERESIS, NMAT };
+  static const char *const keywords[NMAT];
+  double ***material;   // [i][j][NMAT]
+  std::vector<jkrflow::contact::Law> laws;
+  int ntypes1;
+  double *maxrad, *minrad, *minmass;   // per type, of the atoms present at init
+  bool any_adhesive, any_damped;       // feature set of the run, fixed at init (see compute)
+
+  // pair_style keywords
+  double reduction;          // stiffness reduction factor E_mod/E (1: real stiffness)
+  double impact_velocity;    // for the time-step check; <= 0: from the scene (see setup)
+  double min_steps;          // steps per collision time below which setup() warns
+  double warned_dt;          // last time step warned about (warn once per setting)
+  bool check_overlap;        // scan for initial overlaps at the next compute
+  bool reported;             // the reduced values were printed
 
   FixNeighHistory *fix_history;
-  int size_history;
 
   void allocate();
+  void check_initial_overlaps();
   template <bool ADHESIVE, bool DAMPED> void eval();
+  void non_finite(int i, int j, double delta);
 };
 
 }  // namespace LAMMPS_NS

@@ -71,6 +71,50 @@ inline double contact_radius(double delta, double R, double E, double gamma)
   return 0.5 * (sC + std::sqrt(4.0 * delta * R - C + 8.0 * pi * gamma * R2 / (E * sC)));
 }
 
+/// Ratio s = sqrt(a/a0) for an overlap: the stable root of 2s^4 - (4/3)s = (delta/deltaC)/6^(1/3)
+/// (the JKR relation in normalised form), by Newton's method from a warm start s_guess (the
+/// previous step's value; any value <= the branch point 6^(-1/3) means "none"). The quartic is
+/// convex, so Newton converges monotonically from above; iteration stops once the predicted
+/// remaining error is below round-off. Cheaper than the closed form (no cbrt, no sqrt) when warm.
+inline double radius_ratio(double delta_over_deltaC, double s_guess)
+{
+  constexpr double s_branch = 0.5503212081491045;    // 6^(-1/3): delta = -deltaC
+  constexpr double inv_cbrt6 = 0.5503212081491045;
+  const double q = delta_over_deltaC * inv_cbrt6;
+  double s = s_guess;
+  if (!(s > s_branch)) {
+    // An upper bound of the root: for s >= 1, 2s^4 - (4/3)s >= (2/3)s^4.
+    const double b = std::sqrt(std::sqrt(1.5 * std::fabs(q)));
+    s = b > 1.0 ? b : 1.0;
+  }
+  for (int it = 0; it < 100; it++) {
+    const double s3 = s * s * s;
+    const double fp = 8.0 * s3 - 4.0 / 3.0;
+    const double ds = (2.0 * s3 * s - 4.0 / 3.0 * s - q) / fp;
+    s -= ds;
+    if (!(s > s_branch)) return s_branch;              // at (or numerically past) the branch point
+    // Newton's error after this step is about (f''/2f') ds^2 = 12 s^2 ds^2 / f'.
+    if (12.0 * s * s * ds * ds < 1e-16 * s * fp) break;
+  }
+  return s;
+}
+
+/// Elastic energy stored in a JKR contact at a/a0 = x, relative to the moment it formed
+/// (delta = 0, x = (2/3)^(2/3)): U = int F d(delta) = 4*6^(1/3) Fc deltaC [x^5 4/5 - x^3.5 4/3 + x^2/3]
+/// minus its value at formation. It rises to +W = 0.93550 Fc deltaC at the break (delta = -deltaC),
+/// the energy the hysteresis dissipates.
+inline double energy(double x, double Fc, double deltaC)
+{
+  constexpr double c = 4.0 * 1.8171205928321397;   // 4 * 6^(1/3)
+  constexpr double u_formed = -0.11647739529817305;   // [..] at x = (2/3)^(2/3)
+  const double x2 = x * x;
+  return c * Fc * deltaC * (0.8 * x2 * x2 * x - 4.0 / 3.0 * x2 * x * std::sqrt(x) + x2 / 3.0 - u_formed);
+}
+
+/// Contact stiffness dF/d(delta) at the equilibrium a = a0: 1.8 Fc / (6^(1/3) deltaC); it sets the
+/// period of a stuck pair's oscillation, 2 pi sqrt(m*/k).
+inline double equilibrium_stiffness(double Fc, double deltaC) { return 1.8 * Fc / (1.8171205928321397 * deltaC); }
+
 /// Hertz limit (gamma = 0): a = sqrt(R*delta), F = 4/3 E sqrt(R) delta^(3/2).
 inline double hertz_contact_radius(double delta, double R) { return std::sqrt(R * delta); }
 

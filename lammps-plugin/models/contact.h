@@ -1,0 +1,232 @@
+// One contact of the paper's model (DESIGN-physics.md §1-3): JKR normal force with hysteresis,
+// viscoelastic damping, tangential spring-dashpot with the adhesive Coulomb limit, and Krijt
+// rolling resistance. Plain numbers and arrays only: pair_style jkr/rolling (sphere-sphere),
+// fix wall/jkr (sphere-wall) and the unit tests all call evaluate().
+#pragma once
+
+#include "damping.h"
+#include "friction.h"
+#include "jkr_contact.h"
+#include "rolling.h"
+
+#include <cmath>
+
+namespace jkrflow {
+namespace contact {
+
+// History of one contact (doubles). H_DELTAC > 0 marks a formed JKR contact.
+enum : int {
+  H_DELTAC = 0,   // critical overlap deltaC of this contact (cached when it forms)
+  H_A0 = 1,       // equilibrium contact radius a0 (cached)
+  H_S = 2,        // sqrt(a/a0) of the last step: the warm start of the JKR solve
+  H_SHEAR = 3,    // tangential displacement of i relative to j, 3 components
+  H_ROLL = 6,     // rolling displacement, 3 components
+  HISTORY_SIZE = 9
+};
+
+/// Material of a contact (one type pair, or a particle type against a wall), fixed at init.
+struct Law {
+  double E = 0.0;           // effective modulus
+  double G = 0.0;           // effective shear modulus
+  double beta = 0.0;        // damping parameter of the restitution coefficient (0: undamped)
+  double mu = 0.0;          // sliding friction coefficient
+  double gamma = 0.0;       // surface energy (0: Hertz, no adhesion, no rolling resistance)
+  double hysteresis = 0.0;  // adhesion hysteresis Delta gamma / gamma (sets xi_crit)
+};
+
+/// Geometry and kinematics of a contact between body i and body j (a wall: r_j = 0, v_j = w_j = 0).
+struct Kinematics {
+  double n[3];      // unit normal from j to i
+  double delta;     // overlap r_i + r_j - distance (negative: apart)
+  double R;         // effective radius
+  double meff;      // effective mass
+  double ri, rj;    // lever arms of the tangential force
+  double v[3];      // v_i - v_j
+  double wsum[3];   // r_i w_i + r_j w_j
+  double wdiff[3];  // w_i - w_j
+};
+
+/// Forces and torques of a contact, and what compute pair/local reports.
+struct Result {
+  double f[3];      // force on i (j gets -f)
+  double ti[3];     // torque on i
+  double tj[3];     // torque on j
+  double fne;       // elastic normal force (repulsive positive)
+  double fn;        // total normal force, damping included
+  double ft;        // magnitude of the tangential force
+  double flim;      // sliding limit mu_s |F_ne + 2 Fc|
+  double a;         // contact radius
+  double mroll;     // magnitude of the rolling torque
+  double energy;    // elastic energy stored in the contact (normal, tangential and rolling springs)
+};
+
+namespace detail {
+inline double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline void cross(const double *a, const double *b, double *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+// Rotate a stored tangent vector into the current tangent plane, keeping its length.
+inline void to_tangent_plane(double *h, const double *n)
+{
+  const double h2 = dot(h, h);
+  if (h2 == 0.0) return;
+  const double hn = dot(h, n);
+  h[0] -= hn * n[0];
+  h[1] -= hn * n[1];
+  h[2] -= hn * n[2];
+  const double p2 = dot(h, h);
+  const double scale = p2 > 0.0 ? std::sqrt(h2 / p2) : 0.0;
+  h[0] *= scale;
+  h[1] *= scale;
+  h[2] *= scale;
+}
+}  // namespace detail
+
+/// Clear the history of a contact that has broken (a new contact starts from zero).
+inline void clear(double *h)
+{
+  for (int k = 0; k < HISTORY_SIZE; k++) h[k] = 0.0;
+}
+
+/// Evaluate one contact. touch and h are the contact's state: advance = true moves them on by dt
+/// (the force computation of a step); advance = false only reads them (single(), diagnostics).
+/// Returns false when the bodies are not in contact (nothing to apply). ADHESIVE = false and
+/// DAMPED = false compile the JKR and damping work out for scenes that have none.
+template <bool ADHESIVE, bool DAMPED>
+inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advance, bool want_energy,
+                     int &touch, double *h, Result &out)
+{
+  using detail::cross;
+  using detail::dot;
+  const double *n = k.n;
+  const bool jkr_contact = ADHESIVE && law.gamma > 0.0;
+
+  // --- normal force: JKR with hysteresis, or Hertz
+  double a, fne, Fc = 0.0, s = 0.0, a0 = 0.0;
+  if (jkr_contact) {
+    double deltaC = h[H_DELTAC];
+    if (!touch) {
+      if (k.delta < 0.0 || !advance) return false;   // forms on approach at delta = 0
+      const jkr::Scales sc = jkr::scales(k.R, law.E, law.gamma);
+      touch = 1;
+      h[H_DELTAC] = deltaC = sc.deltaC;
+      h[H_A0] = sc.a0;
+      h[H_S] = 0.0;
+    } else if (k.delta < -deltaC) {                   // necking: the contact breaks at -deltaC
+      if (advance) {
+        touch = 0;
+        clear(h);
+      }
+      return false;
+    }
+    a0 = h[H_A0];
+    s = jkr::radius_ratio(k.delta / deltaC, h[H_S]);
+    if (advance) h[H_S] = s;
+    const double x = s * s, s3 = x * s;
+    Fc = 3.0 * jkr::pi * law.gamma * k.R;
+    a = a0 * x;
+    fne = 4.0 * Fc * s3 * (s3 - 1.0);                 // F/Fc = 4(x^3 - x^1.5)
+    out.energy = want_energy ? jkr::energy(x, Fc, deltaC) : 0.0;
+  } else {
+    if (k.delta <= 0.0) {
+      if (touch && advance) {
+        touch = 0;
+        clear(h);
+      }
+      return false;
+    }
+    if (advance) touch = 1;
+    a = jkr::hertz_contact_radius(k.delta, k.R);
+    fne = 4.0 * law.E * a * k.delta / 3.0;            // 4E a^3/(3R)
+    out.energy = want_energy ? 0.4 * fne * k.delta : 0.0;
+  }
+
+  const double vn = dot(k.v, n);                      // > 0: separating
+  double fn = fne;
+  if (DAMPED) fn -= damping::coefficient(law.beta, 2.0 * law.E * a, k.meff) * vn;
+
+  double f[3] = {fn * n[0], fn * n[1], fn * n[2]};
+  double ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
+  out.ft = out.flim = out.mroll = 0.0;
+
+  // --- tangential spring-dashpot at the contact point, capped by the sliding limit
+  if (law.mu > 0.0) {
+    double wxn[3];
+    cross(k.wsum, n, wxn);
+    const double vt[3] = {k.v[0] - vn * n[0] - wxn[0], k.v[1] - vn * n[1] - wxn[1],
+                          k.v[2] - vn * n[2] - wxn[2]};
+    double xi[3] = {h[H_SHEAR], h[H_SHEAR + 1], h[H_SHEAR + 2]};
+    detail::to_tangent_plane(xi, n);
+    if (advance)
+      for (int c = 0; c < 3; c++) xi[c] += vt[c] * dt;
+    const double St = friction::stiffness(law.G, a);
+    const double eta = DAMPED ? damping::coefficient(law.beta, St, k.meff) : 0.0;
+    double ft[3] = {-St * xi[0] - eta * vt[0], -St * xi[1] - eta * vt[1], -St * xi[2] - eta * vt[2]};
+    const double fmag = std::sqrt(dot(ft, ft));
+    const double flim = friction::limit(law.mu, fne, Fc);
+    if (fmag > flim) {                                // sliding: the spring sits on the limit
+      const double r = flim / fmag;
+      for (int c = 0; c < 3; c++) {
+        ft[c] *= r;
+        xi[c] = -ft[c] / St;
+      }
+      out.ft = flim;
+    } else {
+      out.ft = fmag;
+    }
+    out.flim = flim;
+    if (advance)
+      for (int c = 0; c < 3; c++) h[H_SHEAR + c] = xi[c];
+    if (want_energy) out.energy += 0.5 * St * dot(xi, xi);
+    for (int c = 0; c < 3; c++) f[c] += ft[c];
+    double nxft[3];
+    cross(n, ft, nxft);                               // torque of F_t at the contact point
+    for (int c = 0; c < 3; c++) {
+      ti[c] = -k.ri * nxft[c];
+      tj[c] = -k.rj * nxft[c];
+    }
+  }
+
+  // --- rolling resistance (adhesive contacts with hysteresis only)
+  if (jkr_contact && law.hysteresis > 0.0) {
+    double vr[3];
+    cross(k.wdiff, n, vr);                            // v_r = -R (w_i - w_j) x n
+    double xi[3] = {h[H_ROLL], h[H_ROLL + 1], h[H_ROLL + 2]};
+    detail::to_tangent_plane(xi, n);
+    if (advance)
+      for (int c = 0; c < 3; c++) xi[c] -= k.R * vr[c] * dt;
+    const double xi_crit = rolling::critical_displacement(a0, law.hysteresis);
+    const double xi2 = dot(xi, xi);
+    if (xi2 > xi_crit * xi_crit) {                    // past xi_crit the contact rolls
+      const double r = xi_crit / std::sqrt(xi2);
+      for (int c = 0; c < 3; c++) xi[c] *= r;
+    }
+    if (advance)
+      for (int c = 0; c < 3; c++) h[H_ROLL + c] = xi[c];
+    const double kr = rolling::stiffness(Fc, s * s * s);
+    double m[3];
+    cross(n, xi, m);                                  // M_r = k_r n x xi: opposes w_i - w_j
+    for (int c = 0; c < 3; c++) {
+      ti[c] += kr * m[c];
+      tj[c] -= kr * m[c];
+    }
+    out.mroll = kr * std::sqrt(dot(xi, xi));
+    if (want_energy) out.energy += 0.5 * kr * dot(xi, xi) / k.R;   // M dtheta, xi = R theta
+  }
+
+  for (int c = 0; c < 3; c++) {
+    out.f[c] = f[c];
+    out.ti[c] = ti[c];
+    out.tj[c] = tj[c];
+  }
+  out.fne = fne;
+  out.fn = fn;
+  out.a = a;
+  return true;
+}
+
+}  // namespace contact
+}  // namespace jkrflow
