@@ -2,11 +2,13 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_wall_jkr.h"
 #include "pair_jkr_rolling.h"
 
 using namespace LAMMPS_NS;
 
 static Pair *pair_jkr_rolling_creator(LAMMPS *lmp) { return new PairJKRRolling(lmp); }
+static Fix *fix_wall_jkr_creator(LAMMPS *lmp, int argc, char **argv) { return new FixWallJKR(lmp, argc, argv); }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
@@ -18,7 +20,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 
   plugin.style = "pair";
   plugin.name = "jkr/rolling";
-  plugin.info = "jkrflow " JKRFLOW_VERSION ": JKR adhesive contact with hysteresis and damping";
+  plugin.info = "jkrflow " JKRFLOW_VERSION ": JKR adhesive contact with hysteresis, damping, friction, rolling resistance";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_jkr_rolling_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "wall/jkr";
+  plugin.info = "jkrflow " JKRFLOW_VERSION ": the jkr/rolling contact against plane and cylinder walls";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_jkr_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -223,6 +223,7 @@ double PairJKRRolling::init_one(int i, int j)
   law.mu = m[MU];
   law.gamma = jkrflow::stiffness::reduced_surface_energy(m[GAMMA], f);
   law.hysteresis = m[HYSTERESIS];
+  law.finish();
   laws[j * ntypes1 + i] = law;
 
   if (f != 1.0 && comm->me == 0 && !reported)

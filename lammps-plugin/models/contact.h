@@ -18,10 +18,10 @@ namespace contact {
 enum : int {
   H_DELTAC = 0,   // critical overlap deltaC of this contact (cached when it forms)
   H_A0 = 1,       // equilibrium contact radius a0 (cached)
-  H_S = 2,        // sqrt(a/a0) of the last step: the warm start of the JKR solve
-  H_SHEAR = 3,    // tangential displacement of i relative to j, 3 components
-  H_ROLL = 6,     // rolling displacement, 3 components
-  HISTORY_SIZE = 9
+  H_S = 2,        // warm start of the JKR solve (jkr::RadiusState: s, q, ds/dq), 3 values
+  H_SHEAR = 5,    // tangential displacement of i relative to j, 3 components
+  H_ROLL = 8,     // rolling displacement, 3 components
+  HISTORY_SIZE = 11
 };
 
 /// Material of a contact (one type pair, or a particle type against a wall), fixed at init.
@@ -32,6 +32,16 @@ struct Law {
   double mu = 0.0;          // sliding friction coefficient
   double gamma = 0.0;       // surface energy (0: Hertz, no adhesion, no rolling resistance)
   double hysteresis = 0.0;  // adhesion hysteresis Delta gamma / gamma (sets xi_crit)
+  // Damping coefficients per sqrt(a m*): eta_n = damp_n sqrt(a m*) (S_n = 2Ea), eta_t = damp_t
+  // sqrt(a m*) (S_t = 8Ga); set by finish().
+  double damp_n = 0.0, damp_t = 0.0;
+
+  /// Derive the precomputed members once E, G and beta are set.
+  void finish()
+  {
+    damp_n = damping::coefficient(beta, 2.0 * E, 1.0);
+    damp_t = damping::coefficient(beta, 8.0 * G, 1.0);
+  }
 };
 
 /// Geometry and kinematics of a contact between body i and body j (a wall: r_j = 0, v_j = w_j = 0).
@@ -53,10 +63,10 @@ struct Result {
   double tj[3];     // torque on j
   double fne;       // elastic normal force (repulsive positive)
   double fn;        // total normal force, damping included
-  double ft;        // magnitude of the tangential force
+  double ft;        // magnitude of the tangential force (when sliding, or when advance = false)
   double flim;      // sliding limit mu_s |F_ne + 2 Fc|
   double a;         // contact radius
-  double mroll;     // magnitude of the rolling torque
+  double mroll;     // magnitude of the rolling torque (when advance = false)
   double energy;    // elastic energy stored in the contact (normal, tangential and rolling springs)
 };
 
@@ -68,20 +78,20 @@ inline void cross(const double *a, const double *b, double *c)
   c[1] = a[2] * b[0] - a[0] * b[2];
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
-// Rotate a stored tangent vector into the current tangent plane, keeping its length.
+// Rotate a stored tangent vector into the current tangent plane, keeping its length. The normal
+// turns little per step, so the rescaling factor 1/sqrt(1 - eps), eps = (h.n)^2/|h|^2, takes its
+// series (error below 1e-16 for eps < 1e-5) and a square root only when the turn is large.
 inline void to_tangent_plane(double *h, const double *n)
 {
-  const double h2 = dot(h, h);
-  if (h2 == 0.0) return;
   const double hn = dot(h, n);
-  h[0] -= hn * n[0];
-  h[1] -= hn * n[1];
-  h[2] -= hn * n[2];
-  const double p2 = dot(h, h);
-  const double scale = p2 > 0.0 ? std::sqrt(h2 / p2) : 0.0;
-  h[0] *= scale;
-  h[1] *= scale;
-  h[2] *= scale;
+  if (hn == 0.0) return;
+  const double h2 = dot(h, h);
+  const double eps = hn * hn / h2;
+  double scale;
+  if (eps < 1e-5) scale = 1.0 + eps * (0.5 + 0.375 * eps);
+  else if (eps < 1.0) scale = 1.0 / std::sqrt(1.0 - eps);
+  else scale = 0.0;   // parallel to the normal: no tangential part left
+  for (int c = 0; c < 3; c++) h[c] = (h[c] - hn * n[c]) * scale;
 }
 }  // namespace detail
 
@@ -96,7 +106,7 @@ inline void clear(double *h)
 /// Returns false when the bodies are not in contact (nothing to apply). ADHESIVE = false and
 /// DAMPED = false compile the JKR and damping work out for scenes that have none.
 template <bool ADHESIVE, bool DAMPED>
-inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advance, bool want_energy,
+__attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advance, bool want_energy,
                      int &touch, double *h, Result &out)
 {
   using detail::cross;
@@ -114,7 +124,7 @@ inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advanc
       touch = 1;
       h[H_DELTAC] = deltaC = sc.deltaC;
       h[H_A0] = sc.a0;
-      h[H_S] = 0.0;
+      h[H_S] = h[H_S + 1] = h[H_S + 2] = 0.0;
     } else if (k.delta < -deltaC) {                   // necking: the contact breaks at -deltaC
       if (advance) {
         touch = 0;
@@ -123,8 +133,13 @@ inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advanc
       return false;
     }
     a0 = h[H_A0];
-    s = jkr::radius_ratio(k.delta / deltaC, h[H_S]);
-    if (advance) h[H_S] = s;
+    jkr::RadiusState st{h[H_S], h[H_S + 1], h[H_S + 2]};
+    s = jkr::radius_ratio(k.delta / deltaC, st);
+    if (advance) {
+      h[H_S] = st.s;
+      h[H_S + 1] = st.q;
+      h[H_S + 2] = st.dsdq;
+    }
     const double x = s * s, s3 = x * s;
     Fc = 3.0 * jkr::pi * law.gamma * k.R;
     a = a0 * x;
@@ -146,7 +161,8 @@ inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advanc
 
   const double vn = dot(k.v, n);                      // > 0: separating
   double fn = fne;
-  if (DAMPED) fn -= damping::coefficient(law.beta, 2.0 * law.E * a, k.meff) * vn;
+  const double sqrt_am = DAMPED ? std::sqrt(a * k.meff) : 0.0;
+  if (DAMPED) fn -= law.damp_n * sqrt_am * vn;
 
   double f[3] = {fn * n[0], fn * n[1], fn * n[2]};
   double ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
@@ -163,19 +179,20 @@ inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advanc
     if (advance)
       for (int c = 0; c < 3; c++) xi[c] += vt[c] * dt;
     const double St = friction::stiffness(law.G, a);
-    const double eta = DAMPED ? damping::coefficient(law.beta, St, k.meff) : 0.0;
+    const double eta = DAMPED ? law.damp_t * sqrt_am : 0.0;
     double ft[3] = {-St * xi[0] - eta * vt[0], -St * xi[1] - eta * vt[1], -St * xi[2] - eta * vt[2]};
-    const double fmag = std::sqrt(dot(ft, ft));
+    const double ft2 = dot(ft, ft);
     const double flim = friction::limit(law.mu, fne, Fc);
-    if (fmag > flim) {                                // sliding: the spring sits on the limit
-      const double r = flim / fmag;
+    if (ft2 > flim * flim) {                          // sliding: the spring sits on the limit
+      const double r = flim / std::sqrt(ft2);
+      const double inv_st = 1.0 / St;
       for (int c = 0; c < 3; c++) {
         ft[c] *= r;
-        xi[c] = -ft[c] / St;
+        xi[c] = -ft[c] * inv_st;
       }
       out.ft = flim;
     } else {
-      out.ft = fmag;
+      out.ft = advance ? 0.0 : std::sqrt(ft2);        // reported by single() only
     }
     out.flim = flim;
     if (advance)
@@ -213,7 +230,7 @@ inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advanc
       ti[c] += kr * m[c];
       tj[c] -= kr * m[c];
     }
-    out.mroll = kr * std::sqrt(dot(xi, xi));
+    if (!advance) out.mroll = kr * std::sqrt(dot(xi, xi));   // reported by single() only
     if (want_energy) out.energy += 0.5 * kr * dot(xi, xi) / k.R;   // M dtheta, xi = R theta
   }
 

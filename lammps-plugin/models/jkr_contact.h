@@ -71,32 +71,72 @@ inline double contact_radius(double delta, double R, double E, double gamma)
   return 0.5 * (sC + std::sqrt(4.0 * delta * R - C + 8.0 * pi * gamma * R2 / (E * sC)));
 }
 
-/// Ratio s = sqrt(a/a0) for an overlap: the stable root of 2s^4 - (4/3)s = (delta/deltaC)/6^(1/3)
-/// (the JKR relation in normalised form), by Newton's method from a warm start s_guess (the
-/// previous step's value; any value <= the branch point 6^(-1/3) means "none"). The quartic is
-/// convex, so Newton converges monotonically from above; iteration stops once the predicted
-/// remaining error is below round-off. Cheaper than the closed form (no cbrt, no sqrt) when warm.
-inline double radius_ratio(double delta_over_deltaC, double s_guess)
+/// Warm-start state of the contact-radius solve, kept per contact between steps.
+struct RadiusState {
+  double s;      // sqrt(a/a0) of the last solve (<= 6^(-1/3): none yet)
+  double q;      // the q of that solve
+  double dsdq;   // ds/dq there (for the first-order predictor of the next solve)
+};
+
+/// Ratio s = sqrt(a/a0) for an overlap: the stable root of f(s) = 2s^4 - (4/3)s - q = 0,
+/// q = (delta/deltaC)/6^(1/3) (the JKR relation in normalised form). Starts from the last solve
+/// moved on by ds/dq (so that one step usually suffices), or from an upper bound of the root when
+/// there is none. Halley steps (cubic convergence) where they are safe, Newton steps near the
+/// branch point (f' -> 0); f is convex, so Newton converges monotonically from above. One
+/// division per step; no cbrt and no sqrt, unlike the closed form.
+inline double radius_ratio(double delta_over_deltaC, RadiusState &st)
 {
   constexpr double s_branch = 0.5503212081491045;    // 6^(-1/3): delta = -deltaC
   constexpr double inv_cbrt6 = 0.5503212081491045;
+  constexpr double tol = 1e-15;                      // relative error left in s
   const double q = delta_over_deltaC * inv_cbrt6;
-  double s = s_guess;
-  if (!(s > s_branch)) {
+  double s;
+  if (st.s > s_branch) {
+    s = st.s + (q - st.q) * st.dsdq;
+    if (!(s > s_branch)) s = st.s;
+  } else {
     // An upper bound of the root: for s >= 1, 2s^4 - (4/3)s >= (2/3)s^4.
     const double b = std::sqrt(std::sqrt(1.5 * std::fabs(q)));
     s = b > 1.0 ? b : 1.0;
   }
+  double dsdq = 0.0;
   for (int it = 0; it < 100; it++) {
-    const double s3 = s * s * s;
+    const double s2 = s * s, s3 = s2 * s;
+    const double f = 2.0 * s3 * s - 4.0 / 3.0 * s - q;
     const double fp = 8.0 * s3 - 4.0 / 3.0;
-    const double ds = (2.0 * s3 * s - 4.0 / 3.0 * s - q) / fp;
+    const double ffpp = f * 24.0 * s2;
+    double ds;
+    bool cubic = false;
+    if (fp > 0.0 && ffpp < fp * fp) {                 // Halley: 2 f f' / (2 f'^2 - f f'')
+      const double inv = 1.0 / (2.0 * fp * fp - ffpp);
+      dsdq = 2.0 * fp * inv;                          // = 1/f' to O(f): enough for a predictor
+      ds = f * dsdq;
+      cubic = true;
+    } else {
+      dsdq = 1.0 / fp;
+      ds = f * dsdq;
+    }
     s -= ds;
-    if (!(s > s_branch)) return s_branch;              // at (or numerically past) the branch point
-    // Newton's error after this step is about (f''/2f') ds^2 = 12 s^2 ds^2 / f'.
-    if (12.0 * s * s * ds * ds < 1e-16 * s * fp) break;
+    if (!(s > s_branch)) {                            // at (or numerically past) the branch point
+      s = s_branch;
+      dsdq = 0.0;
+      break;
+    }
+    // Error left after the step: about c ds^2 (Newton) or c^2 |ds|^3 (Halley), c = f''/(2f').
+    const double ads = std::fabs(ds), g = 12.0 * s2 * ads;   // g = c |ds| f'
+    if (cubic ? g * g * ads < tol * s * fp * fp : g * ads < tol * s * fp) break;
   }
+  st.s = s;
+  st.q = q;
+  st.dsdq = dsdq;
   return s;
+}
+
+/// The same without a warm start (tests, diagnostics).
+inline double radius_ratio(double delta_over_deltaC)
+{
+  RadiusState st{0.0, 0.0, 0.0};
+  return radius_ratio(delta_over_deltaC, st);
 }
 
 /// Elastic energy stored in a JKR contact at a/a0 = x, relative to the moment it formed

@@ -1,0 +1,64 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   jkrflow: fix wall/jkr — the contact law of pair_style jkr/rolling (models/contact.h) between
+   spheres and a static wall: a pair of planes normal to x, y or z, or the inside of a cylinder
+   along x, y or z (the pipe wall).
+------------------------------------------------------------------------- */
+#pragma once
+
+#include "models/contact.h"
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixWallJKR : public Fix {
+ public:
+  FixWallJKR(class LAMMPS *, int, char **);
+  ~FixWallJKR() override;
+
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  double memory_usage() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ private:
+  enum { PLANE, CYLINDER };
+  int wallstyle;
+  int axis;                  // PLANE: normal direction; CYLINDER: axis direction (0, 1, 2)
+  int nwall;                 // PLANE: up to 2 (lo and hi); CYLINDER: 1
+  double lo, hi;             // PLANE positions (used only where has_lo / has_hi)
+  bool has_lo, has_hi;
+  double c1, c2, rcyl;       // CYLINDER: axis position in the other two directions, radius
+  // wall and interface material
+  double E_wall, nu_wall, restitution, mu, gamma, hysteresis;
+
+  std::vector<jkrflow::contact::Law> laws;   // per particle type, built at init
+  bool any_adhesive, any_damped;
+  double energy;             // elastic energy in the wall contacts of this rank (last step)
+
+  // per atom and wall: touch flag, then the contact history
+  static constexpr int PER_WALL = 1 + jkrflow::contact::HISTORY_SIZE;
+  int size_history;          // nwall * PER_WALL
+  double **history;
+
+  // distance from the wall to the centre of a sphere at x, and the normal from wall to centre
+  double wall_distance(int w, const double *x, double *n) const;
+  template <bool ADHESIVE, bool DAMPED> void eval();
+  void check_start();
+};
+
+}  // namespace LAMMPS_NS
