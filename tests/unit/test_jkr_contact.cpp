@@ -92,3 +92,47 @@ TEST(JkrContact, HertzLimit)
   EXPECT_DOUBLE_EQ(jkr::effective_modulus(2e8, 0.0, 2e8, 0.0), 1e8);
   EXPECT_DOUBLE_EQ(jkr::effective_radius(5e-6, INFINITY), 5e-6);
 }
+
+TEST(JkrContact, WarmStartedSolveMatchesClosedForm)
+{
+  // The solver the pair style uses (Halley/Newton on the normalised quartic) against the closed
+  // form, cold and warm-started from a neighbouring overlap in either direction, over
+  // -0.999 ... 50 deltaC: 1e-12 relative (the closed form's own accuracy, DESIGN-physics §1).
+  const jkr::Scales s = jkr::scales(R, E, G);
+  double worst = 0.0;
+  for (int k = 0; k <= 2000; k++) {
+    const double u = k / 2000.0;
+    const double dhat = -0.999 + 50.999 * u * u;
+    const double exact = jkr::contact_radius(dhat * s.deltaC, R, E, G);
+    worst = std::fmax(worst, std::fabs(s.a0 * std::pow(jkr::radius_ratio(dhat), 2) - exact) / exact);
+    for (double step : {-0.05, -1e-3, 1e-3, 0.05}) {
+      jkr::RadiusState st{0.0, 0.0, 0.0};
+      if (dhat + step < -0.999) continue;
+      jkr::radius_ratio(dhat + step, st);   // the previous step's solve
+      const double sw = jkr::radius_ratio(dhat, st);
+      worst = std::fmax(worst, std::fabs(s.a0 * sw * sw - exact) / exact);
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(JkrContact, StoredEnergyIsTheWorkOfTheForce)
+{
+  // U(x) = int F d(delta) from formation (delta = 0): zero at formation, -> +W = 0.93550 Fc deltaC at
+  // the break (delta = -deltaC, x = 6^(-2/3)), and dU/d(delta) = F along the branch (central
+  // differences, 1e-6 relative).
+  const jkr::Scales s = jkr::scales(R, E, G);
+  const double x_formed = std::pow(2.0 / 3.0, 2.0 / 3.0), x_break = std::pow(6.0, -2.0 / 3.0);
+  EXPECT_NEAR(jkr::energy(x_formed, s.Fc, s.deltaC) / (s.Fc * s.deltaC), 0.0, 1e-14);
+  EXPECT_NEAR(jkr::energy(x_break, s.Fc, s.deltaC) / (s.Fc * s.deltaC), 0.93550, 1e-5);
+  for (double dhat : {-0.7, -0.2, 0.0, 0.5, 3.0, 20.0}) {
+    const double h = 1e-5;
+    auto U = [&](double d) {
+      const double a = jkr::contact_radius(d * s.deltaC, R, E, G);
+      return jkr::energy(a / s.a0, s.Fc, s.deltaC);
+    };
+    const double dU = (U(dhat + h) - U(dhat - h)) / (2.0 * h * s.deltaC);
+    const double F = jkr::force(jkr::contact_radius(dhat * s.deltaC, R, E, G), R, E, G);
+    EXPECT_NEAR(dU / s.Fc, F / s.Fc, 1e-6 * std::fmax(1.0, std::fabs(F / s.Fc))) << "delta/deltaC = " << dhat;
+  }
+}
