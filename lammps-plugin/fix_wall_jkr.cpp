@@ -249,11 +249,11 @@ template <bool ADHESIVE, bool DAMPED> void FixWallJKR::eval()
       k.delta = delta;
       k.R = radius[i];
       k.meff = rmass[i];
-      k.ri = radius[i];
+      k.ri = dist;                                  // the contact point is on the wall
       k.rj = 0.0;
       for (int c = 0; c < 3; c++) {
         k.v[c] = v[i][c];
-        k.wsum[c] = radius[i] * omega[i][c];
+        k.wsum[c] = dist * omega[i][c];
         k.wdiff[c] = omega[i][c];
       }
       int touch = hw[0] != 0.0;

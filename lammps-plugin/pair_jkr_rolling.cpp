@@ -392,18 +392,20 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
       const double radj = radius[j], radsum = radi + radj;
       if (!touch[jj] && rsq >= radsum * radsum) continue;   // apart and never touched
 
-      const double r = std::sqrt(rsq), rinv = 1.0 / r;
+      const double r = std::sqrt(rsq), rinv = 1.0 / r, inv_radsum = 1.0 / radsum;
       k.n[0] = delx * rinv;
       k.n[1] = dely * rinv;
       k.n[2] = delz * rinv;
       k.delta = radsum - r;
-      k.R = radi * radj / radsum;
+      k.R = radi * radj * inv_radsum;
       k.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      k.ri = radi;
-      k.rj = radj;
+      // The contact point divides the line of centres in the ratio of the radii: the lever arms
+      // add up to r, so the tangential forces and their torques conserve angular momentum.
+      k.ri = radi * r * inv_radsum;
+      k.rj = radj * r * inv_radsum;
       for (int c = 0; c < 3; c++) {
         k.v[c] = v[i][c] - v[j][c];
-        k.wsum[c] = radi * omega[i][c] + radj * omega[j][c];
+        k.wsum[c] = k.ri * omega[i][c] + k.rj * omega[j][c];
         k.wdiff[c] = omega[i][c] - omega[j][c];
       }
       if (!contact::evaluate<ADHESIVE, DAMPED>(lawrow[type[j]], k, dt, true, want_energy, touch[jj],
@@ -449,14 +451,14 @@ double PairJKRRolling::single(int i, int j, int itype, int jtype, double rsq, do
   for (int c = 0; c < 3; c++) {
     k.n[c] = (x[i][c] - x[j][c]) * rinv;
     k.v[c] = v[i][c] - v[j][c];
-    k.wsum[c] = radius[i] * omega[i][c] + radius[j] * omega[j][c];
     k.wdiff[c] = omega[i][c] - omega[j][c];
   }
   k.delta = radius[i] + radius[j] - r;
   k.R = radius[i] * radius[j] / (radius[i] + radius[j]);
   k.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-  k.ri = radius[i];
-  k.rj = radius[j];
+  k.ri = radius[i] * r / (radius[i] + radius[j]);   // lever arms as in eval()
+  k.rj = radius[j] * r / (radius[i] + radius[j]);
+  for (int c = 0; c < 3; c++) k.wsum[c] = k.ri * omega[i][c] + k.rj * omega[j][c];
   int touch = fix_history->firstflag[i][jj];
   double h[contact::HISTORY_SIZE];
   std::memcpy(h, &fix_history->firstvalue[i][contact::HISTORY_SIZE * jj], sizeof(h));

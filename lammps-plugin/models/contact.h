@@ -50,9 +50,9 @@ struct Kinematics {
   double delta;     // overlap r_i + r_j - distance (negative: apart)
   double R;         // effective radius
   double meff;      // effective mass
-  double ri, rj;    // lever arms of the tangential force
+  double ri, rj;    // lever arms: centre of i (j) to the contact point (adding up to the distance)
   double v[3];      // v_i - v_j
-  double wsum[3];   // r_i w_i + r_j w_j
+  double wsum[3];   // ri w_i + rj w_j (with the lever arms above)
   double wdiff[3];  // w_i - w_j
 };
 

@@ -11,32 +11,39 @@ from . import lammps, theory
 
 INPUT = lammps.REPO / "examples" / "collision" / "collision.in"
 
-DEFAULTS = dict(d=1.0e-5, rho=2500.0, E=2.0e8, nu=0.0, e=1.0, gamma=0.01)
+DEFAULTS = dict(d=1.0e-5, rho=2500.0, E=2.0e8, nu=0.0, e=1.0, gamma=0.01, mu=0.3, hyst=0.5, reduce=1.0)
 
 
-def material_scales(d, rho, E, nu, gamma, **_):
-    """Effective radius, modulus and mass of two equal spheres, and their sticking velocity."""
+def material_scales(d, rho, E, nu, gamma, reduce=1.0, **_):
+    """Effective radius, modulus and mass of two equal spheres, and their sticking velocity; with a
+    stiffness reduction factor, the reduced modulus and surface energy the pair style uses."""
     R = d / 4.0
-    Eeff = theory.effective_modulus(E, nu, E, nu)
+    Eeff = theory.effective_modulus(reduce * E, nu, reduce * E, nu)
+    gamma = gamma * reduce ** 0.4
     meff = theory.sphere_mass(d, rho) / 2.0
     return R, Eeff, meff, theory.sticking_velocity(R, Eeff, gamma, meff)
 
 
-def run_collision(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):
-    """Run one collision; return dict(e, stuck, loop_time [s], steps). e is vrel_after / v0."""
+def run_collision(v0, workdir, dt=1.0e-9, tend=6.0e-6, vt=0.0, **material):
+    """Run one collision (vt: relative tangential speed of an oblique impact); return dict(e,
+    stuck, vt (after), loop_time [s], steps, output). e is vrel_after / v0."""
     params = dict(DEFAULTS, **material)
     out = lammps.run(INPUT.read_text(), workdir,
-                     variables=dict(params, v0=v0, dt=dt, tend=tend))
+                     variables=dict(params, v0=v0, vt=vt, dt=dt, tend=tend))
     res = lammps.results(out)
     if not res:
         raise RuntimeError(f"collision: no JKRFLOW_RESULT line in the output of {workdir}")
     # A JKR contact holds in tension down to a gap of deltaC: a stuck pair oscillates inside it
     # (undamped), a rebounded pair is beyond it and moving apart.
     R, E, _, _ = material_scales(**params)
-    deltaC = theory.jkr_scales(R, E, params["gamma"])[2] if params["gamma"] > 0 else 0.0
+    g = params["gamma"] * params["reduce"] ** 0.4
+    deltaC = theory.jkr_scales(R, E, g)[2] if g > 0 else 0.0
     stuck = not (res["gap"] > deltaC and res["vrel"] > 0.0)
     loop = lammps.loop_time(out)
-    return dict(e=0.0 if stuck else res["vrel"] / v0, stuck=stuck, loop_time=loop[0], steps=loop[1])
+    start = lammps.results(out, tag="JKRFLOW_START")
+    return dict(e=0.0 if stuck else res["vrel"] / v0, stuck=stuck, vt=res["vtrel"], loop_time=loop[0],
+                steps=loop[1], output=out, L0=start["lorb"] + start["lspin"],
+                L=res["lorb"] + res["lspin"], spin=res["lspin"])
 
 
 def collide(v0, workdir, dt=1.0e-9, tend=6.0e-6, **material):

@@ -32,14 +32,17 @@ def plugin_path():
     return path
 
 
-def run(input_text, workdir, variables=None, timeout=600):
-    """Run lmp on an input script in workdir; return its screen output. Raises on failure."""
+def run(input_text, workdir, variables=None, timeout=600, nprocs=1):
+    """Run lmp on an input script in workdir (under mpiexec when nprocs > 1); return its screen
+    output. Raises on failure."""
     workdir = pathlib.Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     script = workdir / "in.lmp"
     script.write_text(input_text)
     cmd = [lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", script.name,
            "-var", "plugin", plugin_path()]
+    if nprocs > 1:
+        cmd = ["mpiexec", "-np", str(nprocs), "--oversubscribe"] + cmd
     for name, value in (variables or {}).items():
         cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
     env = dict(os.environ, **MPI_ENV)

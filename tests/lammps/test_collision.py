@@ -33,3 +33,50 @@ def test_hertz_path_restitution_equals_input_within_1_percent(tmp_path, e_in):
     e, stuck = collision.collide(0.1, tmp_path, gamma=0.0, e=e_in)
     assert not stuck
     assert e == pytest.approx(e_in, rel=0.01)
+
+
+@pytest.mark.parametrize("ratio", [0.9, 1.1, 2.0])
+def test_reduced_stiffness_keeps_restitution_and_outcome(tmp_path, ratio):
+    # E -> 1e-3 E with gamma scaled by the stiffness_reduction keyword (gamma (E_mod/E)^(2/5), paper
+    # eqs. 23-24): the outcome at 0.9 and 1.1 v_s is unchanged and e(v0) agrees within 1 % with the
+    # real-stiffness run. The collision is 1e-3^(-2/5) = 15.8x longer: time step and run scale with it.
+    stretch = 1e-3 ** -0.4
+    real = collision.run_collision(ratio * V_S, tmp_path / "real")
+    soft = collision.run_collision(ratio * V_S, tmp_path / "soft", reduce=1e-3, dt=1e-9 * stretch,
+                                   tend=6e-6 * stretch)
+    assert soft["stuck"] == real["stuck"] == (ratio < 1.0)
+    if ratio > 1.0:
+        assert soft["e"] == pytest.approx(real["e"], rel=0.01)
+    assert "stiffness reduction 0.001" in soft["output"]
+
+
+def test_oblique_impact_without_friction_applies_no_torque(tmp_path):
+    # gamma = 0, mu = 0: the force is central, so no spin appears (exactly 0) and the orbital
+    # angular momentum is conserved (velocity Verlet conserves it for central forces: 1e-9 relative,
+    # round-off); the normal relative velocity is reversed with e = 0.7.
+    r = collision.run_collision(0.1, tmp_path, vt=0.05, gamma=0.0, mu=0.0, e=0.7)
+    assert not r["stuck"]
+    assert r["spin"] == 0.0
+    assert r["L"] == pytest.approx(r["L0"], rel=1e-9)
+    assert r["vt"] == pytest.approx(0.05, rel=0.02)   # tangential: changed only by the turn of the normal
+
+
+@pytest.mark.parametrize("gamma", [0.0, 0.01])
+def test_oblique_impact_with_friction_conserves_total_angular_momentum(tmp_path, gamma):
+    # mu = 0.3: friction takes tangential momentum and spins the spheres up; the torques match the
+    # tangential forces (lever arms that add up to the distance of the centres) and the rolling
+    # torques are equal and opposite, so orbital + spin angular momentum is conserved; velocity
+    # Verlet keeps it to round-off (1e-9 relative).
+    r = collision.run_collision(0.1, tmp_path, vt=0.05, gamma=gamma, mu=0.3, e=0.7)
+    assert r["vt"] < 0.05 * 0.99
+    assert abs(r["spin"]) > 1e-3 * abs(r["L0"])
+    assert r["L"] == pytest.approx(r["L0"], rel=1e-9)
+
+
+def test_too_large_time_step_is_warned_about(tmp_path):
+    # The reference pair's Hertz collision time at 2x its fastest speed is ~0.5 us; 2e-8 s resolves
+    # it with ~25 steps, fewer than the default min_steps = 50: a warning naming the remedy.
+    r = collision.run_collision(0.5 * V_S, tmp_path / "coarse", dt=2e-8)
+    assert "WARNING: pair jkr/rolling: time step 2e-08 resolves the shortest collision" in r["output"]
+    fine = collision.run_collision(0.5 * V_S, tmp_path / "fine", dt=1e-9)
+    assert "resolves the shortest collision" not in fine["output"]
