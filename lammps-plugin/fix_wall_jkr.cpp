@@ -190,20 +190,23 @@ void FixWallJKR::check_start()
   double **x = atom->x;
   const double *radius = atom->radius;
   int deep = 0;
+  tagint beyond = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     for (int w = 0; w < nwall; w++) {
       double n[3];
       const double dist = wall_distance(w, x[i], n);
-      if (!(dist > 0.0))
-        error->one(FLERR, "fix wall/jkr {}: atom {} has its centre on or beyond the wall (distance {:.6g})",
-                   id, atom->tag[i], dist);
+      if (!(dist > 0.0)) beyond = MAX(beyond, atom->tag[i]);
       const double delta = radius[i] - dist;
       const contact::Law &law = laws[atom->type[i]];
       const double deq = law.gamma > 0.0 ? 1.2114 * jkr::scales(radius[i], law.E, law.gamma).deltaC : 0.0;
       if (history[i][w * PER_WALL] == 0.0 && delta > deq) deep++;
     }
   }
+  tagint worst = 0;
+  MPI_Allreduce(&beyond, &worst, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (worst > 0)
+    error->all(FLERR, "fix wall/jkr {}: atom {} has its centre on or beyond the wall: place the atoms inside", id, worst);
   int total = 0;
   MPI_Allreduce(&deep, &total, 1, MPI_INT, MPI_SUM, world);
   if (total > 0 && comm->me == 0)

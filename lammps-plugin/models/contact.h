@@ -115,7 +115,7 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
   const bool jkr_contact = ADHESIVE && law.gamma > 0.0;
 
   // --- normal force: JKR with hysteresis, or Hertz
-  double a, fne, Fc = 0.0, s = 0.0, a0 = 0.0;
+  double a, fne, Fc = 0.0, s = 0.0, a0 = 0.0, a_prev;
   if (jkr_contact) {
     double deltaC = h[H_DELTAC];
     if (!touch) {
@@ -133,6 +133,7 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
       return false;
     }
     a0 = h[H_A0];
+    a_prev = a0 * h[H_S] * h[H_S];
     jkr::RadiusState st{h[H_S], h[H_S + 1], h[H_S + 2]};
     s = jkr::radius_ratio(k.delta / deltaC, st);
     if (advance) {
@@ -155,6 +156,8 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     }
     if (advance) touch = 1;
     a = jkr::hertz_contact_radius(k.delta, k.R);
+    a_prev = h[H_S];                                  // Hertz contacts keep a there
+    if (advance) h[H_S] = a;
     fne = 4.0 * law.E * a * k.delta / 3.0;            // 4E a^3/(3R)
     out.energy = want_energy ? 0.4 * fne * k.delta : 0.0;
   }
@@ -176,6 +179,10 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
                           k.v[2] - vn * n[2] - wxn[2]};
     double xi[3] = {h[H_SHEAR], h[H_SHEAR + 1], h[H_SHEAR + 2]};
     detail::to_tangent_plane(xi, n);
+    // Unloading (a shrinks): the displacement shrinks with a, so that the spring, whose stiffness
+    // falls with a, cannot hand back more energy than it took (Walton; LAMMPS mindlin_rescale).
+    if (advance && a < a_prev)
+      for (int c = 0; c < 3; c++) xi[c] *= a / a_prev;
     if (advance)
       for (int c = 0; c < 3; c++) xi[c] += vt[c] * dt;
     const double St = friction::stiffness(law.G, a);
