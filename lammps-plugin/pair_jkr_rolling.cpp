@@ -392,13 +392,16 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
       const double radj = radius[j], radsum = radi + radj;
       if (!touch[jj] && rsq >= radsum * radsum) continue;   // apart and never touched
 
-      const double r = std::sqrt(rsq), rinv = 1.0 / r, inv_radsum = 1.0 / radsum;
+      const double r = std::sqrt(rsq), rinv = 1.0 / r;
+      const double mi = rmass[i], mj = rmass[j], msum = mi + mj;
+      const double inv = 1.0 / (radsum * msum);        // one division for 1/radsum and 1/msum
+      const double inv_radsum = msum * inv;
       k.n[0] = delx * rinv;
       k.n[1] = dely * rinv;
       k.n[2] = delz * rinv;
       k.delta = radsum - r;
       k.R = radi * radj * inv_radsum;
-      k.meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      k.meff = mi * mj * radsum * inv;
       // The contact point divides the line of centres in the ratio of the radii: the lever arms
       // add up to r, so the tangential forces and their torques conserve angular momentum.
       k.ri = radi * r * inv_radsum;

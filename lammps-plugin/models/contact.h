@@ -181,10 +181,11 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     detail::to_tangent_plane(xi, n);
     // Unloading (a shrinks): the displacement shrinks with a, so that the spring, whose stiffness
     // falls with a, cannot hand back more energy than it took (Walton; LAMMPS mindlin_rescale).
-    if (advance && a < a_prev)
-      for (int c = 0; c < 3; c++) xi[c] *= a / a_prev;
-    if (advance)
-      for (int c = 0; c < 3; c++) xi[c] += vt[c] * dt;
+    // (Branch-free: a rises and falls from step to step in a vibrating packing.)
+    if (advance) {
+      const double shrink = a < a_prev ? a / a_prev : 1.0;
+      for (int c = 0; c < 3; c++) xi[c] = xi[c] * shrink + vt[c] * dt;
+    }
     const double St = friction::stiffness(law.G, a);
     const double eta = DAMPED ? law.damp_t * sqrt_am : 0.0;
     double ft[3] = {-St * xi[0] - eta * vt[0], -St * xi[1] - eta * vt[1], -St * xi[2] - eta * vt[2]};
