@@ -93,6 +93,13 @@ inline void to_tangent_plane(double *h, const double *n)
   else scale = 0.0;   // parallel to the normal: no tangential part left
   for (int c = 0; c < 3; c++) h[c] = (h[c] - hn * n[c]) * scale;
 }
+// Project a stored tangent vector onto the current tangent plane (its length shrinks by the
+// square of the normal's turn per step: below what a rolling contact notices).
+inline void project_to_tangent_plane(double *h, const double *n)
+{
+  const double hn = dot(h, n);
+  for (int c = 0; c < 3; c++) h[c] -= hn * n[c];
+}
 }  // namespace detail
 
 /// Clear the history of a contact that has broken (a new contact starts from zero).
@@ -220,7 +227,7 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     double vr[3];
     cross(k.wdiff, n, vr);                            // v_r = -R (w_i - w_j) x n
     double xi[3] = {h[H_ROLL], h[H_ROLL + 1], h[H_ROLL + 2]};
-    detail::to_tangent_plane(xi, n);
+    detail::project_to_tangent_plane(xi, n);          // DESIGN-physics §3: projected
     if (advance)
       for (int c = 0; c < 3; c++) xi[c] -= k.R * vr[c] * dt;
     const double xi_crit = rolling::critical_displacement(a0, law.hysteresis);
