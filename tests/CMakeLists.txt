@@ -14,7 +14,8 @@ set(JKRFLOW_TEST_ENV ${JKRFLOW_MPI_ENV}
   PYTHONPATH=${CMAKE_SOURCE_DIR}/python PYTHONDONTWRITEBYTECODE=1)
 
 # --- C++ unit tests of the pure laws
-add_executable(test_models unit/test_jkr_contact.cpp unit/test_damping.cpp unit/test_contact.cpp)
+add_executable(test_models unit/test_jkr_contact.cpp unit/test_damping.cpp unit/test_contact.cpp
+                           unit/test_fluid_laws.cpp)
 target_link_libraries(test_models PRIVATE jkrflow_models GTest::gtest_main)
 gtest_discover_tests(test_models TEST_PREFIX "unit.")
 

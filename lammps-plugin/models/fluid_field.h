@@ -20,19 +20,23 @@ struct Field {
 };
 
 constexpr double kappa = 0.41;
+// Reichardt's constant, set so that the profile tends to ln(y+)/0.41 + 5.2 (DESIGN-physics §8):
+// C + ln(kappa)/kappa = 5.2 (Reichardt's own 7.8 with kappa = 0.4 gives B = 5.5).
+constexpr double reichardt_C = 5.2 + 2.1746931285567;   // -ln(0.41)/0.41
 
-/// Reichardt's mean profile U+(y+) = ln(1 + kappa y+)/kappa + 7.8 (1 - e^(-y+/11) - (y+/11) e^(-y+/3)):
-/// U+ = y+ at the wall and ln(y+)/0.41 + 5.2 (to 1 %) in the log layer, smooth in between.
+/// Reichardt's mean profile U+(y+) = ln(1 + kappa y+)/kappa + C (1 - e^(-y+/11) - (y+/11) e^(-y+/3)):
+/// U+ = y+ at the wall and ln(y+)/0.41 + 5.2 in the log layer, smooth in between.
 inline double reichardt(double yp)
 {
-  return std::log(1.0 + kappa * yp) / kappa + 7.8 * (1.0 - std::exp(-yp / 11.0) - yp / 11.0 * std::exp(-yp / 3.0));
+  return std::log(1.0 + kappa * yp) / kappa +
+         reichardt_C * (1.0 - std::exp(-yp / 11.0) - yp / 11.0 * std::exp(-yp / 3.0));
 }
 
 /// dU+/dy+ of Reichardt's profile.
 inline double reichardt_slope(double yp)
 {
   return 1.0 / (1.0 + kappa * yp) +
-         7.8 * (std::exp(-yp / 11.0) / 11.0 - std::exp(-yp / 3.0) / 11.0 + yp / 33.0 * std::exp(-yp / 3.0));
+         reichardt_C * (std::exp(-yp / 11.0) / 11.0 - std::exp(-yp / 3.0) / 11.0 + yp / 33.0 * std::exp(-yp / 3.0));
 }
 
 /// Friction velocity of fully developed pipe flow at Re = Ub D/nu from Blasius, f = 0.316 Re^(-1/4):

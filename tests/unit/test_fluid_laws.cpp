@@ -1,0 +1,147 @@
+// The fluid-force laws of models/drag.h, models/lift.h and models/fluid_field.h against published
+// values and limits (DESIGN-physics.md §5-6, §8).
+#include "models/drag.h"
+#include "models/fluid_field.h"
+#include "models/lift.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace drag = jkrflow::drag;
+namespace lift = jkrflow::lift;
+namespace field = jkrflow::field;
+
+TEST(Drag, BsoReproducesTheReferenceTable)
+{
+  // DESIGN-physics §5: F(phi, Re) of Benyahia, Syamlal & O'Brien (2006), 4 decimals: to 1e-4.
+  const double Re[6] = {0.0, 0.1, 1.0, 5.0, 10.0, 50.0};
+  const double phi[4] = {0.001, 0.01, 0.1, 0.3};
+  const double F[4][6] = {{1.0000, 1.0375, 1.1073, 1.2577, 1.4457, 2.9499},
+                          {1.0000, 1.0375, 1.3326, 1.5166, 1.7467, 3.5876},
+                          {2.9241, 2.9252, 3.0359, 3.6949, 4.3339, 9.4455},
+                          {9.8500, 9.8513, 9.9766, 12.0533, 13.3979, 24.1554}};
+  for (int i = 0; i < 4; i++)
+    for (int k = 0; k < 6; k++)
+      EXPECT_NEAR(drag::bso(phi[i], Re[k]), F[i][k], 1e-4) << "phi " << phi[i] << " Re " << Re[k];
+}
+
+TEST(Drag, StokesLimits)
+{
+  // F -> 1 as phi, Re -> 0 (Stokes): BSO and Schiller-Naumann to 1e-6 at Re = 1e-8.
+  EXPECT_NEAR(drag::bso(0.0, 1e-8), 1.0, 1e-6);
+  EXPECT_NEAR(drag::bso(1e-9, 1e-8), 1.0, 1e-6);
+  EXPECT_NEAR(drag::schiller_naumann(1e-8), 1.0, 1e-6);
+  EXPECT_EQ(drag::stokes(), 1.0);
+  // Schiller-Naumann's Newton regime: C_D = 0.44 above Re ~ 1000, F = 0.44 Re / 24.
+  EXPECT_NEAR(drag::schiller_naumann(1e4), 0.44e4 / 24.0, 1e-9);
+}
+
+TEST(Drag, BsoIsContinuousInRe)
+{
+  // The branches meet at Re_T1 / Re_T2 (by construction of the fit): jumps below 1e-9.
+  for (double phi : {0.005, 0.01, 0.05, 0.1, 0.2, 0.3, 0.45}) {
+    const drag::BSO c = drag::bso_coefficients(phi);
+    const double ReT = phi > 0.01 ? c.ReT2 : c.ReT1;
+    EXPECT_NEAR(drag::bso(c, ReT * (1 + 1e-12)), drag::bso(c, ReT * (1 - 1e-12)), 1e-9) << "phi " << phi;
+  }
+}
+
+TEST(Lift, SaffmanWithJStarOne)
+{
+  // With J* = 1 (eps > 20 is within 1e-3 of it; evaluate the Saffman part directly): |F| =
+  // 1.615 mu d |w| sqrt(|omega| d^2/nu) (Saffman 1965), 1e-12 relative, along w x omega (the
+  // faster fluid side for a lagging particle in u_x = G y).
+  const double d = 1e-5, rho = 1.2, nu = 1.5e-5, mu = rho * nu;
+  const double w[3] = {0.01, 0.0, 0.0}, om[3] = {0.0, 0.0, -200.0};
+  double F[3];
+  lift::shear(w, om, d, rho, nu, F);
+  const double eps = std::sqrt(nu * 200.0) / 0.01;
+  const double saffman = 1.615 * mu * d * 0.01 * std::sqrt(200.0 * d * d / nu);
+  EXPECT_NEAR(F[1] / (lift::J_star(eps) * saffman), 12.92 / 8.0 / 1.615, 1e-12);   // 1.615 = 12.92/8 (3 digits)
+  EXPECT_NEAR(12.92 / 8.0, 1.615, 1e-12);
+  EXPECT_GT(F[1] * lift::J_star(eps), 0.0);
+  EXPECT_EQ(F[0], 0.0);
+  EXPECT_EQ(F[2], 0.0);
+}
+
+TEST(Lift, JStarBranchesAreContinuous)
+{
+  // The three pieces of J*(eps) meet at eps = 0.1 and 20 to 1 % of the Saffman value (J* = 1).
+  for (double e : {0.1, 20.0})
+    EXPECT_NEAR(lift::J_star(e * (1 - 1e-9)), lift::J_star(e * (1 + 1e-9)), 0.01) << "eps " << e;
+  EXPECT_NEAR(lift::J_star(1e3), 1.0, 1e-6);
+}
+
+TEST(Lift, RotationalLiftIsRubinowKellerAtLowRe)
+{
+  // Re_p -> 0: F = pi r^3 rho (Omega x w) (Rubinow & Keller 1961); the correction goes as
+  // 0.18 sqrt(Re_p): 1e-7 relative at Re_p = 1e-15.
+  const double d = 1e-5, rho = 1000.0, nu = 1e-6;
+  const double w[3] = {1e-16, 0.0, 0.0}, Om[3] = {0.0, 0.0, 50.0};
+  double F[3];
+  lift::rotation(w, Om, d, rho, nu, F);
+  const double rk = lift::pi * std::pow(d / 2, 3) * rho * (50.0 * 1e-16);   // (Omega x w)_y = Om_z w_x
+  EXPECT_NEAR(F[1] / rk, 1.0, 1e-7);
+}
+
+TEST(Lift, TorqueIsStokesBelow32AndContinuousThere)
+{
+  // T = -8 pi mu r^3 (omega_p - omega_f/2) for Re_r <= 32 (exact), and the Dennis correction meets
+  // it at Re_r = 32 to 0.2 % (its fit constants carry 3 digits).
+  const double d = 1e-4, mu = 1e-3, nu = 1e-6;
+  const double Om[3] = {0.0, -30.0, 0.0};
+  double T[3];
+  lift::torque(Om, d, mu, nu, T);
+  EXPECT_NEAR(T[1] / (8.0 * lift::pi * mu * std::pow(d / 2, 3) * -30.0), 1.0, 1e-14);
+  EXPECT_NEAR(lift::torque_factor(32.0 * (1 + 1e-12)), 1.0, 2e-3);
+  EXPECT_EQ(lift::torque_factor(31.9), 1.0);
+}
+
+TEST(Lift, EveryTermVanishesSmoothlyAtZero)
+{
+  // Exactly zero and 1e-300 slip, vorticity or relative spin: finite and -> 0 (no NaN).
+  const double d = 1e-5, rho = 1.2, nu = 1.5e-5, mu = rho * nu;
+  for (double tiny : {0.0, 1e-300}) {
+    const double w[3] = {tiny, 0.0, 0.0}, om[3] = {0.0, 0.0, 100.0};
+    const double w1[3] = {0.1, 0.0, 0.0}, om0[3] = {0.0, 0.0, tiny};
+    double F[3], T[3];
+    for (auto *pair : {&w, &w1}) {
+      for (auto *o : {&om, &om0}) {
+        lift::shear(*pair, *o, d, rho, nu, F);
+        for (double v : F) { EXPECT_TRUE(std::isfinite(v)); EXPECT_LT(std::fabs(v), 1e-12); }
+        lift::rotation(*pair, *o, d, rho, nu, F);
+        for (double v : F) { EXPECT_TRUE(std::isfinite(v)); EXPECT_LT(std::fabs(v), 1e-12); }
+      }
+    }
+    lift::torque(om0, d, mu, nu, T);
+    for (double v : T) { EXPECT_TRUE(std::isfinite(v)); EXPECT_LT(std::fabs(v), 1e-300); }
+  }
+}
+
+TEST(Field, PipeProfilesAndVorticity)
+{
+  // Poiseuille: u = 2 Ub (1 - r^2/R^2), curl u by central differences (1e-6); Reichardt: U+ = y+
+  // at the wall (1e-3 at y+ = 0.01) and ln(y+)/0.41 + 5.2 at y+ = 100 (1 %) and 1000 (0.1 %); Blasius at Re = 1e4:
+  // u_tau/Ub = 0.0629 (DESIGN-physics §8: 0.063).
+  field::Field f;
+  f.kind = field::Kind::poiseuille;
+  f.Ub = 2.0;
+  f.R = 0.01;
+  const double x[3] = {0.3, 0.004, -0.002};
+  double u[3], om[3];
+  field::sample(f, x, u, om);
+  EXPECT_NEAR(u[0], 4.0 * (1.0 - 2e-5 / 1e-4), 1e-12);
+  const double h = 1e-7;
+  double up[3], um[3], o2[3];
+  const double xp[3] = {x[0], x[1], x[2] + h}, xm[3] = {x[0], x[1], x[2] - h};
+  field::sample(f, xp, up, o2);
+  field::sample(f, xm, um, o2);
+  EXPECT_NEAR(om[1], (up[0] - um[0]) / (2 * h), 1e-6 * std::fabs(om[1]));
+  EXPECT_NEAR(field::reichardt(0.01) / 0.01, 1.0, 1e-3);
+  EXPECT_NEAR(field::reichardt(100.0) / (std::log(100.0) / 0.41 + 5.2), 1.0, 0.01);
+  EXPECT_NEAR(field::reichardt(1000.0) / (std::log(1000.0) / 0.41 + 5.2), 1.0, 0.001);
+  EXPECT_NEAR(field::blasius_friction_velocity(1.0, 0.1, 1e-5), 0.0629, 1e-4);
+  const double d = 1e-3;
+  EXPECT_NEAR((field::reichardt(30 + d) - field::reichardt(30 - d)) / (2 * d), field::reichardt_slope(30), 1e-8);
+}
