@@ -6,7 +6,8 @@ target_include_directories(jkrflow_models INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(jkrflow MODULE
   jkrflow_plugin.cpp
   pair_jkr_rolling.cpp
-  fix_wall_jkr.cpp)
+  fix_wall_jkr.cpp
+  fix_fluid_force.cpp)
 target_link_libraries(jkrflow PRIVATE lammps_headers jkrflow_models)
 target_compile_definitions(jkrflow PRIVATE JKRFLOW_VERSION="${PROJECT_VERSION}")
 target_compile_options(jkrflow PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -16,6 +16,8 @@
 
 #include "models/stiffness.h"
 
+#include "errors.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -247,7 +249,7 @@ template <bool ADHESIVE, bool DAMPED> void FixWallJKR::eval()
       const double delta = radius[i] - dist;
       if (hw[0] == 0.0 && delta < 0.0) continue;   // apart and not in contact
       if (!(dist > 0.0))
-        error->one(FLERR, "fix wall/jkr {}: atom {} passed through the wall at step {} (distance {:.6g}): "
+        jkrflow::error_one(lmp, FLERR, "fix wall/jkr {}: atom {} passed through the wall at step {} (distance {:.6g}): "
                    "the time step is too large for its speed", id, atom->tag[i], update->ntimestep, dist);
       k.delta = delta;
       k.R = radius[i];
@@ -264,7 +266,7 @@ template <bool ADHESIVE, bool DAMPED> void FixWallJKR::eval()
       hw[0] = touch;
       if (!on) continue;
       if (!std::isfinite(res.f[0] + res.f[1] + res.f[2] + res.ti[0] + res.ti[1] + res.ti[2]))
-        error->one(FLERR, "fix wall/jkr {}: non-finite force or torque on atom {} at step {} (overlap {:.6g}): "
+        jkrflow::error_one(lmp, FLERR, "fix wall/jkr {}: non-finite force or torque on atom {} at step {} (overlap {:.6g}): "
                    "check the time step and the materials", id, atom->tag[i], update->ntimestep, delta);
       for (int c = 0; c < 3; c++) {
         f[i][c] += res.f[c];

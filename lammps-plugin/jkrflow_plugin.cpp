@@ -2,12 +2,14 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_fluid_force.h"
 #include "fix_wall_jkr.h"
 #include "pair_jkr_rolling.h"
 
 using namespace LAMMPS_NS;
 
 static Pair *pair_jkr_rolling_creator(LAMMPS *lmp) { return new PairJKRRolling(lmp); }
+static Fix *fix_fluid_force_creator(LAMMPS *lmp, int argc, char **argv) { return new FixFluidForce(lmp, argc, argv); }
 static Fix *fix_wall_jkr_creator(LAMMPS *lmp, int argc, char **argv) { return new FixWallJKR(lmp, argc, argv); }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -28,5 +30,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/jkr";
   plugin.info = "jkrflow " JKRFLOW_VERSION ": the jkr/rolling contact against plane and cylinder walls";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_jkr_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "fluid/force";
+  plugin.info = "jkrflow " JKRFLOW_VERSION ": drag, lift and fluid torque from a prescribed field or the CFD coupler";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_fluid_force_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -12,6 +12,8 @@
 
 #include "models/stiffness.h"
 
+#include "errors.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -354,7 +356,7 @@ void PairJKRRolling::check_initial_overlaps()
 
 void PairJKRRolling::non_finite(int i, int j, double delta)
 {
-  error->one(FLERR, "pair jkr/rolling: non-finite force or torque between atoms {} and {} at step {} "
+  jkrflow::error_one(lmp, FLERR, "pair jkr/rolling: non-finite force or torque between atoms {} and {} at step {} "
              "(overlap {:.6g}): check the time step, the materials and the initial positions",
              atom->tag[i], atom->tag[j], update->ntimestep, delta);
 }

@@ -1,0 +1,376 @@
+/* ----------------------------------------------------------------------
+   jkrflow: fix fluid/force
+
+   fix ID group fluid/force rho RHO mu MU keyword value ...
+     drag bso | schiller_naumann | stokes | none      (default bso)
+     lift_shear yes | no, lift_rotation yes | no      (default yes, yes)
+     torque yes | no                                  (default yes)
+     field uniform Ux Uy Uz | shear G y0 | poiseuille Ub R c1 c2 | turbulent_pipe Ub R c1 c2
+           | fix ID      (a fix whose per-atom array holds u_f(3) omega_f(3) alpha_f per atom)
+     alpha A            (fluid volume fraction of a prescribed field; default 1)
+     dt_fraction f      (warn when dt > f * the shortest response time; default 0.1)
+     buoyancy gx gy gz  (add the Archimedes force -rho_f V_p g; default none)
+------------------------------------------------------------------------- */
+
+#include "fix_fluid_force.h"
+
+#include "models/lift.h"
+
+#include "errors.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace drag = jkrflow::drag;
+namespace lift = jkrflow::lift;
+namespace field = jkrflow::field;
+
+static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
+{
+  if (strcmp(value, "yes") == 0) return true;
+  if (strcmp(value, "no") == 0) return false;
+  lmp->error->all(FLERR, "fix fluid/force: {} must be yes or no, not {}", key, value);
+  return false;
+}
+
+FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
+    fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), nsum(0), warned_re(false), re_max_local(0.0)
+{
+  gravity[0] = gravity[1] = gravity[2] = 0.0;
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "fix fluid/force requires atom attributes radius, rmass, omega and torque (atom_style sphere)");
+  bool have_field = false;
+  auto need = [&](int iarg, int n) {
+    if (iarg + n >= narg) error->all(FLERR, "fix fluid/force: {} needs {} value(s)", arg[iarg], n);
+  };
+  auto num = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  int iarg = 3;
+  while (iarg < narg) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "rho") == 0) { need(iarg, 1); rho_f = num(iarg + 1); iarg += 2; }
+    else if (strcmp(key, "mu") == 0) { need(iarg, 1); mu = num(iarg + 1); iarg += 2; }
+    else if (strcmp(key, "drag") == 0) {
+      need(iarg, 1);
+      const char *v = arg[iarg + 1];
+      if (strcmp(v, "bso") == 0) drag_law = BSO;
+      else if (strcmp(v, "schiller_naumann") == 0) drag_law = SCHILLER_NAUMANN;
+      else if (strcmp(v, "stokes") == 0) drag_law = STOKES;
+      else if (strcmp(v, "none") == 0) drag_law = NONE;
+      else error->all(FLERR, "fix fluid/force: unknown drag law {} (expected bso, schiller_naumann, stokes, none)", v);
+      iarg += 2;
+    } else if (strcmp(key, "lift_shear") == 0) { need(iarg, 1); lift_shear = yes_no(lmp, key, arg[iarg + 1]); iarg += 2; }
+    else if (strcmp(key, "lift_rotation") == 0) { need(iarg, 1); lift_rotation = yes_no(lmp, key, arg[iarg + 1]); iarg += 2; }
+    else if (strcmp(key, "torque") == 0) { need(iarg, 1); fluid_torque = yes_no(lmp, key, arg[iarg + 1]); iarg += 2; }
+    else if (strcmp(key, "alpha") == 0) {
+      need(iarg, 1);
+      alpha_prescribed = num(iarg + 1);
+      if (!(alpha_prescribed > 0.0 && alpha_prescribed <= 1.0))
+        error->all(FLERR, "fix fluid/force: fluid volume fraction alpha = {} must be in (0, 1]", alpha_prescribed);
+      iarg += 2;
+    } else if (strcmp(key, "dt_fraction") == 0) {
+      need(iarg, 1);
+      dt_fraction = num(iarg + 1);
+      if (!(dt_fraction > 0.0)) error->all(FLERR, "fix fluid/force: dt_fraction = {} must be > 0", dt_fraction);
+      iarg += 2;
+    } else if (strcmp(key, "buoyancy") == 0) {
+      need(iarg, 3);
+      buoyancy = true;
+      for (int c = 0; c < 3; c++) gravity[c] = num(iarg + 1 + c);
+      iarg += 4;
+    } else if (strcmp(key, "field") == 0) {
+      need(iarg, 1);
+      const char *kind = arg[iarg + 1];
+      have_field = true;
+      if (strcmp(kind, "uniform") == 0) {
+        need(iarg + 1, 3);
+        field.kind = field::Kind::uniform;
+        for (int c = 0; c < 3; c++) field.U[c] = num(iarg + 2 + c);
+        iarg += 5;
+      } else if (strcmp(kind, "shear") == 0) {
+        need(iarg + 1, 2);
+        field.kind = field::Kind::shear;
+        field.G = num(iarg + 2);
+        field.y0 = num(iarg + 3);
+        iarg += 4;
+      } else if (strcmp(kind, "poiseuille") == 0 || strcmp(kind, "turbulent_pipe") == 0) {
+        need(iarg + 1, 4);
+        field.kind = strcmp(kind, "poiseuille") == 0 ? field::Kind::poiseuille : field::Kind::turbulent_pipe;
+        field.Ub = num(iarg + 2);
+        field.R = num(iarg + 3);
+        field.c1 = num(iarg + 4);
+        field.c2 = num(iarg + 5);
+        if (!(field.R > 0.0)) error->all(FLERR, "fix fluid/force: pipe radius R = {} must be > 0", field.R);
+        iarg += 6;
+      } else if (strcmp(kind, "fix") == 0) {
+        need(iarg + 1, 1);
+        prescribed = false;
+        source_id = utils::strdup(arg[iarg + 2]);
+        iarg += 3;
+      } else {
+        error->all(FLERR, "fix fluid/force: unknown field {} (expected uniform, shear, poiseuille, turbulent_pipe, fix)", kind);
+      }
+    } else {
+      error->all(FLERR, "fix fluid/force: unknown keyword {} (expected rho, mu, drag, lift_shear, lift_rotation, "
+                 "torque, field, alpha, dt_fraction, buoyancy)", key);
+    }
+  }
+  if (rho_f < 0.0 && mu < 0.0) error->all(FLERR, "fix fluid/force: missing fluid density 'rho' and viscosity 'mu'");
+  if (!(rho_f > 0.0)) error->all(FLERR, "fix fluid/force: fluid density rho = {} must be > 0 (missing 'rho'?)", rho_f);
+  if (!(mu > 0.0)) error->all(FLERR, "fix fluid/force: dynamic viscosity mu = {} must be > 0 (missing 'mu'?)", mu);
+  if (!have_field) error->all(FLERR, "fix fluid/force: missing 'field' (uniform, shear, poiseuille, turbulent_pipe or fix ID)");
+  nu = mu / rho_f;
+  if (prescribed && field.kind == field::Kind::turbulent_pipe) {
+    field.nu = nu;
+    field.utau = field::blasius_friction_velocity(field.Ub, 2.0 * field.R, nu);
+  }
+  bso_prescribed = drag::bso_coefficients(1.0 - alpha_prescribed);
+
+  peratom_flag = 1;
+  size_peratom_cols = NCOLS;
+  peratom_freq = 1;
+  vector_flag = 1;          // the fluid force on the group
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+  total[0] = total[1] = total[2] = 0.0;
+
+  array_atom = nullptr;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+}
+
+FixFluidForce::~FixFluidForce()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(array_atom);
+  memory->destroy(fsum);
+  delete[] source_id;
+}
+
+int FixFluidForce::setmask() { return POST_FORCE; }
+
+void FixFluidForce::init()
+{
+  if (!prescribed) {
+    const int ifix = modify->find_fix(source_id);
+    if (ifix < 0) error->all(FLERR, "fix fluid/force: fluid-sample fix {} does not exist", source_id);
+    source = modify->fix[ifix];
+    if (!source->peratom_flag || source->size_peratom_cols < SRC_COLS)
+      error->all(FLERR, "fix fluid/force: fix {} must have a per-atom array of at least {} columns "
+                 "(u_f, omega_f, alpha_f)", source_id, (int) SRC_COLS);
+  }
+  if (prescribed && field.kind == field::Kind::turbulent_pipe && comm->me == 0) {
+    // The mean profile's bulk velocity, by the midpoint rule over the cross-section.
+    const int n = 4000;
+    double q = 0.0;
+    for (int k = 0; k < n; k++) {
+      const double r = (k + 0.5) / n * field.R;
+      const double yp = (field.R - r) * field.utau / nu;
+      q += field.utau * field::reichardt(yp) * 2.0 * r * (field.R / n);
+    }
+    utils::logmesg(lmp, "fix fluid/force: turbulent pipe profile Re = {:.6g}, u_tau = {:.6g} (Blasius), "
+                   "Re_tau = {:.6g}, bulk velocity of the profile {:.6g} (Ub = {:.6g})\n",
+                   2.0 * field.R * field.Ub / nu, field.utau, field.utau * field.R / nu, q / (field.R * field.R), field.Ub);
+  }
+}
+
+/* The drag and the fluid torque are integrated explicitly: a time step above twice the shortest
+   response time is unstable (an error), above dt_fraction of it inaccurate (a warning). */
+
+void FixFluidForce::check_time_step()
+{
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  double tmin = HUGE_VAL;
+  double factor = 1.0;   // drag relative to Stokes at zero slip
+  if (drag_law == BSO) factor = prescribed ? alpha_prescribed * alpha_prescribed * bso_prescribed.F0 : 1.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double d = 2.0 * radius[i];
+    const double rho_p = rmass[i] / (jkrflow::lift::pi / 6.0 * d * d * d);
+    double t = HUGE_VAL;
+    if (drag_law != NONE) t = rho_p * d * d / (18.0 * mu * factor);
+    if (fluid_torque) t = MIN(t, rho_p * d * d / (60.0 * mu));
+    tmin = MIN(tmin, t);
+  }
+  double all;
+  MPI_Allreduce(&tmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (!(all < HUGE_VAL)) return;
+  const double dt = update->dt;
+  if (dt >= 2.0 * all)
+    error->all(FLERR, "fix fluid/force: time step {:.4g} is at least twice the shortest particle response time "
+               "{:.4g} (rho_p d^2/(18 mu), or /(60 mu) for the spin): the explicit drag is unstable; use "
+               "timestep <= {:.4g}", dt, all, dt_fraction * all);
+  if (dt > dt_fraction * all && comm->me == 0)
+    error->warning(FLERR, "fix fluid/force: time step {:.4g} exceeds {:g} of the shortest particle response time "
+                   "{:.4g}: the drag relaxation is resolved with only {:.1f} steps", dt, dt_fraction, all, all / dt);
+}
+
+void FixFluidForce::setup(int vflag)
+{
+  check_time_step();
+  post_force(vflag);
+}
+
+void FixFluidForce::post_force(int)
+{
+  switch (drag_law) {
+    case NONE: eval<NONE>(); break;
+    case STOKES: eval<STOKES>(); break;
+    case SCHILLER_NAUMANN: eval<SCHILLER_NAUMANN>(); break;
+    default: eval<BSO>(); break;
+  }
+  nsum++;
+  if ((lift_shear || lift_rotation) && !warned_re) {
+    // The largest Re_p of the step against the lift fits' bound: one reduction per step until warned.
+    double all = 0.0;
+    MPI_Allreduce(&re_max_local, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    if (all > lift::Re_max) {
+      warned_re = true;
+      if (comm->me == 0)
+        error->warning(FLERR, "fix fluid/force: particle Reynolds number {:.4g} exceeds {:g}, the validity of the "
+                       "Loth-Dorgan lift fits (step {}); the lift coefficients are held at their Re_p = {:g} values",
+                       all, lift::Re_max, update->ntimestep, lift::Re_max);
+    }
+  }
+}
+
+template <int DRAG> void FixFluidForce::eval()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double **src = prescribed ? nullptr : source->array_atom;
+  const double three_pi_mu = 3.0 * jkrflow::lift::pi * mu;
+  double tot[3] = {0.0, 0.0, 0.0}, w2max = 0.0, dmax = 0.0;
+
+  for (int i = 0; i < nlocal; i++) {
+    double *out = array_atom[i];
+    if (!(mask[i] & groupbit)) continue;
+    double u[3], om[3], alpha;
+    if (prescribed) {
+      field::sample(field, x[i], u, om);
+      alpha = alpha_prescribed;
+    } else {
+      for (int c = 0; c < 3; c++) {
+        u[c] = src[i][SRC_U + c];
+        om[c] = src[i][SRC_W + c];
+      }
+      alpha = src[i][SRC_ALPHA];
+      if (!(alpha > 0.0 && alpha <= 1.0))
+        jkrflow::error_one(lmp, FLERR, "fix fluid/force: fluid volume fraction {} at atom {} from fix {} is outside (0, 1]",
+                   alpha, atom->tag[i], source_id);
+    }
+    const double d = 2.0 * radius[i];
+    const double w[3] = {u[0] - v[i][0], u[1] - v[i][1], u[2] - v[i][2]};
+    double F[3] = {0.0, 0.0, 0.0};
+    const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    if (w2 * d * d > w2max * dmax * dmax) {   // the largest Re_p = d|w|/nu of the step
+      w2max = w2;
+      dmax = d;
+    }
+
+    if (DRAG != NONE) {
+      double k = three_pi_mu * d;   // F_d = k (u - v)
+      if (DRAG == BSO) {
+        const double wm = std::sqrt(w2);
+        const double Re = rho_f * alpha * wm * d / (2.0 * mu);
+        const double Fb = prescribed ? drag::bso(bso_prescribed, Re) : drag::bso(1.0 - alpha, Re);
+        k *= alpha * alpha * Fb;
+      } else if (DRAG == SCHILLER_NAUMANN) {
+        k *= drag::schiller_naumann(d * std::sqrt(w2) / nu);
+      }
+      for (int c = 0; c < 3; c++) F[c] = k * w[c];
+    }
+    const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
+    if (lift_shear) {
+      double L[3];
+      lift::shear(w, om, d, rho_f, nu, L);
+      for (int c = 0; c < 3; c++) F[c] += L[c];
+    }
+    if (lift_rotation) {
+      double L[3];
+      lift::rotation(w, Om, d, rho_f, nu, L);
+      for (int c = 0; c < 3; c++) F[c] += L[c];
+    }
+    if (buoyancy) {
+      const double m_f = rho_f * jkrflow::lift::pi / 6.0 * d * d * d;   // displaced fluid
+      for (int c = 0; c < 3; c++) F[c] -= m_f * gravity[c];
+    }
+    double T[3] = {0.0, 0.0, 0.0};
+    if (fluid_torque) lift::torque(Om, d, mu, nu, T);
+
+    if (!std::isfinite(F[0] + F[1] + F[2] + T[0] + T[1] + T[2]))
+      jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
+                 atom->tag[i], update->ntimestep, w[0], w[1], w[2]);
+    for (int c = 0; c < 3; c++) {
+      f[i][c] += F[c];
+      torque[i][c] += T[c];
+      out[FX + c] = F[c];
+      out[TQ + c] = T[c];
+      fsum[i][c] += F[c];
+      out[AVG + c] = fsum[i][c] / (nsum + 1);
+      tot[c] += F[c];
+    }
+  }
+  for (int c = 0; c < 3; c++) total[c] = tot[c];
+  re_max_local = dmax * std::sqrt(w2max) / nu;
+}
+
+void FixFluidForce::reset_average()
+{
+  nsum = 0;
+  for (int i = 0; i < atom->nlocal; i++) fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+}
+
+double FixFluidForce::compute_vector(int n)
+{
+  double all = 0.0;
+  MPI_Allreduce(&total[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+double FixFluidForce::memory_usage() { return (double) atom->nmax * (NCOLS + 3) * sizeof(double); }
+
+void FixFluidForce::grow_arrays(int nmax)
+{
+  memory->grow(array_atom, nmax, NCOLS, "fluid/force:array_atom");
+  memory->grow(fsum, nmax, 3, "fluid/force:fsum");
+}
+
+void FixFluidForce::copy_arrays(int i, int j, int)
+{
+  for (int m = 0; m < NCOLS; m++) array_atom[j][m] = array_atom[i][m];
+  for (int m = 0; m < 3; m++) fsum[j][m] = fsum[i][m];
+}
+
+// The running sum travels with its atom, so the interval average survives a move to another rank.
+int FixFluidForce::pack_exchange(int i, double *buf)
+{
+  for (int m = 0; m < NCOLS; m++) buf[m] = array_atom[i][m];
+  for (int m = 0; m < 3; m++) buf[NCOLS + m] = fsum[i][m];
+  return NCOLS + 3;
+}
+
+int FixFluidForce::unpack_exchange(int nlocal, double *buf)
+{
+  for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
+  for (int m = 0; m < 3; m++) fsum[nlocal][m] = buf[NCOLS + m];
+  return NCOLS + 3;
+}

@@ -1,0 +1,68 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   jkrflow: fix fluid/force — drag, lift and fluid torque on spheres (DESIGN-physics.md §5-6) from
+   a fluid sample per particle: a prescribed analytic field, or the per-atom array of another fix
+   (the CFD coupler). Keeps the time-average of the fluid force over the current coupling interval.
+------------------------------------------------------------------------- */
+#pragma once
+
+#include "models/drag.h"
+#include "models/fluid_field.h"
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixFluidForce : public Fix {
+ public:
+  FixFluidForce(class LAMMPS *, int, char **);
+  ~FixFluidForce() override;
+
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+
+  // The coupling interval's average (for fix cfd/couple): array_atom columns 4-6 hold the mean
+  // fluid force on each atom since the last reset, over average_steps() steps.
+  void reset_average();
+  int average_steps() const { return nsum; }
+
+  // Per-atom output columns (array_atom, 1-based in the input): 1-3 fluid force, 4-6 its average
+  // over the coupling interval, 7-9 fluid torque.
+  enum { FX = 0, AVG = 3, TQ = 6, NCOLS = 9 };
+  // Columns of a fluid-sample source fix's per-atom array: u_f (3), omega_f (3), alpha_f.
+  enum { SRC_U = 0, SRC_W = 3, SRC_ALPHA = 6, SRC_COLS = 7 };
+
+ private:
+  enum DragLaw { NONE, STOKES, SCHILLER_NAUMANN, BSO };
+  double rho_f, mu, nu;
+  int drag_law;
+  bool lift_shear, lift_rotation, fluid_torque;
+  bool prescribed;                 // a field of models/fluid_field.h, else a source fix
+  jkrflow::field::Field field;
+  double alpha_prescribed;         // fluid volume fraction with a prescribed field
+  char *source_id;
+  class Fix *source;
+  double dt_fraction;              // warn above this fraction of the shortest response time
+  bool buoyancy;                   // add -rho_f V_p g
+  double gravity[3];
+  jkrflow::drag::BSO bso_prescribed;
+
+  double **fsum;                   // per atom: sum of the fluid force since the last reset
+  int nsum;
+  double total[3];                 // fluid force on the group this step (this rank)
+  bool warned_re;
+  double re_max_local;             // largest Re_p of this rank's particles in the last step
+
+  template <int DRAG> void eval();
+  void check_time_step();
+};
+
+}  // namespace LAMMPS_NS

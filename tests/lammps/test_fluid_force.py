@@ -1,0 +1,160 @@
+"""LAMMPS-level tests of fix fluid/force on single particles in prescribed flows, against the
+analytic solutions of DESIGN-physics.md §5-6."""
+import math
+
+import pytest
+
+from jkrflow import lammps, theory
+
+ONE = """
+plugin load ${plugin}
+units       si
+atom_style  sphere
+atom_modify map array
+boundary    f f f
+region      box block -1 1 -1 1 -1 1
+create_box  1 box
+create_atoms 1 single 0.0 ${y0} 0.0
+set         type 1 diameter ${d}
+set         type 1 density ${rho_p}
+set         atom 1 vx ${vx}
+set         atom 1 omega ${wx} 0.0 0.0
+timestep    ${dt}
+fix         integrate all nve/sphere
+${extra}
+fix         ff all fluid/force rho ${rho_f} mu ${mu} ${terms} field ${field}
+compute     w all property/atom omegax
+variable    wx1 equal c_w[1]
+variable    vx1 equal vx[1]
+variable    vy1 equal vy[1]
+variable    vz1 equal vz[1]
+thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]
+thermo_modify format float %.15g
+thermo      ${every}
+run         ${nsteps}
+"""
+
+
+def run(tmp_path, **kw):
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=0.0, wx=0.0, rho_f=1.2, mu=1.8e-5, extra="",
+             terms="drag stokes lift_shear no lift_rotation no torque no", every=100)
+    p.update(kw)
+    text = ONE.replace("${extra}", p.pop("extra"))   # commands, put in the input itself
+    out = lammps.run(text, tmp_path, p)
+    rows = []
+    on = False
+    for line in out.splitlines():
+        w = line.split()
+        if w[:2] == ["Step", "Time"]:
+            on = True
+            continue
+        if on:
+            try:
+                rows.append([float(x) for x in w])
+            except ValueError:
+                on = False
+    return out, rows
+
+
+def test_release_in_a_uniform_stream_follows_stokes_relaxation(tmp_path):
+    # v(t) = U (1 - exp(-t/tau_p)), tau_p = rho_p d^2/(18 mu): within 0.5 % at every output over
+    # 3 tau_p (dt = tau_p/1000).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    _, rows = run(tmp_path, dt=tau / 1000, nsteps=3000, field="uniform 1.0 0.0 0.0")
+    assert len(rows) == 31
+    for r in rows[1:]:
+        t, vx = r[1], r[2]
+        assert vx == pytest.approx(1.0 - math.exp(-t / tau), rel=0.005), t
+
+
+def test_a_fix_can_supply_the_fluid_sample(tmp_path):
+    # The same stream given through another fix's per-atom array (u_f, omega_f, alpha_f): the
+    # interface the coupler uses. Same relaxation within 0.5 %.
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    extra = "\n".join(["variable one atom 1.0", "variable zero atom 0.0",
+                       "fix src all store/state 0 v_one v_zero v_zero v_zero v_zero v_zero v_one"])
+    _, rows = run(tmp_path, dt=tau / 1000, nsteps=2000, field="fix src", extra=extra)
+    t, vx = rows[-1][1], rows[-1][2]
+    assert vx == pytest.approx(1.0 - math.exp(-t / tau), rel=0.005)
+
+
+@pytest.mark.parametrize("law,alpha", [("stokes", 1.0), ("bso", 0.9)])
+def test_settling_reaches_the_terminal_velocity(tmp_path, law, alpha):
+    # A 100 um glass sphere settling in water under gravity with buoyancy: Stokes terminal velocity
+    # (rho_p - rho_f) g d^2/(18 mu) within 0.5 %; with BSO at alpha_f = 0.9 the self-consistent
+    # 3 pi mu d alpha^2 F(Re) v = (rho_p - rho_f) g V (theory.terminal_velocity_bso), within 0.5 %.
+    d, rho_p, rho_f, mu, g = 1e-4, 2500.0, 1000.0, 1e-3, 9.81
+    tau = theory.response_time(d, rho_p, mu)
+    extra = "fix grav all gravity 9.81 vector 0 0 -1"
+    terms = f"drag {law} lift_shear no lift_rotation no torque no alpha {alpha} buoyancy 0 0 -9.81"
+    _, rows = run(tmp_path, d=d, rho_f=rho_f, mu=mu, dt=tau / 2000, nsteps=20000, every=1000,
+                  extra=extra, terms=terms, field="uniform 0 0 0")
+    vz = -rows[-1][4]
+    expected = ((rho_p - rho_f) * g * d * d / (18 * mu) if law == "stokes"
+                else theory.terminal_velocity_bso(d, rho_p, rho_f, mu, g, alpha))
+    assert vz == pytest.approx(expected, rel=0.005)
+    if law == "bso":
+        assert expected < 0.5 * (rho_p - rho_f) * g * d * d / (18 * mu)   # the dense drag is much larger
+
+
+def test_spin_decays_in_still_fluid(tmp_path):
+    # omega(t) = omega0 exp(-t/tau_r), tau_r = rho_p d^2/(60 mu) (Stokes torque; Re_r = 7e-3 << 32):
+    # within 1 % at t = tau_r and 2 tau_r.
+    tau_r = theory.spin_response_time(1e-5, 2500.0, 1.8e-5)
+    _, rows = run(tmp_path, wx=1000.0, dt=tau_r / 1000, nsteps=2000, every=1000,
+                  terms="drag stokes lift_shear no lift_rotation no torque yes", field="uniform 0 0 0")
+    for r in rows[1:]:
+        assert r[5] == pytest.approx(1000.0 * math.exp(-r[1] / tau_r), rel=0.01)
+
+
+def test_lagging_particle_in_shear_drifts_to_the_faster_fluid_with_saffman_lift(tmp_path):
+    # u_x = G y with G = 1000/s, a particle at y = 0 moving at -1 mm/s (slip +1 mm/s, Re_p = 7e-4,
+    # eps = sqrt(nu G)/|w| = 122: J* = 1 to 2e-5): the shear lift is Saffman's
+    # 1.615 mu d |w| sqrt(G d^2/nu) toward +y (within 1 %: the slip changes during the first step),
+    # and the particle drifts to +y.
+    d, mu, rho_f, G = 1e-5, 1.8e-5, 1.2, 1000.0
+    nu = mu / rho_f
+    tau = theory.response_time(d, 2500.0, mu)
+    _, rows = run(tmp_path, vx=-1e-3, dt=tau / 1000, nsteps=100, every=1, field=f"shear {G} 0.0",
+                  terms="drag stokes lift_shear yes lift_rotation no torque no")
+    saffman = 1.615 * mu * d * 1e-3 * math.sqrt(G * d * d / nu)
+    assert rows[0][7] == pytest.approx(saffman, rel=0.01)
+    assert rows[-1][3] > 0.0   # vy: toward the faster fluid
+
+
+def test_too_large_time_step_is_an_error_and_a_coarse_one_a_warning(tmp_path):
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    with pytest.raises(RuntimeError, match="at least twice the shortest particle response time"):
+        run(tmp_path / "big", dt=3 * tau, nsteps=10, field="uniform 1 0 0")
+    out, _ = run(tmp_path / "coarse", dt=0.5 * tau, nsteps=10, field="uniform 1 0 0")
+    assert "WARNING: fix fluid/force: time step" in out
+
+
+def test_bad_input_is_named(tmp_path):
+    with pytest.raises(RuntimeError, match="dynamic viscosity mu = -1 must be > 0"):
+        run(tmp_path / "mu", mu=-1.0, dt=1e-6, nsteps=1, field="uniform 1 0 0")
+    with pytest.raises(RuntimeError, match="unknown drag law wen_yu"):
+        run(tmp_path / "law", terms="drag wen_yu", dt=1e-6, nsteps=1, field="uniform 1 0 0")
+
+
+def test_works_together_with_jkr_rolling(tmp_path):
+    # Two adhesive spheres in a uniform stream, one thrown at the other at 5 cm/s (below their
+    # sticking velocity of ~7 cm/s for E* ~ 5e7 Pa): the drag acts on both while the contact
+    # forms and holds (negative stored energy at the end).
+    text = ONE.replace("${extra}", "").replace("region      box block -1 1 -1 1 -1 1",
+                                               "region      box block -5e-5 5e-5 -5e-5 5e-5 -5e-5 5e-5")
+    text = text.replace("create_atoms 1 single 0.0 ${y0} 0.0",
+                        "create_atoms 1 single 0.0 0.0 0.0\ncreate_atoms 1 single -1.002e-5 0.0 0.0")
+    text = text.replace("fix         integrate all nve/sphere",
+                        "comm_modify vel yes\nneighbor 1e-6 bin\npair_style jkr/rolling\n"
+                        "pair_coeff * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.01 hysteresis 0.5\n"
+                        "fix         integrate all nve/sphere")
+    text = text.replace("set         atom 1 vx ${vx}", "set         atom 2 vx 0.05")
+    text = text.replace("thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
+                        "variable vx2 equal vx[2]\nthermo_style custom step time v_vx1 v_vx2 pe f_ff[1]")
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=0.0, wx=0.0, rho_f=1.2, mu=1.8e-5,
+             terms="drag bso", field="uniform 0.01 0 0", dt=1e-9, nsteps=20000, every=20000)
+    out = lammps.run(text, tmp_path, p)
+    last = [float(x) for x in out.split("Loop time")[0].strip().splitlines()[-1].split()]
+    assert last[5] != 0.0        # the fluid acts on the pair
+    assert last[4] < 0.0         # held in an adhesive contact: negative stored energy
