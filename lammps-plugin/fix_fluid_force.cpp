@@ -46,7 +46,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), nsum(0), warned_re(false), re_max_local(0.0)
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), bso_cache(nullptr), nsum(0), warned_re(false), re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -144,6 +144,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 3;
   global_freq = 1;
   extvector = 1;
+  create_attribute = 1;     // atoms created later start with empty sums (set_arrays)
   total[0] = total[1] = total[2] = 0.0;
 
   array_atom = nullptr;
@@ -151,7 +152,10 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::GROW);
   for (int i = 0; i < atom->nlocal; i++)
     for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+    bso_cache[i][0] = -1.0;
+  }
 }
 
 FixFluidForce::~FixFluidForce()
@@ -160,6 +164,7 @@ FixFluidForce::~FixFluidForce()
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(array_atom);
   memory->destroy(fsum);
+  memory->destroy(bso_cache);
   delete[] source_id;
 }
 
@@ -259,6 +264,7 @@ template <int DRAG> void FixFluidForce::eval()
   double **src = prescribed ? nullptr : source->array_atom;
   const double three_pi_mu = 3.0 * jkrflow::lift::pi * mu;
   double tot[3] = {0.0, 0.0, 0.0}, w2max = 0.0, dmax = 0.0;
+  const double inv_n = 1.0 / (nsum + 1);   // the average includes this step
 
   for (int i = 0; i < nlocal; i++) {
     double *out = array_atom[i];
@@ -291,7 +297,23 @@ template <int DRAG> void FixFluidForce::eval()
       if (DRAG == BSO) {
         const double wm = std::sqrt(w2);
         const double Re = rho_f * alpha * wm * d / (2.0 * mu);
-        const double Fb = prescribed ? drag::bso(bso_prescribed, Re) : drag::bso(1.0 - alpha, Re);
+        double Fb;
+        if (prescribed) {
+          Fb = drag::bso(bso_prescribed, Re);
+        } else {
+          // The coefficients depend on phi only, which the source changes once per coupling
+          // interval: recompute them (exp, log, pow) only when it has.
+          double *cc = bso_cache[i];
+          const double phi = 1.0 - alpha;
+          if (cc[0] != phi) {
+            const drag::BSO c = drag::bso_coefficients(phi);
+            const double v[7] = {c.phi, c.F0, c.F1, c.F2, c.F3, c.ReT1, c.ReT2};
+            for (int m = 0; m < 7; m++) cc[m] = v[m];
+          }
+          drag::BSO c;
+          c.phi = cc[0]; c.F0 = cc[1]; c.F1 = cc[2]; c.F2 = cc[3]; c.F3 = cc[4]; c.ReT1 = cc[5]; c.ReT2 = cc[6];
+          Fb = drag::bso(c, Re);
+        }
         k *= alpha * alpha * Fb;
       } else if (DRAG == SCHILLER_NAUMANN) {
         k *= drag::schiller_naumann(d * std::sqrt(w2) / nu);
@@ -299,14 +321,16 @@ template <int DRAG> void FixFluidForce::eval()
       for (int c = 0; c < 3; c++) F[c] = k * w[c];
     }
     const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
+    const double wm = (lift_shear || lift_rotation) ? std::sqrt(w2) : 0.0;
+    const double Omm = (lift_rotation || fluid_torque) ? lift::norm(Om) : 0.0;
     if (lift_shear) {
       double L[3];
-      lift::shear(w, om, d, rho_f, nu, L);
+      lift::shear(w, wm, om, lift::norm(om), d, rho_f, nu, L);
       for (int c = 0; c < 3; c++) F[c] += L[c];
     }
     if (lift_rotation) {
       double L[3];
-      lift::rotation(w, Om, d, rho_f, nu, L);
+      lift::rotation(w, wm, Om, Omm, d, rho_f, nu, L);
       for (int c = 0; c < 3; c++) F[c] += L[c];
     }
     if (buoyancy) {
@@ -314,7 +338,7 @@ template <int DRAG> void FixFluidForce::eval()
       for (int c = 0; c < 3; c++) F[c] -= m_f * gravity[c];
     }
     double T[3] = {0.0, 0.0, 0.0};
-    if (fluid_torque) lift::torque(Om, d, mu, nu, T);
+    if (fluid_torque) lift::torque(Om, Omm, d, mu, nu, T);
 
     if (!std::isfinite(F[0] + F[1] + F[2] + T[0] + T[1] + T[2]))
       jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
@@ -325,7 +349,7 @@ template <int DRAG> void FixFluidForce::eval()
       out[FX + c] = F[c];
       out[TQ + c] = T[c];
       fsum[i][c] += F[c];
-      out[AVG + c] = fsum[i][c] / (nsum + 1);
+      out[AVG + c] = fsum[i][c] * inv_n;
       tot[c] += F[c];
     }
   }
@@ -346,18 +370,27 @@ double FixFluidForce::compute_vector(int n)
   return all;
 }
 
-double FixFluidForce::memory_usage() { return (double) atom->nmax * (NCOLS + 3) * sizeof(double); }
+double FixFluidForce::memory_usage() { return (double) atom->nmax * (NCOLS + 3 + 7) * sizeof(double); }
 
 void FixFluidForce::grow_arrays(int nmax)
 {
   memory->grow(array_atom, nmax, NCOLS, "fluid/force:array_atom");
   memory->grow(fsum, nmax, 3, "fluid/force:fsum");
+  memory->grow(bso_cache, nmax, 7, "fluid/force:bso_cache");
 }
 
 void FixFluidForce::copy_arrays(int i, int j, int)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[j][m] = array_atom[i][m];
   for (int m = 0; m < 3; m++) fsum[j][m] = fsum[i][m];
+  for (int m = 0; m < 7; m++) bso_cache[j][m] = bso_cache[i][m];
+}
+
+void FixFluidForce::set_arrays(int i)
+{
+  for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
+  fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+  bso_cache[i][0] = -1.0;
 }
 
 // The running sum travels with its atom, so the interval average survives a move to another rank.
@@ -372,5 +405,6 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
   for (int m = 0; m < 3; m++) fsum[nlocal][m] = buf[NCOLS + m];
+  bso_cache[nlocal][0] = -1.0;   // recomputed on first use
   return NCOLS + 3;
 }

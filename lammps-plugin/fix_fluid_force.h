@@ -26,6 +26,7 @@ class FixFluidForce : public Fix {
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
 
@@ -56,6 +57,7 @@ class FixFluidForce : public Fix {
   jkrflow::drag::BSO bso_prescribed;
 
   double **fsum;                   // per atom: sum of the fluid force since the last reset
+  double **bso_cache;              // per atom, source fix + BSO: the coefficients of its last phi
   int nsum;
   double total[3];                 // fluid force on the group this step (this rank)
   bool warned_re;

@@ -15,27 +15,33 @@ constexpr double pi = 3.14159265358979323846;
 constexpr double Re_max = 50.0;
 
 /// McLaughlin/Mei factor J*(eps) of the shear lift relative to Saffman's (Loth & Dorgan eq. 18-19).
+/// The middle branch, 0.3 {1 + tanh[2.5(log10 eps + 0.191)]} {2/3 + tanh[6 eps - 1.92]}, is evaluated
+/// through 1 + tanh(y) = 2/(1 + e^(-2y)): e^(-5 (log10 eps + 0.191)) = e^(-0.955) eps^(-5/ln 10) (the
+/// same numbers, two exp and a log instead of two tanh and a log10).
 inline double J_star(double eps)
 {
   if (eps < 0.1) return eps > 0.0 ? -140.0 * std::pow(eps, 5) * std::log(1.0 / (eps * eps)) : 0.0;
   if (eps > 20.0) return 1.0 - 0.287 / (eps * eps);
-  return 0.3 * (1.0 + std::tanh(2.5 * (std::log10(eps) + 0.191))) * (2.0 / 3.0 + std::tanh(6.0 * eps - 1.92));
+  constexpr double c = 0.38485255237297967;    // e^(-5 * 0.191)
+  constexpr double p = 2.1714724095162588;     // 5 / ln(10)
+  const double a = 2.0 / (1.0 + c * std::exp(-p * std::log(eps)));       // 1 + tanh[2.5(log10 eps + 0.191)]
+  const double b = 2.0 / 3.0 + 1.0 - 2.0 / (1.0 + std::exp(12.0 * eps - 3.84));   // 2/3 + tanh(6 eps - 1.92)
+  return 0.3 * a * b;
 }
 
 /// Shear-lift force on a sphere of diameter d in slip w and vorticity omega_f (fluid rho, nu):
 /// F = (pi/8) rho d^2 |w|^2 C_L along w x omega_f, C_L = J*(eps) (12.92/pi) eps, eps = sqrt(nu |omega_f|)/|w|
 /// (= sqrt(omega*/Re_p)). Written as F = (pi/8) rho d^2 |w| C_L (w x omega_f)/|omega_f|, which is the same
 /// for w normal to omega_f and vanishes when they are parallel. Re_p is capped at Re_max.
-inline void shear(const double *w, const double *omega_f, double d, double rho, double nu, double *F)
+/// wm = |w| and om = |omega_f| are passed in (the caller has them); the overload below computes them.
+inline void shear(const double *w, double wm, const double *omega_f, double om, double d, double rho, double nu,
+                  double *F)
 {
   F[0] = F[1] = F[2] = 0.0;
-  const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-  const double o2 = omega_f[0] * omega_f[0] + omega_f[1] * omega_f[1] + omega_f[2] * omega_f[2];
-  if (!(w2 > 0.0) || !(o2 > 0.0)) return;
-  const double wm = std::sqrt(w2), om = std::sqrt(o2);
-  const double Re = d * wm / nu, Re_eff = Re < Re_max ? Re : Re_max;
-  // eps = sqrt(omega*/Re_p) with omega* = |omega_f| d/|w|, at the capped Re_p.
-  const double eps = std::sqrt(om * d / (wm * Re_eff));
+  if (!(wm > 0.0) || !(om > 0.0)) return;
+  const double Re = d * wm / nu;
+  // eps = sqrt(omega*/Re_p), omega* = |omega_f| d/|w|: sqrt(nu |omega_f|)/|w| below the cap.
+  const double eps = Re < Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * Re_max));
   const double CL = J_star(eps) * (12.92 / pi) * eps;
   const double c = pi / 8.0 * rho * d * d * wm * CL / om;
   F[0] = c * (w[1] * omega_f[2] - w[2] * omega_f[1]);
@@ -43,23 +49,37 @@ inline void shear(const double *w, const double *omega_f, double d, double rho, 
   F[2] = c * (w[0] * omega_f[1] - w[1] * omega_f[0]);
 }
 
+inline double norm(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+inline void shear(const double *w, const double *omega_f, double d, double rho, double nu, double *F)
+{
+  shear(w, norm(w), omega_f, norm(omega_f), d, rho, nu, F);
+}
+
 /// Rotational lift: F = (pi/8) rho d^2 |w|^2 C_L along Omega x w, Omega = omega_f/2 - omega_p,
 /// C_L = Omega* (1 - {0.675 + 0.15(1 + tanh[0.28(Omega* - 2)])} tanh[0.18 Re_p^(1/2)]),
 /// Omega* = d|Omega|/|w|. Written as F = (pi/8) rho d^3 g (Omega x w) with g = C_L/Omega*: at low
-/// Re_p, g -> 1 and F = pi r^3 rho (Omega x w) (Rubinow & Keller). Re_p is capped at Re_max.
-inline void rotation(const double *w, const double *Omega, double d, double rho, double nu, double *F)
+/// Re_p, g -> 1 and F = pi r^3 rho (Omega x w) (Rubinow & Keller). Re_p is capped at Re_max. The
+/// tanh are evaluated as 1 - 2/(1 + e^(2y)) (one exp each; same numbers).
+inline void rotation(const double *w, double wm, const double *Omega, double Om, double d, double rho, double nu,
+                     double *F)
 {
   F[0] = F[1] = F[2] = 0.0;
-  const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-  const double o2 = Omega[0] * Omega[0] + Omega[1] * Omega[1] + Omega[2] * Omega[2];
-  if (!(w2 > 0.0) || !(o2 > 0.0)) return;
-  const double wm = std::sqrt(w2), Re = d * wm / nu, Re_eff = Re < Re_max ? Re : Re_max;
-  const double Os = d * std::sqrt(o2) / wm;
-  const double g = 1.0 - (0.675 + 0.15 * (1.0 + std::tanh(0.28 * (Os - 2.0)))) * std::tanh(0.18 * std::sqrt(Re_eff));
+  if (!(wm > 0.0) || !(Om > 0.0)) return;
+  const double Re = d * wm / nu, Re_eff = Re < Re_max ? Re : Re_max;
+  const double Os = d * Om / wm;
+  const double t1 = 1.0 - 2.0 / (1.0 + std::exp(0.56 * (Os - 2.0)));        // tanh[0.28(Omega* - 2)]
+  const double t2 = 1.0 - 2.0 / (1.0 + std::exp(0.36 * std::sqrt(Re_eff)));  // tanh[0.18 Re^(1/2)]
+  const double g = 1.0 - (0.675 + 0.15 * (1.0 + t1)) * t2;
   const double c = pi / 8.0 * rho * d * d * d * g;
   F[0] = c * (Omega[1] * w[2] - Omega[2] * w[1]);
   F[1] = c * (Omega[2] * w[0] - Omega[0] * w[2]);
   F[2] = c * (Omega[0] * w[1] - Omega[1] * w[0]);
+}
+
+inline void rotation(const double *w, const double *Omega, double d, double rho, double nu, double *F)
+{
+  rotation(w, norm(w), Omega, norm(Omega), d, rho, nu, F);
 }
 
 /// Dennis et al. correction of the rotational (Stokes) torque: 1 for Re_r <= 32, else
@@ -70,15 +90,19 @@ inline double torque_factor(double Re_r)
   return (12.9 / std::sqrt(Re_r) + 128.4 / Re_r) * Re_r / (64.0 * pi);
 }
 
-/// Fluid torque T = 8 pi mu r^3 Omega f(Re_r), Omega = omega_f/2 - omega_p.
-inline void torque(const double *Omega, double d, double mu, double nu, double *T)
+/// Fluid torque T = 8 pi mu r^3 Omega f(Re_r), Omega = omega_f/2 - omega_p (|Omega| = Om passed in).
+inline void torque(const double *Omega, double Om, double d, double mu, double nu, double *T)
 {
   const double r = 0.5 * d;
-  const double o = std::sqrt(Omega[0] * Omega[0] + Omega[1] * Omega[1] + Omega[2] * Omega[2]);
-  const double c = 8.0 * pi * mu * r * r * r * torque_factor(d * d * o / nu);
+  const double c = 8.0 * pi * mu * r * r * r * torque_factor(d * d * Om / nu);
   T[0] = c * Omega[0];
   T[1] = c * Omega[1];
   T[2] = c * Omega[2];
+}
+
+inline void torque(const double *Omega, double d, double mu, double nu, double *T)
+{
+  torque(Omega, norm(Omega), d, mu, nu, T);
 }
 
 }  // namespace lift
