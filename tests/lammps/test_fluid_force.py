@@ -158,3 +158,30 @@ def test_works_together_with_jkr_rolling(tmp_path):
     last = [float(x) for x in out.split("Loop time")[0].strip().splitlines()[-1].split()]
     assert last[5] != 0.0        # the fluid acts on the pair
     assert last[4] < 0.0         # held in an adhesive contact: negative stored energy
+
+
+def test_interval_average_is_the_momentum_handed_over(tmp_path):
+    # The per-atom average (columns 4-6) over the N + 1 force evaluations of a run (setup included):
+    # with velocity Verlet, m (v_N - v_0) = dt (sum F - (F_0 + F_N)/2), so the average times the
+    # evaluations equals the momentum gained plus the two half end terms (1e-9 relative: round-off).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    extra = "variable favg equal f_ff[1][4]\nvariable finst equal f_ff[1][1]"
+    text = ONE.replace("${extra}", extra).replace("thermo_style custom step time v_vx1",
+                                                  "thermo_style custom step time v_favg v_finst v_vx1")
+    dt, n = tau / 1000, 1000
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=0.0, wx=0.0, rho_f=1.2, mu=1.8e-5,
+             terms="drag stokes lift_shear no lift_rotation no torque no", field="uniform 1.0 0 0",
+             dt=dt, nsteps=n, every=n)
+    out = lammps.run(text, tmp_path, p)
+    rows = [l.split() for l in out.split("Loop time")[0].splitlines() if l.split()[:1] in (["0"], [str(n)])]
+    F0, (favg, FN, vN) = float(rows[0][3]), [float(x) for x in rows[-1][2:5]]
+    m = theory.sphere_mass(1e-5, 2500.0)
+    assert dt * (favg * (n + 1) - 0.5 * (F0 + FN)) == pytest.approx(m * vN, rel=1e-9)
+
+
+def test_high_particle_reynolds_number_is_warned_about_once(tmp_path):
+    # A 10 um sphere moving at 100 m/s through air: Re_p = 67 > 50, the lift fits' bound.
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    out, _ = run(tmp_path, vx=-100.0, dt=tau / 1000, nsteps=20, every=10, field="shear 1000 0",
+                 terms="drag bso")
+    assert out.count("WARNING: fix fluid/force: particle Reynolds number") == 1
