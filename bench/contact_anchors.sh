@@ -6,20 +6,9 @@
 # jkr, stock hertz) and with jkrflow's (bench/anchors/), and tabulates the Pair time per
 # contact-step (median over REPS) and the ratios to stock. Writes OUT/contact_anchors.md.
 set -euo pipefail
-REPO=$(cd "$(dirname "$0")/.." && pwd)
-ANCHORS=${ANCHORS:-$REPO/../shared/anchors/dem}
-OUT=${1:-$REPO/bench/results}
-LMP=${JKRFLOW_LMP:-$REPO/build/deps/lammps-build/lmp}
-PLUGIN=${JKRFLOW_PLUGIN:-$REPO/build/jkrflow.so}
-REPS=${REPS:-3}; NSTEPS=${NSTEPS:-2000}; SC_NSTEPS=${SC_NSTEPS:-1000}
+source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/anchors"
+SC_NSTEPS=${SC_NSTEPS:-1000}
 PY=/usr/bin/python3
-export OMP_NUM_THREADS=1
-[ -x "$LMP" ] && [ -f "$PLUGIN" ] || { echo "build first (README.md): no $LMP or $PLUGIN" >&2; exit 1; }
-WORK=$(mktemp -d); trap 'rm -rf "$WORK"' EXIT
-mkdir -p "$OUT" "$WORK/inputs"
-cp "$ANCHORS"/inputs/* "$WORK/inputs/"
-cp "$REPO"/bench/anchors/*.lmp "$WORK/inputs/"
-$PY "$ANCHORS/gen_scene.py" --phi 1e-2 -o "$WORK/phi1e-2.data" >/dev/null
 $PY "$ANCHORS/gen_scene.py" --layout sc --sc-spacing 0.99 --vrms 0.05 -o "$WORK/sc099.data" >/dev/null
 
 run_case() {  # scene pair nsteps -> prints "pair_seconds contacts"

@@ -7,19 +7,7 @@
 # coupler's path). The fix's cost is the Modify time above the no-fluid run; the Pair time of the
 # same runs is the reference. Writes OUT/fluid_force.md.
 set -euo pipefail
-REPO=$(cd "$(dirname "$0")/.." && pwd)
-ANCHORS=${ANCHORS:-$REPO/../shared/anchors/dem}
-OUT=${1:-$REPO/bench/results}
-LMP=${JKRFLOW_LMP:-$REPO/build/deps/lammps-build/lmp}
-PLUGIN=${JKRFLOW_PLUGIN:-$REPO/build/jkrflow.so}
-REPS=${REPS:-3}; NSTEPS=${NSTEPS:-2000}
-export OMP_NUM_THREADS=1
-[ -x "$LMP" ] && [ -f "$PLUGIN" ] || { echo "build first (README.md): no $LMP or $PLUGIN" >&2; exit 1; }
-WORK=$(mktemp -d); trap 'rm -rf "$WORK"' EXIT
-mkdir -p "$OUT" "$WORK/inputs"
-cp "$ANCHORS"/inputs/* "$WORK/inputs/"
-cp "$REPO"/bench/fluid/*.lmp "$WORK/inputs/"
-/usr/bin/python3 "$ANCHORS/gen_scene.py" --phi 1e-2 -o "$WORK/phi1e-2.data" >/dev/null
+source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
 
 median() { sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}'; }
 section() { awk -v s="$1" '$1==s && $2=="|" {print $5}' "$2"; }   # avg column of the timing breakdown
