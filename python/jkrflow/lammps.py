@@ -48,7 +48,12 @@ def run(input_text, workdir, variables=None, timeout=600, nprocs=1):
     env = dict(os.environ, **MPI_ENV)
     proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0:
-        raise RuntimeError(f"lmp failed ({proc.returncode}) in {workdir}:\n{proc.stdout[-3000:]}\n{proc.stderr[-2000:]}")
+        # An error on one rank ends LAMMPS with MPI_Abort, which may drop buffered screen output:
+        # the log file (flushed line by line) often still has the ERROR line.
+        log = workdir / "log.lammps"
+        tail = "\n".join(log.read_text(errors="replace").splitlines()[-15:]) if log.exists() else ""
+        raise RuntimeError(f"lmp failed ({proc.returncode}) in {workdir}:\n{proc.stdout[-3000:]}\n"
+                           f"{proc.stderr[-2000:]}\n--- log.lammps (end):\n{tail}")
     return proc.stdout
 
 
