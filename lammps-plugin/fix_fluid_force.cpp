@@ -363,6 +363,16 @@ void FixFluidForce::reset_average()
   for (int i = 0; i < atom->nlocal; i++) fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
 }
 
+// fix_modify ID reset_average: start a new averaging interval (what the coupler does in code).
+int FixFluidForce::modify_param(int narg, char **arg)
+{
+  if (narg >= 1 && strcmp(arg[0], "reset_average") == 0) {
+    reset_average();
+    return 1;
+  }
+  return 0;
+}
+
 double FixFluidForce::compute_vector(int n)
 {
   double all = 0.0;

@@ -22,6 +22,7 @@ class FixFluidForce : public Fix {
   void setup(int) override;
   void post_force(int) override;
   double compute_vector(int) override;
+  int modify_param(int, char **) override;
   double memory_usage() override;
 
   void grow_arrays(int) override;

@@ -185,3 +185,23 @@ def test_high_particle_reynolds_number_is_warned_about_once(tmp_path):
     out, _ = run(tmp_path, vx=-100.0, dt=tau / 1000, nsteps=20, every=10, field="shear 1000 0",
                  terms="drag bso")
     assert out.count("WARNING: fix fluid/force: particle Reynolds number") == 1
+
+
+def test_fix_modify_reset_average_starts_a_new_interval(tmp_path):
+    # Two runs with a reset between them: the average then covers only the second run's
+    # evaluations (its setup + N steps), and matches that run's momentum balance (1e-9).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    dt, n = tau / 1000, 500
+    extra = "variable favg equal f_ff[1][4]\nvariable finst equal f_ff[1][1]"
+    text = ONE.replace("${extra}", extra).replace("thermo_style custom step time v_vx1",
+                                                  "thermo_style custom step time v_favg v_finst v_vx1")
+    text += "fix_modify  ff reset_average\nrun         ${nsteps}\n"
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=0.0, wx=0.0, rho_f=1.2, mu=1.8e-5,
+             terms="drag stokes lift_shear no lift_rotation no torque no", field="uniform 1.0 0 0",
+             dt=dt, nsteps=n, every=n)
+    out = lammps.run(text, tmp_path, p)
+    second = out.split("Loop time")[1]
+    rows = [l.split() for l in second.splitlines() if l.split()[:1] in ([str(n)], [str(2 * n)])]
+    (F0, v0), (favg, FN, vN) = (float(rows[0][3]), float(rows[0][4])), [float(x) for x in rows[-1][2:5]]
+    m = theory.sphere_mass(1e-5, 2500.0)
+    assert dt * (favg * (n + 1) - 0.5 * (F0 + FN)) == pytest.approx(m * (vN - v0), rel=1e-9)
