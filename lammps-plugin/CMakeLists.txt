@@ -7,7 +7,8 @@ add_library(jkrflow MODULE
   jkrflow_plugin.cpp
   pair_jkr_rolling.cpp
   fix_wall_jkr.cpp
-  fix_fluid_force.cpp)
+  fix_fluid_force.cpp
+  material_input.cpp)
 target_link_libraries(jkrflow PRIVATE lammps_headers jkrflow_models)
 target_compile_definitions(jkrflow PRIVATE JKRFLOW_VERSION="${PROJECT_VERSION}")
 target_compile_options(jkrflow PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -46,7 +46,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), bso_cache(nullptr), nsum(0), warned_re(false), re_max_local(0.0)
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -154,7 +154,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
-    bso_cache[i][0] = -1.0;
+    bso_cache[i].phi = -1.0;
   }
 }
 
@@ -229,6 +229,7 @@ void FixFluidForce::check_time_step()
 void FixFluidForce::setup(int vflag)
 {
   check_time_step();
+  first_step = true;
   post_force(vflag);
 }
 
@@ -241,8 +242,10 @@ void FixFluidForce::post_force(int)
     default: eval<BSO>(); break;
   }
   nsum++;
-  if ((lift_shear || lift_rotation) && !warned_re) {
-    // The largest Re_p of the step against the lift fits' bound: one reduction per step until warned.
+  // The largest Re_p since the last check against the lift fits' bound: one reduction every
+  // RE_CHECK_EVERY steps (and at the first step of a run) until it has warned.
+  if ((lift_shear || lift_rotation) && !warned_re && (first_step || update->ntimestep % RE_CHECK_EVERY == 0)) {
+    first_step = false;
     double all = 0.0;
     MPI_Allreduce(&re_max_local, &all, 1, MPI_DOUBLE, MPI_MAX, world);
     if (all > lift::Re_max) {
@@ -252,6 +255,7 @@ void FixFluidForce::post_force(int)
                        "Loth-Dorgan lift fits (step {}); the lift coefficients are held at their Re_p = {:g} values",
                        all, lift::Re_max, update->ntimestep, lift::Re_max);
     }
+    re_max_local = 0.0;
   }
 }
 
@@ -303,15 +307,9 @@ template <int DRAG> void FixFluidForce::eval()
         } else {
           // The coefficients depend on phi only, which the source changes once per coupling
           // interval: recompute them (exp, log, pow) only when it has.
-          double *cc = bso_cache[i];
+          drag::BSO &c = bso_cache[i];
           const double phi = 1.0 - alpha;
-          if (cc[0] != phi) {
-            const drag::BSO c = drag::bso_coefficients(phi);
-            const double v[7] = {c.phi, c.F0, c.F1, c.F2, c.F3, c.ReT1, c.ReT2};
-            for (int m = 0; m < 7; m++) cc[m] = v[m];
-          }
-          drag::BSO c;
-          c.phi = cc[0]; c.F0 = cc[1]; c.F1 = cc[2]; c.F2 = cc[3]; c.F3 = cc[4]; c.ReT1 = cc[5]; c.ReT2 = cc[6];
+          if (c.phi != phi) c = drag::bso_coefficients(phi);
           Fb = drag::bso(c, Re);
         }
         k *= alpha * alpha * Fb;
@@ -354,7 +352,7 @@ template <int DRAG> void FixFluidForce::eval()
     }
   }
   for (int c = 0; c < 3; c++) total[c] = tot[c];
-  re_max_local = dmax * std::sqrt(w2max) / nu;
+  re_max_local = MAX(re_max_local, dmax * std::sqrt(w2max) / nu);
 }
 
 void FixFluidForce::reset_average()
@@ -380,27 +378,27 @@ double FixFluidForce::compute_vector(int n)
   return all;
 }
 
-double FixFluidForce::memory_usage() { return (double) atom->nmax * (NCOLS + 3 + 7) * sizeof(double); }
+double FixFluidForce::memory_usage() { return (double) atom->nmax * ((NCOLS + 3) * sizeof(double) + sizeof(drag::BSO)); }
 
 void FixFluidForce::grow_arrays(int nmax)
 {
   memory->grow(array_atom, nmax, NCOLS, "fluid/force:array_atom");
   memory->grow(fsum, nmax, 3, "fluid/force:fsum");
-  memory->grow(bso_cache, nmax, 7, "fluid/force:bso_cache");
+  memory->grow(bso_cache, nmax, "fluid/force:bso_cache");
 }
 
 void FixFluidForce::copy_arrays(int i, int j, int)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[j][m] = array_atom[i][m];
   for (int m = 0; m < 3; m++) fsum[j][m] = fsum[i][m];
-  for (int m = 0; m < 7; m++) bso_cache[j][m] = bso_cache[i][m];
+  bso_cache[j] = bso_cache[i];
 }
 
 void FixFluidForce::set_arrays(int i)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
-  bso_cache[i][0] = -1.0;
+  bso_cache[i].phi = -1.0;
 }
 
 // The running sum travels with its atom, so the interval average survives a move to another rank.
@@ -415,6 +413,6 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
   for (int m = 0; m < 3; m++) fsum[nlocal][m] = buf[NCOLS + m];
-  bso_cache[nlocal][0] = -1.0;   // recomputed on first use
+  bso_cache[nlocal].phi = -1.0;   // recomputed on first use
   return NCOLS + 3;
 }

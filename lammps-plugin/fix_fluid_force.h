@@ -58,11 +58,12 @@ class FixFluidForce : public Fix {
   jkrflow::drag::BSO bso_prescribed;
 
   double **fsum;                   // per atom: sum of the fluid force since the last reset
-  double **bso_cache;              // per atom, source fix + BSO: the coefficients of its last phi
+  jkrflow::drag::BSO *bso_cache;   // per atom, source fix + BSO: the coefficients of its last phi
   int nsum;
   double total[3];                 // fluid force on the group this step (this rank)
-  bool warned_re;
-  double re_max_local;             // largest Re_p of this rank's particles in the last step
+  bool warned_re, first_step;
+  double re_max_local;             // largest Re_p of this rank's particles since the last check
+  static constexpr int RE_CHECK_EVERY = 100;
 
   template <int DRAG> void eval();
   void check_time_step();

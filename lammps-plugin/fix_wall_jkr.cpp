@@ -14,9 +14,8 @@
 
 #include "pair_jkr_rolling.h"
 
-#include "models/stiffness.h"
-
 #include "errors.h"
+#include "material_input.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -28,20 +27,13 @@
 
 #include <cmath>
 #include <cstring>
-#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace contact = jkrflow::contact;
 namespace jkr = jkrflow::jkr;
 
-static int parse_dim(const char *s)
-{
-  if (strcmp(s, "x") == 0) return 0;
-  if (strcmp(s, "y") == 0) return 1;
-  if (strcmp(s, "z") == 0) return 2;
-  return -1;
-}
+static int axis_of(char c) { return c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1; }
 
 FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), wallstyle(PLANE), axis(0), nwall(0), lo(0.0), hi(0.0), has_lo(false),
@@ -52,26 +44,16 @@ FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
   if (!atom->sphere_flag && !(atom->radius_flag && atom->omega_flag && atom->torque_flag))
     error->all(FLERR, "fix wall/jkr requires atom_style sphere");
 
-  static const char *const keys[6] = {"E", "nu", "e", "mu", "gamma", "hysteresis"};
-  double *vals[6] = {&E_wall, &nu_wall, &restitution, &mu, &gamma, &hysteresis};
-  bool have[6] = {false, false, false, false, false, false};
+  jkrflow::MaterialInput in;
   int iarg = 3;
   bool have_wall = false;
   while (iarg < narg) {
-    int k = 0;
-    while (k < 6 && strcmp(arg[iarg], keys[k]) != 0) k++;
-    if (k < 6) {
-      if (iarg + 1 >= narg) error->all(FLERR, "fix wall/jkr: keyword {} has no value", arg[iarg]);
-      if (k == 0 && strcmp(arg[iarg + 1], "rigid") == 0) *vals[k] = HUGE_VAL;
-      else *vals[k] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      have[k] = true;
-      iarg += 2;
-    } else if (strlen(arg[iarg]) == 6 && strcmp(arg[iarg] + 1, "plane") == 0 &&
-               parse_dim(std::string(1, arg[iarg][0]).c_str()) >= 0) {
+    if (in.read(lmp, "fix wall/jkr", narg, arg, iarg, true)) continue;
+    if (strlen(arg[iarg]) == 6 && strcmp(arg[iarg] + 1, "plane") == 0 && axis_of(arg[iarg][0]) >= 0) {
       if (have_wall) error->all(FLERR, "fix wall/jkr: one wall style per fix (use several fixes)");
       if (iarg + 2 >= narg) error->all(FLERR, "fix wall/jkr: {} needs lo and hi (either may be NULL)", arg[iarg]);
       wallstyle = PLANE;
-      axis = parse_dim(std::string(1, arg[iarg][0]).c_str());
+      axis = axis_of(arg[iarg][0]);
       if (strcmp(arg[iarg + 1], "NULL") != 0) { lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp); has_lo = true; }
       if (strcmp(arg[iarg + 2], "NULL") != 0) { hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp); has_hi = true; }
       if (!has_lo && !has_hi) error->all(FLERR, "fix wall/jkr: {} NULL NULL defines no wall", arg[iarg]);
@@ -82,7 +64,7 @@ FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
       if (have_wall) error->all(FLERR, "fix wall/jkr: one wall style per fix (use several fixes)");
       if (iarg + 4 >= narg) error->all(FLERR, "fix wall/jkr: cylinder needs dim c1 c2 radius");
       wallstyle = CYLINDER;
-      axis = parse_dim(arg[iarg + 1]);
+      axis = arg[iarg + 1][1] == '\0' ? axis_of(arg[iarg + 1][0]) : -1;
       if (axis < 0) error->all(FLERR, "fix wall/jkr: cylinder axis {} must be x, y or z", arg[iarg + 1]);
       c1 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       c2 = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
@@ -96,18 +78,14 @@ FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (!have_wall) error->all(FLERR, "fix wall/jkr: no wall given (xplane, yplane, zplane or cylinder)");
-  if (have[4] && gamma == 0.0 && !have[5]) { hysteresis = 0.0; have[5] = true; }
-  static const char *const names[6] = {"wall Young's modulus", "wall Poisson ratio", "restitution coefficient",
-                                       "sliding friction coefficient", "surface energy",
-                                       "adhesion hysteresis (Delta gamma / gamma)"};
-  for (int k = 0; k < 6; k++)
-    if (!have[k]) error->all(FLERR, "fix wall/jkr: missing {} '{}'", names[k], keys[k]);
-  if (!(E_wall > 0.0)) error->all(FLERR, "fix wall/jkr: wall Young's modulus E = {} must be > 0 (or rigid)", E_wall);
-  if (!(nu_wall > -1.0 && nu_wall <= 0.5)) error->all(FLERR, "fix wall/jkr: wall Poisson ratio nu = {} must be in (-1, 0.5]", nu_wall);
-  if (!(restitution > 0.0 && restitution <= 1.0)) error->all(FLERR, "fix wall/jkr: restitution e = {} must be in (0, 1]", restitution);
-  if (!(mu >= 0.0)) error->all(FLERR, "fix wall/jkr: friction mu = {} must be >= 0", mu);
-  if (!(gamma >= 0.0)) error->all(FLERR, "fix wall/jkr: surface energy gamma = {} must be >= 0", gamma);
-  if (!(hysteresis >= 0.0)) error->all(FLERR, "fix wall/jkr: hysteresis = {} must be >= 0", hysteresis);
+  in.check(lmp, "fix wall/jkr", "wall ", true);
+  using Mat = jkrflow::MaterialInput;
+  E_wall = in.value[Mat::E];
+  nu_wall = in.value[Mat::NU];
+  restitution = in.value[Mat::RESTITUTION];
+  mu = in.value[Mat::MU];
+  gamma = in.value[Mat::GAMMA];
+  hysteresis = in.value[Mat::HYSTERESIS];
 
   nwall = wallstyle == CYLINDER ? 1 : (has_lo ? 1 : 0) + (has_hi ? 1 : 0);
   size_history = nwall * PER_WALL;
@@ -140,27 +118,17 @@ void FixWallJKR::init()
   auto *pair = dynamic_cast<PairJKRRolling *>(force->pair);
   if (!pair)
     error->all(FLERR, "fix wall/jkr requires pair_style jkr/rolling (it gives the particles' E and nu)");
-  const double f = pair->stiffness_reduction();
   const int nt = atom->ntypes;
   laws.assign(nt + 1, contact::Law());
   any_adhesive = any_damped = false;
-  const double Gw = std::isinf(E_wall) ? HUGE_VAL : jkrflow::friction::shear_modulus(f * E_wall, nu_wall);
   for (int t = 1; t <= nt; t++) {
     if (!pair->has_material(t))
       error->all(FLERR, "fix wall/jkr: type {} has no pair_coeff {} {} (its E and nu are needed)", t, t, t);
-    const double Ei = f * pair->youngs_modulus(t), nui = pair->poisson_ratio(t);
-    contact::Law &law = laws[t];
-    // A rigid wall (E = inf) contributes nothing to 1/E* and 1/G*.
-    law.E = 1.0 / ((1.0 - nui * nui) / Ei + (std::isinf(E_wall) ? 0.0 : (1.0 - nu_wall * nu_wall) / (f * E_wall)));
-    const double Gi = jkrflow::friction::shear_modulus(Ei, nui);
-    law.G = 1.0 / ((2.0 - nui) / Gi + (std::isinf(Gw) ? 0.0 : (2.0 - nu_wall) / Gw));
-    law.beta = jkrflow::damping::beta(restitution);
-    law.mu = mu;
-    law.gamma = jkrflow::stiffness::reduced_surface_energy(gamma, f);
-    law.hysteresis = hysteresis;
-    law.finish();
-    any_adhesive |= law.gamma > 0.0;
-    any_damped |= law.beta != 0.0;
+    // A rigid wall (E = inf) adds nothing to 1/E* and 1/G*.
+    laws[t] = contact::make_law(pair->youngs_modulus(t), pair->poisson_ratio(t), E_wall, nu_wall, restitution, mu,
+                                gamma, hysteresis, pair->stiffness_reduction());
+    any_adhesive |= laws[t].gamma > 0.0;
+    any_damped |= laws[t].beta != 0.0;
   }
 }
 

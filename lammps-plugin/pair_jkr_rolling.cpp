@@ -10,8 +10,6 @@
 
 #include "pair_jkr_rolling.h"
 
-#include "models/stiffness.h"
-
 #include "errors.h"
 
 #include "atom.h"
@@ -35,8 +33,6 @@ namespace contact = jkrflow::contact;
 namespace jkr = jkrflow::jkr;
 
 static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
-
-const char *const PairJKRRolling::keywords[NMAT] = {"E", "nu", "e", "mu", "gamma", "hysteresis"};
 
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
     Pair(lmp), material(nullptr), ntypes1(0), maxrad(nullptr), minrad(nullptr), minmass(nullptr),
@@ -80,7 +76,7 @@ void PairJKRRolling::allocate()
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(material, n, n, (int) NMAT, "pair:material");
+  memory->create(material, n, n, (int) Mat::N, "pair:material");
   laws.assign(n * n, contact::Law());
   maxrad = new double[n];
   minrad = new double[n];
@@ -123,40 +119,16 @@ void PairJKRRolling::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  static const char *const names[NMAT] = {"Young's modulus", "Poisson ratio", "restitution coefficient",
-                                          "sliding friction coefficient", "surface energy",
-                                          "adhesion hysteresis (Delta gamma / gamma)"};
-  double m[NMAT];
-  bool have[NMAT] = {false, false, false, false, false, false};
-  for (int iarg = 2; iarg < narg; iarg += 2) {
-    int k = 0;
-    while (k < NMAT && strcmp(arg[iarg], keywords[k]) != 0) k++;
-    if (k == NMAT)
+  jkrflow::MaterialInput in;
+  for (int iarg = 2; iarg < narg;)
+    if (!in.read(lmp, "pair_coeff jkr/rolling", narg, arg, iarg, false))
       error->all(FLERR, "pair_coeff jkr/rolling: unknown keyword {} (expected E, nu, e, mu, gamma, hysteresis)", arg[iarg]);
-    if (iarg + 1 >= narg) error->all(FLERR, "pair_coeff jkr/rolling: keyword {} has no value", arg[iarg]);
-    m[k] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    have[k] = true;
-  }
-  if (have[GAMMA] && m[GAMMA] == 0.0 && !have[HYSTERESIS]) {   // no adhesion: no rolling resistance
-    m[HYSTERESIS] = 0.0;
-    have[HYSTERESIS] = true;
-  }
-  for (int k = 0; k < NMAT; k++)
-    if (!have[k]) error->all(FLERR, "pair_coeff jkr/rolling: missing {} '{}'", names[k], keywords[k]);
-  if (!(m[E_] > 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: Young's modulus E = {} must be > 0", m[E_]);
-  if (!(m[NU] > -1.0 && m[NU] <= 0.5))
-    error->all(FLERR, "pair_coeff jkr/rolling: Poisson ratio nu = {} must be in (-1, 0.5]", m[NU]);
-  if (!(m[RESTITUTION] > 0.0 && m[RESTITUTION] <= 1.0))
-    error->all(FLERR, "pair_coeff jkr/rolling: restitution e = {} must be in (0, 1]", m[RESTITUTION]);
-  if (!(m[MU] >= 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: friction mu = {} must be >= 0", m[MU]);
-  if (!(m[GAMMA] >= 0.0)) error->all(FLERR, "pair_coeff jkr/rolling: surface energy gamma = {} must be >= 0", m[GAMMA]);
-  if (!(m[HYSTERESIS] >= 0.0))
-    error->all(FLERR, "pair_coeff jkr/rolling: hysteresis = {} must be >= 0", m[HYSTERESIS]);
+  in.check(lmp, "pair_coeff jkr/rolling", "", false);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      for (int k = 0; k < NMAT; k++) material[i][j][k] = m[k];
+      for (int k = 0; k < Mat::N; k++) material[i][j][k] = in.value[k];
       setflag[i][j] = 1;
       count++;
     }
@@ -200,38 +172,32 @@ void PairJKRRolling::init_style()
 
 double PairJKRRolling::init_one(int i, int j)
 {
-  double m[NMAT];
   contact::Law &law = laws[i * ntypes1 + j];
   const double f = reduction;
+  double m[Mat::N];   // the interface values of e, mu, gamma, hysteresis
+  const double *mi, *mj;
   if (setflag[i][j] == 0) {
     if (setflag[i][i] == 0 || setflag[j][j] == 0)
       error->all(FLERR, "pair_style jkr/rolling: no pair_coeff for types {} {} and none for {} {} or {} {} to mix from",
                  i, j, i, i, j, j);
     // Unlike types: the contact of two different materials (effective-value formulas);
     // the interface values e, mu, gamma, hysteresis as geometric means.
-    const double *mi = material[i][i], *mj = material[j][j];
-    for (int k = 0; k < NMAT; k++) m[k] = std::sqrt(mi[k] * mj[k]);
-    law.E = jkr::effective_modulus(f * mi[E_], mi[NU], f * mj[E_], mj[NU]);
-    law.G = jkrflow::friction::effective_shear_modulus(jkrflow::friction::shear_modulus(f * mi[E_], mi[NU]), mi[NU],
-                                                       jkrflow::friction::shear_modulus(f * mj[E_], mj[NU]), mj[NU]);
+    mi = material[i][i];
+    mj = material[j][j];
+    for (int k = Mat::RESTITUTION; k < Mat::N; k++) m[k] = std::sqrt(mi[k] * mj[k]);
   } else {
     // An explicit pair_coeff I J gives one material for both sides of the contact.
-    for (int k = 0; k < NMAT; k++) m[k] = material[i][j][k];
-    law.E = jkr::effective_modulus(f * m[E_], m[NU], f * m[E_], m[NU]);
-    const double G = jkrflow::friction::shear_modulus(f * m[E_], m[NU]);
-    law.G = jkrflow::friction::effective_shear_modulus(G, m[NU], G, m[NU]);
+    mi = mj = material[i][j];
+    for (int k = Mat::RESTITUTION; k < Mat::N; k++) m[k] = mi[k];
   }
-  law.beta = jkrflow::damping::beta(m[RESTITUTION]);
-  law.mu = m[MU];
-  law.gamma = jkrflow::stiffness::reduced_surface_energy(m[GAMMA], f);
-  law.hysteresis = m[HYSTERESIS];
-  law.finish();
+  law = contact::make_law(mi[Mat::E], mi[Mat::NU], mj[Mat::E], mj[Mat::NU], m[Mat::RESTITUTION], m[Mat::MU],
+                          m[Mat::GAMMA], m[Mat::HYSTERESIS], f);
   laws[j * ntypes1 + i] = law;
 
   if (f != 1.0 && comm->me == 0 && !reported)
     utils::logmesg(lmp, "pair jkr/rolling: stiffness reduction {:g}: types {} {}: effective modulus "
                    "{:.6g} -> {:.6g}, surface energy {:.6g} -> {:.6g} (gamma (E_mod/E)^(2/5), same sticking velocity)\n",
-                   f, i, j, law.E / f, law.E, m[GAMMA], law.gamma);
+                   f, i, j, law.E / f, law.E, m[Mat::GAMMA], law.gamma);
   if (i == ntypes1 - 1 && j == ntypes1 - 1) reported = true;
 
   any_adhesive |= law.gamma > 0.0;
@@ -497,7 +463,7 @@ void PairJKRRolling::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) fwrite(material[i][j], sizeof(double), NMAT, fp);
+      if (setflag[i][j]) fwrite(material[i][j], sizeof(double), Mat::N, fp);
     }
 }
 
@@ -511,8 +477,8 @@ void PairJKRRolling::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
-        if (me == 0) utils::sfread(FLERR, material[i][j], sizeof(double), NMAT, fp, nullptr, error);
-        MPI_Bcast(material[i][j], NMAT, MPI_DOUBLE, 0, world);
+        if (me == 0) utils::sfread(FLERR, material[i][j], sizeof(double), Mat::N, fp, nullptr, error);
+        MPI_Bcast(material[i][j], Mat::N, MPI_DOUBLE, 0, world);
       }
     }
 }
@@ -535,5 +501,5 @@ void PairJKRRolling::read_restart_settings(FILE *fp)
 
 double PairJKRRolling::memory_usage()
 {
-  return Pair::memory_usage() + (double) ntypes1 * ntypes1 * (NMAT * sizeof(double) + sizeof(contact::Law));
+  return Pair::memory_usage() + (double) ntypes1 * ntypes1 * (Mat::N * sizeof(double) + sizeof(contact::Law));
 }

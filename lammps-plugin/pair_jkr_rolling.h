@@ -6,6 +6,7 @@
 #pragma once
 
 #include "lammps_compat.h"
+#include "material_input.h"
 #include "models/contact.h"
 
 #include "pair.h"
@@ -37,15 +38,14 @@ class PairJKRRolling : public Pair {
   // For fix wall/jkr: the particle material of a type (as given, before stiffness reduction)
   // and the reduction factor; valid once pair_coeff I I has been given.
   bool has_material(int type) const { return allocated && setflag[type][type]; }
-  double youngs_modulus(int type) const { return material[type][type][E_]; }
-  double poisson_ratio(int type) const { return material[type][type][NU]; }
+  double youngs_modulus(int type) const { return material[type][type][Mat::E]; }
+  double poisson_ratio(int type) const { return material[type][type][Mat::NU]; }
   double stiffness_reduction() const { return reduction; }
 
  protected:
   // Input material per type (pair_coeff I I) or per explicitly given type pair (pair_coeff I J).
-  enum { E_, NU, RESTITUTION, MU, GAMMA, HYSTERESIS, NMAT };
-  static const char *const keywords[NMAT];
-  double ***material;   // [i][j][NMAT]
+  using Mat = jkrflow::MaterialInput;
+  double ***material;   // [i][j][Mat::N]
   std::vector<jkrflow::contact::Law> laws;
   int ntypes1;
   double *maxrad, *minrad, *minmass;   // per type, of the atoms present at init

@@ -8,6 +8,7 @@
 #include "friction.h"
 #include "jkr_contact.h"
 #include "rolling.h"
+#include "stiffness.h"
 
 #include <cmath>
 
@@ -43,6 +44,25 @@ struct Law {
     damp_t = damping::coefficient(beta, 8.0 * G, 1.0);
   }
 };
+
+/// The law of a contact between material i and material j (a rigid wall: E_j = inf), from the
+/// input values: effective moduli 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j and
+/// 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j; with a stiffness reduction factor f both moduli are scaled
+/// by f and gamma by f^(2/5) (the sticking velocity is kept).
+inline Law make_law(double Ei, double nui, double Ej, double nuj, double e, double mu, double gamma,
+                    double hysteresis, double f)
+{
+  Law law;
+  law.E = jkr::effective_modulus(f * Ei, nui, f * Ej, nuj);
+  law.G = friction::effective_shear_modulus(friction::shear_modulus(f * Ei, nui), nui,
+                                            friction::shear_modulus(f * Ej, nuj), nuj);
+  law.beta = damping::beta(e);
+  law.mu = mu;
+  law.gamma = stiffness::reduced_surface_energy(gamma, f);
+  law.hysteresis = hysteresis;
+  law.finish();
+  return law;
+}
 
 /// Geometry and kinematics of a contact between body i and body j (a wall: r_j = 0, v_j = w_j = 0).
 struct Kinematics {
@@ -188,7 +208,6 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     detail::to_tangent_plane(xi, n);
     // Unloading (a shrinks): the displacement shrinks with a, so that the spring, whose stiffness
     // falls with a, cannot hand back more energy than it took (Walton; LAMMPS mindlin_rescale).
-    // (Branch-free: a rises and falls from step to step in a vibrating packing.)
     if (advance) {
       const double shrink = a < a_prev ? a / a_prev : 1.0;
       for (int c = 0; c < 3; c++) xi[c] = xi[c] * shrink + vt[c] * dt;

@@ -205,3 +205,16 @@ def test_fix_modify_reset_average_starts_a_new_interval(tmp_path):
     (F0, v0), (favg, FN, vN) = (float(rows[0][3]), float(rows[0][4])), [float(x) for x in rows[-1][2:5]]
     m = theory.sphere_mass(1e-5, 2500.0)
     assert dt * (favg * (n + 1) - 0.5 * (F0 + FN)) == pytest.approx(m * (vN - v0), rel=1e-9)
+
+
+def test_source_fix_with_bso_matches_the_prescribed_field(tmp_path):
+    # BSO through a source fix (per-atom coefficients, cached per alpha_f) against the same
+    # stream prescribed (coefficients computed once): the same trajectory to round-off (1e-12).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    extra = "\n".join(["variable one atom 1.0", "variable zero atom 0.0", "variable al atom 0.9",
+                       "fix src all store/state 0 v_one v_zero v_zero v_zero v_zero v_zero v_al"])
+    terms = "drag bso lift_shear no lift_rotation no torque no"
+    _, src = run(tmp_path / "src", dt=tau / 1000, nsteps=500, field="fix src", extra=extra, terms=terms)
+    _, pre = run(tmp_path / "pre", dt=tau / 1000, nsteps=500, field="uniform 1 0 0", terms=terms + " alpha 0.9")
+    assert src[-1][2] == pytest.approx(pre[-1][2], rel=1e-12)
+    assert src[-1][2] > 1.0 - math.exp(-0.5)   # t = tau/2: BSO at alpha 0.9 relaxes faster than Stokes

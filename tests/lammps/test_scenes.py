@@ -153,3 +153,27 @@ def test_real_stiffness_and_extreme_adhesion_gain_no_energy(tmp_path, Ad, ratio)
         assert rows[-1][1] <= e0 * (1 + 1e-6)
     assert all(math.isfinite(e) for _, e in rows)
     assert "resolves the shortest collision" not in out
+
+
+@pytest.mark.parametrize("wall,message", [
+    ("zplane NULL NULL", "zplane NULL NULL defines no wall"),
+    ("cylinder w 0 0 1e-5", "cylinder axis w must be x, y or z"),
+    ("zplane 0.0 NULL stiff 3", "unknown keyword stiff"),
+])
+def test_bad_wall_input_is_named(tmp_path, wall, message):
+    with pytest.raises(RuntimeError, match=message):
+        wall_impact(tmp_path, wall, (0, 0, 1e-5), (0, 0, 0), nsteps=1)
+
+
+def test_bad_wall_material_is_named(tmp_path):
+    # The material check pair_coeff uses, applied to the wall's keywords.
+    text = WALL.replace("fix         wall all wall/jkr E rigid", "fix         wall all wall/jkr E -5")
+    with pytest.raises(RuntimeError, match=r"fix wall/jkr: wall Young's modulus E = -5 must be > 0 \(or rigid\)"):
+        lammps.run(text, tmp_path, dict(wall="zplane 0.0 NULL", x=0, y=0, z=1e-5, vx=0, vy=0, vz=0, e=0.5,
+                                        gamma=0.0, nsteps=1))
+
+
+def test_missing_pair_coefficient_is_named(tmp_path):
+    text = WALL.replace("e ${e} mu 0.3 gamma ${gamma} hysteresis 0.5\nfix", "e ${e} gamma ${gamma} hysteresis 0.5\nfix")
+    with pytest.raises(RuntimeError, match="pair_coeff jkr/rolling: missing sliding friction coefficient 'mu'"):
+        lammps.run(text, tmp_path, dict(wall="zplane 0 NULL", x=0, y=0, z=1e-5, vx=0, vy=0, vz=0, e=0.5, gamma=0.0, nsteps=1))
