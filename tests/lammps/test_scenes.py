@@ -177,3 +177,11 @@ def test_missing_pair_coefficient_is_named(tmp_path):
     text = WALL.replace("e ${e} mu 0.3 gamma ${gamma} hysteresis 0.5\nfix", "e ${e} gamma ${gamma} hysteresis 0.5\nfix")
     with pytest.raises(RuntimeError, match="pair_coeff jkr/rolling: missing sliding friction coefficient 'mu'"):
         lammps.run(text, tmp_path, dict(wall="zplane 0 NULL", x=0, y=0, z=1e-5, vx=0, vy=0, vz=0, e=0.5, gamma=0.0, nsteps=1))
+
+
+def test_settling_example_reaches_the_terminal_velocity(tmp_path):
+    # examples/settling/settling.in (the three styles together), shortened to 0.03 s = 20 tau_p:
+    # the cloud falls at the Stokes terminal velocity 8.175 mm/s (1 %) before any sphere lands.
+    text = (lammps.REPO / "examples" / "settling" / "settling.in").read_text()
+    r = lammps.results(lammps.run(text, tmp_path, dict(nsteps=200000)))
+    assert -r["vz"] == pytest.approx(1500 * 9.81 * 1e-8 / 18e-3, rel=0.01)
