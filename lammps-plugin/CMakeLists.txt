@@ -8,6 +8,7 @@ add_library(jkrflow MODULE
   pair_jkr_rolling.cpp
   fix_wall_jkr.cpp
   fix_fluid_force.cpp
+  compute_agglomerate.cpp
   material_input.cpp)
 target_link_libraries(jkrflow PRIVATE lammps_headers jkrflow_models)
 target_compile_definitions(jkrflow PRIVATE JKRFLOW_VERSION="${PROJECT_VERSION}")

@@ -25,6 +25,14 @@ class FixWallJKR : public Fix {
   double compute_scalar() override;
   double memory_usage() override;
 
+  // For compute agglomerate: whether local atom i is in contact with any wall of this fix.
+  bool touching(int i) const
+  {
+    for (int w = 0; w < nwall; w++)
+      if (history[i][w * PER_WALL] != 0.0) return true;
+    return false;
+  }
+
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;

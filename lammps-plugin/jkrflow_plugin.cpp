@@ -2,6 +2,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_agglomerate.h"
 #include "fix_fluid_force.h"
 #include "fix_wall_jkr.h"
 #include "pair_jkr_rolling.h"
@@ -10,6 +11,10 @@ using namespace LAMMPS_NS;
 
 static Pair *pair_jkr_rolling_creator(LAMMPS *lmp) { return new PairJKRRolling(lmp); }
 static Fix *fix_fluid_force_creator(LAMMPS *lmp, int argc, char **argv) { return new FixFluidForce(lmp, argc, argv); }
+static Compute *compute_agglomerate_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeAgglomerate(lmp, argc, argv);
+}
 static Fix *fix_wall_jkr_creator(LAMMPS *lmp, int argc, char **argv) { return new FixWallJKR(lmp, argc, argv); }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -35,5 +40,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "fluid/force";
   plugin.info = "jkrflow " JKRFLOW_VERSION ": drag, lift and fluid torque from a prescribed field or the CFD coupler";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_fluid_force_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "agglomerate";
+  plugin.info = "jkrflow " JKRFLOW_VERSION ": agglomerates from the contact graph, deposition, radial C_r/C";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_agglomerate_creator;
   (*register_plugin)(&plugin, lmp);
 }

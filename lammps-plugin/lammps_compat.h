@@ -35,3 +35,25 @@ inline void request_history_list(LAMMPS_NS::Neighbor *neighbor, Requestor *self,
 #else
 #define JKRFLOW_TRANSFER_HISTORY_ARGS double *source, double *target, int, int
 #endif
+
+// Comm's per-style entry points were merged into overloads of forward_comm/reverse_comm in 2022.
+#include "comm.h"
+#include "compute.h"
+namespace jkrflow {
+inline void forward_comm(LAMMPS_NS::Comm *comm, LAMMPS_NS::Compute *c)
+{
+#if JKRFLOW_LAMMPS_VERSION < 20220324
+  comm->forward_comm_compute(c);
+#else
+  comm->forward_comm(c);
+#endif
+}
+inline void reverse_comm(LAMMPS_NS::Comm *comm, LAMMPS_NS::Compute *c)
+{
+#if JKRFLOW_LAMMPS_VERSION < 20220324
+  comm->reverse_comm_compute(c);
+#else
+  comm->reverse_comm(c);
+#endif
+}
+}  // namespace jkrflow

@@ -9,13 +9,13 @@
 #include "material_input.h"
 #include "models/contact.h"
 
+#include "fix_neigh_history.h"
+#include "neigh_list.h"
 #include "pair.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
-class FixNeighHistory;
-
 class PairJKRRolling : public Pair {
  public:
   PairJKRRolling(class LAMMPS *);
@@ -41,6 +41,21 @@ class PairJKRRolling : public Pair {
   double youngs_modulus(int type) const { return material[type][type][Mat::E]; }
   double poisson_ratio(int type) const { return material[type][type][Mat::NU]; }
   double stiffness_reduction() const { return reduction; }
+
+  // For compute agglomerate: calls f(i, j) for every live contact (touch flag set by the last
+  // force computation: JKR contacts down to -deltaC in tension, Hertz ones while overlapping).
+  // i is owned, j owned or ghost; with newton_pair off a pair with a ghost appears on both ranks.
+  bool has_contacts() const { return list != nullptr && fix_history != nullptr && fix_history->firstflag; }
+  template <class F> void for_each_contact(F &&f) const
+  {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const int *touch = fix_history->firstflag[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++)
+        if (touch[jj]) f(i, jlist[jj] & NEIGHMASK);
+    }
+  }
 
  protected:
   // Input material per type (pair_coeff I I) or per explicitly given type pair (pair_coeff I J).
