@@ -11,6 +11,23 @@ add_library(jkrflow MODULE
   compute_agglomerate.cpp
   material_input.cpp)
 target_link_libraries(jkrflow PRIVATE lammps_headers jkrflow_models)
+
+# Run output (fix jkrflow/hdf5) needs parallel HDF5 (Debian: libhdf5-openmpi-dev); without it the
+# plugin builds and runs, and that one style is left out.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(HDF5_MPI IMPORTED_TARGET hdf5-openmpi)
+endif()
+if(HDF5_MPI_FOUND)
+  target_sources(jkrflow PRIVATE h5_file.cpp fix_jkrflow_hdf5.cpp)
+  target_link_libraries(jkrflow PRIVATE PkgConfig::HDF5_MPI)
+  target_compile_definitions(jkrflow PRIVATE JKRFLOW_HAVE_HDF5=1)
+  # HDF5 registers an atexit handler when first used; LAMMPS dlclose()s plugins before exit, which
+  # would unmap it (segfault at exit). Keep the plugin, and with it libhdf5, loaded.
+  target_link_options(jkrflow PRIVATE "LINKER:-z,nodelete")
+else()
+  message(WARNING "jkrflow: parallel HDF5 (pkg-config hdf5-openmpi) not found: fix jkrflow/hdf5 is left out")
+endif()
 target_compile_definitions(jkrflow PRIVATE JKRFLOW_VERSION="${PROJECT_VERSION}")
 target_compile_options(jkrflow PRIVATE -Wall -Wextra -Wno-unused-parameter)
 set_target_properties(jkrflow PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -38,6 +38,7 @@ class ComputeAgglomerate : public Compute {
   static const char *array_name(int j);
   int histogram_bins() const { return nhist; }
   bool has_radial() const { return radial_on; }
+  bool normalised_by_volume() const { return by_volume; }
   const jkrflow::agglomerate::Radial &radial_sections() const { return radial; }
 
  private:

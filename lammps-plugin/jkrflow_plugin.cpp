@@ -4,6 +4,9 @@
 
 #include "compute_agglomerate.h"
 #include "fix_fluid_force.h"
+#ifdef JKRFLOW_HAVE_HDF5
+#include "fix_jkrflow_hdf5.h"
+#endif
 #include "fix_wall_jkr.h"
 #include "pair_jkr_rolling.h"
 
@@ -15,6 +18,9 @@ static Compute *compute_agglomerate_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeAgglomerate(lmp, argc, argv);
 }
+#ifdef JKRFLOW_HAVE_HDF5
+static Fix *fix_hdf5_creator(LAMMPS *lmp, int argc, char **argv) { return new FixJkrflowHDF5(lmp, argc, argv); }
+#endif
 static Fix *fix_wall_jkr_creator(LAMMPS *lmp, int argc, char **argv) { return new FixWallJKR(lmp, argc, argv); }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -41,6 +47,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "jkrflow " JKRFLOW_VERSION ": drag, lift and fluid torque from a prescribed field or the CFD coupler";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_fluid_force_creator;
   (*register_plugin)(&plugin, lmp);
+
+#ifdef JKRFLOW_HAVE_HDF5
+  plugin.name = "jkrflow/hdf5";
+  plugin.info = "jkrflow " JKRFLOW_VERSION ": run output in one parallel HDF5 file (statistics, snapshots, parameters) + XDMF";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_hdf5_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "compute";
   plugin.name = "agglomerate";

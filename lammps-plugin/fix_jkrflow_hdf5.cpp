@@ -1,0 +1,304 @@
+/* -------------------------------------------------------------------------
+   jkrflow: fix jkrflow/hdf5 (see fix_jkrflow_hdf5.h and doc/fix_jkrflow_hdf5.rst).
+
+   Every record is flushed when written, so a run that stops (error, kill, wall-time limit)
+   leaves a file that opens with everything up to the last completed record.
+------------------------------------------------------------------------- */
+#include "fix_jkrflow_hdf5.h"
+
+#include "compute_agglomerate.h"
+#include "errors.h"
+#include "h5_file.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "group.h"
+#include "modify.h"
+#include "update.h"
+#include "version.h"
+
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+std::string snapshot_path(bigint step)
+{
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "/snapshots/%012lld", (long long) step);
+  return buf;
+}
+}  // namespace
+
+FixJkrflowHDF5::FixJkrflowHDF5(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), agg(nullptr), stats_every(0), snapshot_every(0), xdmf(true), initialised(false),
+    last_stats(-1), last_snapshot(-1)
+{
+  if (narg < 4) error->all(FLERR, "fix jkrflow/hdf5: expected a file name: fix ID group jkrflow/hdf5 FILE.h5 keyword values ...");
+  filename = arg[3];
+  int iarg = 4;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    auto need = [&](int n) {
+      if (iarg + n >= narg) error->all(FLERR, "fix jkrflow/hdf5: keyword '{}' needs {} value(s)", key, n);
+    };
+    if (key == "stats") {
+      need(2);
+      compute_id = arg[iarg + 1];
+      stats_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (stats_every <= 0) error->all(FLERR, "fix jkrflow/hdf5: stats interval = {} must be > 0", stats_every);
+      iarg += 3;
+    } else if (key == "snapshot") {
+      need(1);
+      snapshot_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (snapshot_every <= 0) error->all(FLERR, "fix jkrflow/hdf5: snapshot interval = {} must be > 0", snapshot_every);
+      iarg += 2;
+    } else if (key == "attribute") {
+      need(2);
+      attributes.emplace_back(arg[iarg + 1], arg[iarg + 2]);
+      iarg += 3;
+    } else if (key == "xdmf") {
+      need(1);
+      const std::string v = arg[iarg + 1];
+      if (v != "yes" && v != "no") error->all(FLERR, "fix jkrflow/hdf5: xdmf must be yes or no, not '{}'", v);
+      xdmf = v == "yes";
+      iarg += 2;
+    } else {
+      error->all(FLERR, "fix jkrflow/hdf5: unknown keyword '{}' (expected stats, snapshot, attribute or xdmf)", key);
+    }
+  }
+  if (stats_every == 0 && snapshot_every == 0)
+    error->all(FLERR, "fix jkrflow/hdf5: nothing to write: give 'stats COMPUTE-ID N' and/or 'snapshot K'");
+  nevery = stats_every && snapshot_every ? std::gcd(stats_every, snapshot_every) : stats_every + snapshot_every;
+  const std::size_t dot = filename.rfind('.');
+  xdmfname = (dot == std::string::npos || filename.find('/', dot) != std::string::npos ? filename : filename.substr(0, dot)) + ".xdmf";
+  guarded("opening the file", [&] { file = std::make_unique<jkrflow::h5::File>(filename, world); });
+}
+
+FixJkrflowHDF5::~FixJkrflowHDF5() = default;
+
+int FixJkrflowHDF5::setmask() { return END_OF_STEP; }
+
+template <class F> void FixJkrflowHDF5::guarded(const char *what, F &&f)
+{
+  try {
+    f();
+  } catch (std::exception &e) {
+    jkrflow::error_one(lmp, FLERR, "fix jkrflow/hdf5: {}: {}", what, e.what());
+  }
+}
+
+void FixJkrflowHDF5::init()
+{
+  agg = nullptr;
+  if (!compute_id.empty()) {
+    const int i = modify->find_compute(compute_id);
+    if (i < 0) error->all(FLERR, "fix jkrflow/hdf5: no compute with ID '{}' (stats keyword)", compute_id);
+    agg = dynamic_cast<ComputeAgglomerate *>(modify->compute[i]);
+    if (!agg) error->all(FLERR, "fix jkrflow/hdf5: compute '{}' is a {}, not an agglomerate (stats keyword)",
+                         compute_id, modify->compute[i]->style);
+  }
+}
+
+double FixJkrflowHDF5::sim_time() const
+{
+  return update->atime + double(update->ntimestep - update->atimestep) * update->dt;
+}
+
+void FixJkrflowHDF5::open_layout()
+{
+  auto &f = *file;
+  f.attribute("/", "jkrflow_version", std::string(JKRFLOW_VERSION));
+  f.attribute("/", "lammps_version", std::string(LAMMPS_VERSION));
+  f.attribute("/", "units", std::string(update->unit_style));
+  f.attribute("/", "timestep", update->dt);
+  f.attribute("/", "nprocs", double(comm->nprocs));
+  f.attribute("/", "group", std::string(group->names[igroup]));
+  f.group("/parameters");
+  for (const auto &a : attributes) {
+    if (utils::is_double(a.second))
+      f.attribute("/parameters", a.first, std::stod(a.second));
+    else
+      f.attribute("/parameters", a.first, a.second);
+  }
+  if (agg) {
+    f.group("/stats");
+    f.attribute("/stats", "compute", compute_id);
+    f.attribute("/stats", "every", double(stats_every));
+    f.series("/stats/step", 0, true);
+    f.series("/stats/time", 0);
+    for (int k = 0; k < ComputeAgglomerate::N_SCALARS; k++)
+      f.series(std::string("/stats/") + ComputeAgglomerate::vector_name(k), 0);
+    const int nh = agg->histogram_bins();
+    f.series("/stats/size_histogram", nh);
+    std::vector<double> sizes(nh);
+    std::iota(sizes.begin(), sizes.end(), 1.0);
+    f.attribute("/stats/size_histogram", "sizes", sizes);
+    f.attribute("/stats/size_histogram", "last_bin", std::string("sizes >= the last value"));
+    if (agg->has_radial()) {
+      const auto &r = agg->radial_sections();
+      f.group("/stats/radial");
+      f.attribute("/stats/radial", "axis", std::string(1, char('x' + r.axis)));
+      f.attribute("/stats/radial", "c1", r.c1);
+      f.attribute("/stats/radial", "c2", r.c2);
+      f.attribute("/stats/radial", "R", r.R);
+      f.attribute("/stats/radial", "norm", std::string(agg->normalised_by_volume() ? "volume" : "sections"));
+      std::vector<double> edges(r.nbins + 1);
+      for (int k = 0; k <= r.nbins; k++) edges[k] = double(k) / r.nbins;
+      f.attribute("/stats/radial", "r_edges", edges);
+      for (int c = ComputeAgglomerate::C_PARTICLES; c < ComputeAgglomerate::N_COLS; c++)
+        f.series(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c), r.nbins);
+    }
+  }
+  if (snapshot_every) {
+    f.group("/snapshots");
+    f.attribute("/snapshots", "every", double(snapshot_every));
+  }
+  f.flush();
+}
+
+void FixJkrflowHDF5::setup(int)
+{
+  if (!initialised) {
+    guarded("writing the layout", [&] { open_layout(); });
+    initialised = true;
+  }
+  end_of_step();
+}
+
+void FixJkrflowHDF5::end_of_step()
+{
+  const bigint step = update->ntimestep;
+  if (agg && step % stats_every == 0 && step != last_stats) {
+    guarded("writing statistics", [&] { write_stats(); });
+    last_stats = step;
+  }
+  if (snapshot_every && step % snapshot_every == 0 && step != last_snapshot) {
+    guarded("writing a snapshot", [&] { write_snapshot(); });
+    last_snapshot = step;
+  }
+}
+
+void FixJkrflowHDF5::write_stats()
+{
+  agg->compute_vector();
+  auto &f = *file;
+  const double step = double(update->ntimestep), t = sim_time();
+  f.append("/stats/step", &step);
+  f.append("/stats/time", &t);
+  for (int k = 0; k < ComputeAgglomerate::N_SCALARS; k++)
+    f.append(std::string("/stats/") + ComputeAgglomerate::vector_name(k), &agg->vector[k]);
+  f.append("/stats/size_histogram", agg->vector + ComputeAgglomerate::N_SCALARS);
+  if (agg->has_radial()) {
+    agg->compute_array();
+    const int nb = agg->radial_sections().nbins;
+    std::vector<double> row(nb);
+    for (int c = ComputeAgglomerate::C_PARTICLES; c < ComputeAgglomerate::N_COLS; c++) {
+      for (int k = 0; k < nb; k++) row[k] = agg->array[k][c];
+      f.append(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c), row.data());
+    }
+  }
+  f.flush();
+}
+
+void FixJkrflowHDF5::write_snapshot()
+{
+  if (agg) agg->compute_peratom();
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  std::vector<std::int64_t> id, aid, size, dep;
+  std::vector<double> x, v, r;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    id.push_back(atom->tag[i]);
+    for (int c = 0; c < 3; c++) {
+      x.push_back(atom->x[i][c]);
+      v.push_back(atom->v[i][c]);
+    }
+    r.push_back(atom->radius[i]);
+    if (agg) {
+      aid.push_back(std::int64_t(agg->array_atom[i][0]));
+      size.push_back(std::int64_t(agg->array_atom[i][1]));
+      dep.push_back(std::int64_t(agg->array_atom[i][2]));
+    }
+  }
+  const std::uint64_t n = id.size();
+  std::uint64_t offset = 0, total = 0;
+  MPI_Exscan(&n, &offset, 1, MPI_UINT64_T, MPI_SUM, world);
+  if (comm->me == 0) offset = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_UINT64_T, MPI_SUM, world);
+  // A rank without particles still takes part in the collective writes; HDF5 wants a buffer.
+  const double dz = 0.0;
+  const std::int64_t iz = 0;
+  auto dptr = [&](const std::vector<double> &a) { return a.empty() ? &dz : a.data(); };
+  auto iptr = [&](const std::vector<std::int64_t> &a) { return a.empty() ? &iz : a.data(); };
+
+  auto &f = *file;
+  const bigint step = update->ntimestep;
+  const std::string g = snapshot_path(step);
+  f.group(g);
+  f.attribute(g, "step", double(step));
+  f.attribute(g, "time", sim_time());
+  f.write_blocks(g + "/id", iptr(id), n, 0, offset, total);
+  f.write_blocks(g + "/position", dptr(x), n, 3, offset, total);
+  f.write_blocks(g + "/velocity", dptr(v), n, 3, offset, total);
+  f.write_blocks(g + "/radius", dptr(r), n, 0, offset, total);
+  if (agg) {
+    f.write_blocks(g + "/agglomerate", iptr(aid), n, 0, offset, total);
+    f.write_blocks(g + "/size", iptr(size), n, 0, offset, total);
+    f.write_blocks(g + "/deposited", iptr(dep), n, 0, offset, total);
+  }
+  f.flush();
+  snaps.push_back({step, sim_time(), bigint(total)});
+  if (xdmf && comm->me == 0) write_xdmf();
+}
+
+// The XDMF companion lists every snapshot as one time of a temporal collection of point clouds
+// whose data stay in the HDF5 file. Written whole to a temporary file and renamed, so a reader
+// never sees half of it.
+void FixJkrflowHDF5::write_xdmf() const
+{
+  const std::size_t slash = filename.rfind('/');
+  const std::string h5 = slash == std::string::npos ? filename : filename.substr(slash + 1);
+  const std::string tmp = xdmfname + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+        << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const Snap &s : snaps) {
+      const std::string g = h5 + ":" + snapshot_path(s.step);
+      const std::string n = std::to_string(s.n);
+      auto item = [&](const std::string &ds, const std::string &dims, bool integer) {
+        return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + (integer ? "Int" : "Float") +
+               "\" Precision=\"8\" Format=\"HDF\">" + g + "/" + ds + "</DataItem>";
+      };
+      auto attr = [&](const std::string &ds, bool vector, bool integer) {
+        out << "    <Attribute Name=\"" << ds << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
+            << "\" Center=\"Node\">" << item(ds, vector ? n + " 3" : n, integer) << "</Attribute>\n";
+      };
+      char time[32];
+      std::snprintf(time, sizeof(time), "%.17g", s.time);
+      out << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << time << "\"/>\n"
+          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\"/>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item("position", n + " 3", false) << "</Geometry>\n";
+      attr("velocity", true, false);
+      attr("radius", false, false);
+      attr("id", false, true);
+      if (agg) {
+        attr("agglomerate", false, true);
+        attr("size", false, true);
+        attr("deposited", false, true);
+      }
+      out << "   </Grid>\n";
+    }
+    out << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    if (!out) error->warning(FLERR, "fix jkrflow/hdf5: cannot write {}", tmp);
+  }
+  if (std::rename(tmp.c_str(), xdmfname.c_str()) != 0)
+    error->warning(FLERR, "fix jkrflow/hdf5: cannot rename {} to {}", tmp, xdmfname);
+}

@@ -1,0 +1,88 @@
+"""The paper's figures from run files (Haervig et al. 2018): the fraction of particles in
+agglomerates (Figs. 10, 15), the average number of particles per agglomerate (Figs. 7, 8, 16) and
+the radial number densities C_r/C per radial section (Figs. 5, 11-13, 17). Each function returns
+a matplotlib Figure whose lines and bars hold exactly the values of the files."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+SERIES = {
+    "fraction_in_agglomerates": "Fraction of particles in agglomerates",
+    "mean_size": "Average number of particles per agglomerate",
+    "fraction_deposited": "Fraction of particles deposited",
+}
+RADIAL_LABEL = {"C_agglomerates": "Agglomerate number density $C_r/C$",
+                "C_particles": "Particle number density $C_r/C$"}
+STYLES = ["-", "--", "-.", ":"]
+
+
+def run_label(run, key=None):
+    """'key = value' from the run's parameters when key is given and present, else its name."""
+    if key and key in run.params:
+        v = run.params[key]
+        return f"{key} = {v:g}" if isinstance(v, float) else f"{key} = {v}"
+    return run.name
+
+
+def series(runs, key, labels=None):
+    """One line per run of the statistic `key` against t+ (or t)."""
+    fig, ax = plt.subplots(figsize=(5.5, 4.0))
+    xlabel = None
+    for n, run in enumerate(runs):
+        t, xlabel = run.time_axis()
+        ax.plot(t, run.stats[key], STYLES[(n // 10) % len(STYLES)],
+                label=labels[n] if labels else run_label(run))
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(SERIES.get(key, key))
+    ax.set_ylim(bottom=0)
+    if len(runs) > 1:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def nearest_records(run, times):
+    """Indices of the records nearest to each of the given times (t+ when known, else s); the
+    last record when times is empty."""
+    t, _ = run.time_axis()
+    if not times:
+        return [len(t) - 1]
+    return [int(np.argmin(np.abs(t - x))) for x in times]
+
+
+def _bars(ax, run, which, record, title):
+    edges = run.r_edges()
+    ax.bar(edges[:-1], run.radial[which][record], width=np.diff(edges), align="edge",
+           edgecolor="black", color="0.75")
+    ax.axhline(1.0, color="black", lw=0.8, ls=":")
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("$r/R$")
+    ax.set_ylabel(RADIAL_LABEL[which])
+    ax.set_title(title, fontsize=9)
+
+
+def radial(run, which="C_agglomerates", times=(25, 50, 75, 100)):
+    """C_r/C bars per radial section at the records nearest to `times` (Figs. 11-13)."""
+    records = nearest_records(run, list(times))
+    t, _ = run.time_axis()
+    unit = "$t^+$" if run.t_plus() is not None else "$t$"
+    fig, axes = plt.subplots(1, len(records), figsize=(3.0 * len(records), 3.2), squeeze=False)
+    for n, (ax, rec) in enumerate(zip(axes[0], records)):
+        _bars(ax, run, which, rec, f"({chr(97 + n)}) {unit} = {t[rec]:.3g}")
+    fig.tight_layout()
+    return fig, records
+
+
+def radial_runs(runs, which="C_agglomerates", time=None, labels=None):
+    """C_r/C bars of several runs at one time, one panel per run (Figs. 5, 17)."""
+    fig, axes = plt.subplots(1, len(runs), figsize=(3.0 * len(runs), 3.2), squeeze=False)
+    records = []
+    for n, (ax, run) in enumerate(zip(axes[0], runs)):
+        rec = nearest_records(run, [] if time is None else [time])[0]
+        records.append(rec)
+        label = labels[n] if labels else run_label(run)
+        _bars(ax, run, which, rec, f"({chr(97 + n)}) {label}")
+    fig.tight_layout()
+    return fig, records
