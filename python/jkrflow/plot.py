@@ -6,7 +6,8 @@ Ad sweep).
 RUN is a run's .h5 file or a folder holding one. Writes into OUT (default: the first RUN's folder)
 fraction.png, mean_size.png, deposited.png and, when the runs have radial sections,
 radial_agglomerates.png and radial_particles.png (one run: panels at --times; several runs: one
-panel per run at the last of --times).
+panel per run at the last of --times). Runs shorter than --times get panels at 1/4, 1/2, 3/4
+and the end of the run.
 """
 import argparse
 import pathlib

@@ -44,11 +44,12 @@ def series(runs, key, labels=None):
 
 
 def nearest_records(run, times):
-    """Indices of the records nearest to each of the given times (t+ when known, else s); the
-    last record when times is empty."""
+    """Indices of the records nearest to each of the given times (t+ when known, else s). When
+    no times are given or some lie beyond the run: the records at 1/4, 1/2, 3/4 and all of it."""
     t, _ = run.time_axis()
-    if not times:
-        return [len(t) - 1]
+    n = len(t)
+    if not times or max(times) > t[-1] * (1 + 1e-9):
+        return sorted({max(0, (n * k) // 4 - 1) for k in (1, 2, 3, 4)})
     return [int(np.argmin(np.abs(t - x))) for x in times]
 
 
@@ -64,11 +65,12 @@ def _bars(ax, run, which, record, title):
 
 
 def radial(run, which="C_agglomerates", times=(25, 50, 75, 100)):
-    """C_r/C bars per radial section at the records nearest to `times` (Figs. 11-13)."""
-    records = nearest_records(run, list(times))
+    """C_r/C bars per radial section at the records nearest to `times` (Figs. 11-13; see
+    nearest_records for runs that end earlier)."""
+    records = nearest_records(run, list(times or []))
     t, _ = run.time_axis()
     unit = "$t^+$" if run.t_plus() is not None else "$t$"
-    fig, axes = plt.subplots(1, len(records), figsize=(3.0 * len(records), 3.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(records), figsize=(3.0 * len(records), 3.2), squeeze=False, sharey=True)
     for n, (ax, rec) in enumerate(zip(axes[0], records)):
         _bars(ax, run, which, rec, f"({chr(97 + n)}) {unit} = {t[rec]:.3g}")
     fig.tight_layout()
@@ -77,10 +79,10 @@ def radial(run, which="C_agglomerates", times=(25, 50, 75, 100)):
 
 def radial_runs(runs, which="C_agglomerates", time=None, labels=None):
     """C_r/C bars of several runs at one time, one panel per run (Figs. 5, 17)."""
-    fig, axes = plt.subplots(1, len(runs), figsize=(3.0 * len(runs), 3.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(runs), figsize=(3.0 * len(runs), 3.2), squeeze=False, sharey=True)
     records = []
     for n, (ax, run) in enumerate(zip(axes[0], runs)):
-        rec = nearest_records(run, [] if time is None else [time])[0]
+        rec = nearest_records(run, [] if time is None else [time])[-1]
         records.append(rec)
         label = labels[n] if labels else run_label(run)
         _bars(ax, run, which, rec, f"({chr(97 + n)}) {label}")

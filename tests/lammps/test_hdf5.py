@@ -1,0 +1,211 @@
+"""fix jkrflow/hdf5 and the plots (issue 5): the file holds exactly what compute agglomerate
+produced (checked against LAMMPS's own thermo, fix ave/time and dump output of the same run), on
+1 and 2 ranks; a killed run leaves a readable file with its completed records; the XDMF companion
+points at datasets that exist; the plotted series are the file's data."""
+import os
+import pathlib
+import signal
+import subprocess
+import time
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+import pytest
+
+from jkrflow import h5, lammps, plot, plots
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLE = (REPO / "examples" / "agglomeration" / "agglomeration.in").read_text()
+EXTRA = """
+fix         rad all ave/time ${every} 1 ${every} c_agg[2] c_agg[3] c_agg[4] c_agg[5] mode vector file radial.txt format " %.17g"
+dump        snap all custom ${snap} snap.dump id x y z vx vy vz radius c_agg[1] c_agg[2] c_agg[3]
+dump_modify snap sort id format float %.17g
+"""
+SHORT = dict(nsteps=10000, every=500, snap=5000)
+
+
+def example_with_checks():
+    return EXAMPLE.replace("run         ${nsteps}", EXTRA + "run         ${nsteps}")
+
+
+def thermo_rows(log):
+    """The numeric thermo rows of a log (step + the 8 compute agglomerate scalars)."""
+    rows = []
+    for line in pathlib.Path(log).read_text().splitlines():
+        w = line.split()
+        if len(w) == 9 and all(_isnum(x) for x in w):
+            rows.append([float(x) for x in w])
+    return np.array(rows)
+
+
+def _isnum(s):
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return False
+
+
+@pytest.fixture(scope="module", params=[1, 2])
+def run_dir(request, tmp_path_factory):
+    d = tmp_path_factory.mktemp(f"hdf5_np{request.param}")
+    lammps.run(example_with_checks(), d, SHORT, nprocs=request.param)
+    return d
+
+
+def test_stats_equal_thermo_and_ave_time(run_dir):
+    run = h5.load(run_dir)
+    th = thermo_rows(run_dir / "log.lammps")
+    assert len(th) == 21                                   # steps 0, 500, ..., 10000
+    assert run.stats["step"].tolist() == th[:, 0].astype(int).tolist()
+    for k, name in enumerate(h5.SCALARS):
+        # thermo prints %.17g: the round trip is exact
+        assert run.stats[name].tolist() == th[:, 1 + k].tolist(), name
+    assert run.stats["time"] == pytest.approx(th[:, 0] * 1e-8, rel=1e-12)
+    assert run.stats["fraction_in_agglomerates"][-1] > 0.1   # the scene does agglomerate
+    # Radial profiles against fix ave/time (mode vector, one block of 10 rows per record).
+    rows = [ln.split() for ln in (run_dir / "radial.txt").read_text().splitlines() if not ln.startswith("#")]
+    blocks = np.array([[float(x) for x in r[1:]] for r in rows if len(r) == 5]).reshape(-1, 10, 4)
+    for c, name in enumerate(h5.RADIAL):
+        assert np.array_equal(run.radial[name], blocks[:, :, c]), name
+    assert run.r_edges().tolist() == [k / 10 for k in range(11)]
+
+
+def test_snapshots_equal_dump(run_dir):
+    run = h5.load(run_dir)
+    assert run.snapshot_steps == [0, 5000, 10000]
+    text = (run_dir / "snap.dump").read_text().split("ITEM: TIMESTEP\n")[1:]
+    for step, block in zip(run.snapshot_steps, text):
+        lines = block.splitlines()
+        assert int(lines[0]) == step
+        n = int(lines[2])
+        data = np.array([[float(x) for x in ln.split()] for ln in lines[8:8 + n]])
+        s = run.snapshot(step)
+        assert s["id"].tolist() == data[:, 0].astype(int).tolist()
+        assert np.array_equal(s["position"], data[:, 1:4])
+        assert np.array_equal(s["velocity"], data[:, 4:7])
+        assert np.array_equal(s["radius"], data[:, 7])
+        assert s["agglomerate"].tolist() == data[:, 8].astype(int).tolist()
+        assert s["size"].tolist() == data[:, 9].astype(int).tolist()
+        assert s["deposited"].tolist() == data[:, 10].astype(int).tolist()
+        # The global size histogram of the same step counts the per-atom agglomerates.
+        rec = run.stats["step"].tolist().index(step)
+        capped = np.minimum(s["size"], 10)
+        hist = [len(np.unique(s["agglomerate"][capped == k])) for k in range(1, 11)]
+        assert run.stats["size_histogram"][rec].tolist() == hist
+
+
+def test_parameters_and_xdmf(run_dir):
+    run = h5.load(run_dir)
+    assert run.params["U"] == 0.1 and run.params["D"] == 2.0e-4 and run.params["scene"] == "dry_pipe"
+    assert run.attrs["units"] == "si" and run.attrs["timestep"] == 1e-8
+    assert run.t_plus() == pytest.approx(run.stats["time"] * 0.1 / 2e-4, rel=1e-14)
+    root = ET.parse(run_dir / "agglomeration.xdmf").getroot()
+    grids = root.findall("./Domain/Grid/Grid")
+    assert [float(g.find("Time").get("Value")) for g in grids] == pytest.approx([0.0, 5e-5, 1e-4], rel=1e-12)
+    with h5py.File(run.path, "r") as f:
+        for item in root.iter("DataItem"):
+            fname, path = item.text.split(":")
+            assert fname == run.path.name
+            dims = tuple(int(x) for x in item.get("Dimensions").split())
+            assert f[path].shape == dims, path
+
+
+def test_plots_hold_the_file_data(run_dir, tmp_path):
+    run = h5.load(run_dir)
+    written = plot.write_figures([run], tmp_path, times=[5, 10, 25])
+    assert sorted(p.name for p in written) == sorted(["fraction.png", "mean_size.png", "deposited.png",
+                                                      "radial_agglomerates.png", "radial_particles.png"])
+    for p in written:
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
+    t_plus = run.t_plus()
+    for key in ("fraction_in_agglomerates", "mean_size"):
+        fig = plots.series([run], key)
+        (line,) = fig.axes[0].lines
+        assert np.array_equal(line.get_xdata(), t_plus)
+        assert np.array_equal(line.get_ydata(), run.stats[key])
+        assert fig.axes[0].get_xlabel() == r"$t^+ = tU/D$"
+    fig, records = plots.radial(run, "C_agglomerates", times=[5, 10, 25])
+    assert records == [int(np.argmin(np.abs(t_plus - x))) for x in (5, 10, 25)]
+    for ax, rec in zip(fig.axes, records):
+        heights = [b.get_height() for b in ax.patches]
+        assert heights == run.radial["C_agglomerates"][rec].tolist()
+
+
+def test_overlay_of_a_sweep(tmp_path):
+    # Two runs of an Ad-like sweep (gamma): one figure, one labelled line per run.
+    runs = []
+    for gamma in (0.05, 0.5):
+        d = tmp_path / f"gamma{gamma}"
+        lammps.run(EXAMPLE, d, dict(SHORT, gamma=gamma, snap=10000))
+        runs.append(h5.load(d))
+    assert plot.main([str(tmp_path / "gamma0.05"), str(tmp_path / "gamma0.5"), "-o", str(tmp_path / "fig"),
+                      "--label", "gamma"]) == 0
+    assert (tmp_path / "fig" / "fraction.png").exists()
+    fig = plots.series(runs, "fraction_in_agglomerates", [plots.run_label(r, "gamma") for r in runs])
+    assert [ln.get_label() for ln in fig.axes[0].lines] == ["gamma = 0.05", "gamma = 0.5"]
+    for ln, r in zip(fig.axes[0].lines, runs):
+        assert np.array_equal(ln.get_ydata(), r.stats["fraction_in_agglomerates"])
+    # more adhesion, more agglomeration (v_s grows as gamma^(5/6): 0.5 sticks at these speeds)
+    assert runs[1].stats["fraction_in_agglomerates"][-1] > runs[0].stats["fraction_in_agglomerates"][-1]
+
+
+def test_killed_run_leaves_completed_records(tmp_path):
+    # A long run killed with SIGKILL after some records: the file opens and holds every record
+    # whose thermo line (printed after the record is written and flushed) was seen.
+    (tmp_path / "in.lmp").write_text(EXAMPLE)
+    cmd = [lammps.lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", "in.lmp", "-var", "plugin",
+           lammps.plugin_path(), "-var", "nsteps", "100000000", "-var", "every", "200", "-var", "snap", "1000"]
+    proc = subprocess.Popen(cmd, cwd=tmp_path, env=dict(os.environ, **lammps.MPI_ENV), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.time() + 120
+        seen = np.zeros((0, 9))
+        while time.time() < deadline:
+            time.sleep(0.01)
+            if (tmp_path / "log.lammps").exists():
+                seen = thermo_rows(tmp_path / "log.lammps")
+                if len(seen) >= 12:
+                    break
+        proc.send_signal(signal.SIGKILL)
+    finally:
+        proc.wait(timeout=30)
+    assert proc.returncode == -signal.SIGKILL
+    assert len(seen) >= 12
+    run = h5.load(tmp_path)
+    n = len(seen)
+    assert len(run.stats["step"]) >= n
+    assert run.stats["step"][:n].tolist() == seen[:, 0].astype(int).tolist()
+    assert run.stats["mean_size"][:n].tolist() == seen[:, 3].tolist()
+    assert all(s % 1000 == 0 for s in run.snapshot_steps) and len(run.snapshot_steps) >= 2
+    assert len(run.snapshot(run.snapshot_steps[1])["id"]) == 1360
+
+
+BAD = """
+plugin load ${plugin}
+units       si
+atom_style  sphere
+atom_modify map array
+comm_modify vel yes
+region      box block 0 1e-4 0 1e-4 0 1e-4
+create_box  1 box
+create_atoms 1 single 5e-5 5e-5 5e-5
+pair_style  jkr/rolling
+pair_coeff  * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.0
+compute     agg all agglomerate
+${line}
+run 0
+"""
+
+
+@pytest.mark.parametrize("line,message", [
+    ("fix out all jkrflow/hdf5 out.h5 stats agg 10 colour red", "unknown keyword 'colour'"),
+    ("fix out all jkrflow/hdf5 out.h5", "nothing to write"),
+    ("fix out all jkrflow/hdf5 out.h5 stats nosuch 10", "no compute with ID 'nosuch'"),
+    ("fix out all jkrflow/hdf5 out.h5 stats agg 0", "stats interval = 0 must be > 0"),
+    ("fix out all jkrflow/hdf5 /nonexistent/dir/out.h5 snapshot 10", "cannot be created"),
+])
+def test_bad_input_is_named(tmp_path, line, message):
+    with pytest.raises(RuntimeError, match=message):
+        lammps.run(BAD.replace("${line}", line), tmp_path)
