@@ -143,7 +143,8 @@ double FixWallJKR::wall_distance(int w, const double *x, double *n) const
     n[axis] = -1.0;
     return hi - x[axis];
   }
-  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  // c1, c2 are the other two coordinates in x, y, z order, as for LAMMPS's region cylinder.
+  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
   const double d1 = x[a1] - c1, d2 = x[a2] - c2;
   const double rho = std::sqrt(d1 * d1 + d2 * d2);
   if (rho == 0.0) return rcyl;   // on the axis: the normal is arbitrary, the distance is R

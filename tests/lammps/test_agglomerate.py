@@ -21,6 +21,7 @@ atom_style  sphere
 atom_modify map array
 comm_modify vel yes
 processors  ${px} 1 1
+newton      ${newton}
 boundary    p p f
 region      box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4
 create_box  1 box
@@ -54,7 +55,7 @@ def scene():
     return comps
 
 
-def run_scene(tmp_path, nprocs):
+def run_scene(tmp_path, nprocs, newton="on"):
     comps = scene()
     lines = []
     for _, atoms, _ in comps:
@@ -75,15 +76,16 @@ run         0
 print "JKRFLOW_RESULT {' '.join(f'v{k} $(c_agg[{k}])' for k in range(1, nvec + 1))}"
 print "JKRFLOW_RESULT {' '.join(f'a{k} $(c_agg[{k}][5])' for k in range(1, 11))}"
 """
-    out = lammps.run(text, tmp_path, dict(px=nprocs), nprocs=nprocs)
+    out = lammps.run(text, tmp_path, dict(px=nprocs, newton=newton), nprocs=nprocs)
     res = lammps.results(out)
     rows = np.loadtxt(tmp_path / "agg.dump", skiprows=9)
     return comps, res, rows
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_constructed_agglomerates_are_exact(tmp_path, nprocs):
-    comps, res, rows = run_scene(tmp_path, nprocs)
+@pytest.mark.parametrize("nprocs,newton", [(1, "on"), (2, "on"), (2, "off")])
+def test_constructed_agglomerates_are_exact(tmp_path, nprocs, newton):
+    # newton off: a contact with a ghost is held by both ranks and must count once.
+    comps, res, rows = run_scene(tmp_path, nprocs, newton)
     # Expected, from the construction: agglomerate ID = smallest atom ID of its members.
     tag, expect_id, expect_size, expect_dep = 1, [], [], []
     sizes, deposited, contacts = [], 0, 0
@@ -157,7 +159,7 @@ def test_contact_in_tension_is_an_agglomerate_down_to_minus_deltaC(tmp_path, npr
     Estar = theory.effective_modulus(E, NU, E, NU)
     _, _, dC = theory.jkr_scales(D / 4, Estar, GAMMA)
     x1 = -S / 2
-    res = lammps.results(lammps.run(TENSION, tmp_path, dict(px=nprocs, x1=x1, x2=x1 + S, x3=x1 + D + 0.5 * dC,
+    res = lammps.results(lammps.run(TENSION, tmp_path, dict(px=nprocs, newton="on", x1=x1, x2=x1 + S, x3=x1 + D + 0.5 * dC,
                                                            x4=x1 + D + 1.01 * dC), nprocs=nprocs))
     assert (res["touching_n"], res["touching_c"]) == (1, 1)
     assert (res["inside_n"], res["inside_c"], res["inside_single"]) == (1, 1, 0)

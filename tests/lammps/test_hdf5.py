@@ -114,7 +114,7 @@ def test_parameters_and_xdmf(run_dir):
 
 def test_plots_hold_the_file_data(run_dir, tmp_path):
     run = h5.load(run_dir)
-    written = plot.write_figures([run], tmp_path, times=[5, 10, 25])
+    written = plot.write_figures([run], tmp_path, times=[0.01, 0.02, 0.04])
     assert sorted(p.name for p in written) == sorted(["fraction.png", "mean_size.png", "deposited.png",
                                                       "radial_agglomerates.png", "radial_particles.png"])
     for p in written:
@@ -126,8 +126,11 @@ def test_plots_hold_the_file_data(run_dir, tmp_path):
         assert np.array_equal(line.get_xdata(), t_plus)
         assert np.array_equal(line.get_ydata(), run.stats[key])
         assert fig.axes[0].get_xlabel() == r"$t^+ = tU/D$"
-    fig, records = plots.radial(run, "C_agglomerates", times=[5, 10, 25])
-    assert records == [int(np.argmin(np.abs(t_plus - x))) for x in (5, 10, 25)]
+    assert t_plus[-1] == pytest.approx(0.05, rel=1e-12)    # 1e-4 s at U/D = 500 1/s
+    fig, records = plots.radial(run, "C_agglomerates", times=[0.01, 0.02, 0.04])
+    assert records == [4, 8, 16]                          # records every 0.0025 in t+
+    # times beyond the run (the paper's 25..100): panels at 1/4, 1/2, 3/4 and the end instead
+    assert plots.nearest_records(run, [25, 50, 75, 100]) == [4, 9, 14, 20]
     for ax, rec in zip(fig.axes, records):
         heights = [b.get_height() for b in ax.patches]
         assert heights == run.radial["C_agglomerates"][rec].tolist()
