@@ -46,5 +46,5 @@ print(f"| {np_} | {none:.3f} | {every:.3f} | {call*1e3:.2f} | {call/(1000*none/n
 PY
   tail -1 "$OUT/agglomerate.md"
 done
-grep -h 'JKRFLOW_RESULT' "$WORK"/log.1.every.1 | head -1 >> "$OUT/agglomerate.md" || true
+grep -h '^JKRFLOW_RESULT' "$WORK"/log.1.every.1 | head -1 >> "$OUT/agglomerate.md" || true
 echo "wrote $OUT/agglomerate.md"
