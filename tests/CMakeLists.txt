@@ -45,6 +45,24 @@ target_link_libraries(coupler_spawn_not_mpi PRIVATE jkrcoupler)
 add_test(NAME coupler.spawn_of_non_mpi_program_ends_with_error COMMAND $<TARGET_FILE:coupler_spawn_not_mpi>)
 set_tests_properties(coupler.spawn_of_non_mpi_program_ends_with_error PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}"
   TIMEOUT 60 PASS_REGULAR_EXPRESSION "starting the solver '[^']*sleep' \\(MPI_Comm_spawn\\) did not finish within 3 s")
+# M x N routing: pure unit tests, then the exchange over a real intercommunicator (DEM x CFD ranks).
+add_executable(test_routing coupler/test_routing.cpp)
+target_link_libraries(test_routing PRIVATE jkrcoupler GTest::gtest_main)
+gtest_discover_tests(test_routing TEST_PREFIX "unit.")
+add_executable(coupler_exchange_peer coupler/exchange_peer.cpp)
+target_link_libraries(coupler_exchange_peer PRIVATE jkrcoupler)
+add_executable(test_exchange coupler/test_exchange.cpp)
+target_link_libraries(test_exchange PRIVATE jkrcoupler GTest::gtest)
+target_compile_definitions(test_exchange PRIVATE JKRFLOW_EXCHANGE_PEER="$<TARGET_FILE:coupler_exchange_peer>")
+add_dependencies(test_exchange coupler_exchange_peer)
+foreach(np 1 2)
+  foreach(ncfd 1 2)
+    add_test(NAME coupler.exchange.${np}x${ncfd}
+             COMMAND ${MPIEXEC_BIN} -np ${np} --oversubscribe $<TARGET_FILE:test_exchange>)
+    set_tests_properties(coupler.exchange.${np}x${ncfd} PROPERTIES TIMEOUT 120
+                         ENVIRONMENT "${JKRFLOW_MPI_ENV};JKRFLOW_TEST_NCFD=${ncfd}")
+  endforeach()
+endforeach()
 # Without mpirun: LAMMPS run as a plain program (a singleton) spawns the solver too.
 add_test(NAME coupler.OneChild.singleton COMMAND $<TARGET_FILE:test_spawn_hello> --gtest_filter=SpawnHello.OneChild)
 set_tests_properties(coupler.OneChild.singleton PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 120)
