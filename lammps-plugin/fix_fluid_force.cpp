@@ -46,7 +46,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), re_max_local(0.0)
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), in_setup(false), re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -226,11 +226,18 @@ void FixFluidForce::check_time_step()
                    "{:.4g}: the drag relaxation is resolved with only {:.1f} steps", dt, dt_fraction, all, all / dt);
 }
 
+// The interval average is the momentum the fluid force handed to each particle over the interval,
+// divided by the interval: with velocity Verlet a force computed at step k kicks half at the end of
+// step k and half at the start of step k+1, so the average over steps 1..N is
+// (F_0/2 + F_1 + ... + F_{N-1} + F_N/2) / N and m (v_N - v_0) = N dt F_avg exactly. A run's setup
+// force opens an interval (its half counts) unless an interval is under way (a run continues).
 void FixFluidForce::setup(int vflag)
 {
   check_time_step();
   first_step = true;
+  in_setup = true;
   post_force(vflag);
+  in_setup = false;
 }
 
 void FixFluidForce::post_force(int)
@@ -241,7 +248,7 @@ void FixFluidForce::post_force(int)
     case SCHILLER_NAUMANN: eval<SCHILLER_NAUMANN>(); break;
     default: eval<BSO>(); break;
   }
-  nsum++;
+  if (!in_setup) nsum++;
   // The largest Re_p since the last check against the lift fits' bound: one reduction every
   // RE_CHECK_EVERY steps (and at the first step of a run) until it has warned.
   if ((lift_shear || lift_rotation) && !warned_re && (first_step || update->ntimestep % RE_CHECK_EVERY == 0)) {
@@ -268,7 +275,10 @@ template <int DRAG> void FixFluidForce::eval()
   double **src = prescribed ? nullptr : source->array_atom;
   const double three_pi_mu = 3.0 * jkrflow::lift::pi * mu;
   double tot[3] = {0.0, 0.0, 0.0}, w2max = 0.0, dmax = 0.0;
-  const double inv_n = 1.0 / (nsum + 1);   // the average includes this step
+  // setup() of a fresh interval: the half of this force that kicks in the interval's first step;
+  // setup() within an interval: the force is the last one already counted; a step: add it.
+  const int open = in_setup ? (nsum == 0 ? 1 : 0) : 2;
+  const double inv_n = in_setup ? (nsum > 0 ? 1.0 / nsum : 0.0) : 1.0 / (nsum + 1);
 
   for (int i = 0; i < nlocal; i++) {
     double *out = array_atom[i];
@@ -346,8 +356,9 @@ template <int DRAG> void FixFluidForce::eval()
       torque[i][c] += T[c];
       out[FX + c] = F[c];
       out[TQ + c] = T[c];
-      fsum[i][c] += F[c];
-      out[AVG + c] = fsum[i][c] * inv_n;
+      if (open == 1) fsum[i][c] = 0.5 * F[c];
+      else if (open == 2) fsum[i][c] += F[c];
+      out[AVG + c] = (fsum[i][c] - 0.5 * F[c]) * inv_n;
       tot[c] += F[c];
     }
   }
@@ -358,7 +369,9 @@ template <int DRAG> void FixFluidForce::eval()
 void FixFluidForce::reset_average()
 {
   nsum = 0;
-  for (int i = 0; i < atom->nlocal; i++) fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+  double **out = array_atom;
+  for (int i = 0; i < atom->nlocal; i++)   // the last force's second half kicks in the new interval
+    for (int c = 0; c < 3; c++) fsum[i][c] = 0.5 * out[i][FX + c];
 }
 
 // fix_modify ID reset_average: start a new averaging interval (what the coupler does in code).

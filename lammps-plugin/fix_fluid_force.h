@@ -31,8 +31,9 @@ class FixFluidForce : public Fix {
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
 
-  // The coupling interval's average (for fix cfd/couple): array_atom columns 4-6 hold the mean
-  // fluid force on each atom since the last reset, over average_steps() steps.
+  // The coupling interval's average (for fix cfd/couple): array_atom columns 4-6 hold the fluid
+  // impulse on each atom since the last reset divided by average_steps() steps of dt (setup()
+  // explains the half-step weights), so m dv = N dt F_avg exactly under velocity Verlet.
   void reset_average();
   int average_steps() const { return nsum; }
 
@@ -62,6 +63,7 @@ class FixFluidForce : public Fix {
   int nsum;
   double total[3];                 // fluid force on the group this step (this rank)
   bool warned_re, first_step;
+  bool in_setup;                   // post_force called from setup()
   double re_max_local;             // largest Re_p of this rank's particles since the last check
   static constexpr int RE_CHECK_EVERY = 100;
 

@@ -161,9 +161,10 @@ def test_works_together_with_jkr_rolling(tmp_path):
 
 
 def test_interval_average_is_the_momentum_handed_over(tmp_path):
-    # The per-atom average (columns 4-6) over the N + 1 force evaluations of a run (setup included):
-    # with velocity Verlet, m (v_N - v_0) = dt (sum F - (F_0 + F_N)/2), so the average times the
-    # evaluations equals the momentum gained plus the two half end terms (1e-9 relative: round-off).
+    # The per-atom average (columns 4-6) is the fluid impulse of the run's N steps over N dt: with
+    # velocity Verlet, m (v_N - v_0) = dt (F_0/2 + F_1 + ... + F_{N-1} + F_N/2) = N dt F_avg
+    # (1e-9 relative: round-off). What fix cfd/couple hands to the fluid is exactly what the
+    # particles received.
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
     extra = "variable favg equal f_ff[1][4]\nvariable finst equal f_ff[1][1]"
     text = ONE.replace("${extra}", extra).replace("thermo_style custom step time v_vx1",
@@ -176,7 +177,8 @@ def test_interval_average_is_the_momentum_handed_over(tmp_path):
     rows = [l.split() for l in out.split("Loop time")[0].splitlines() if l.split()[:1] in (["0"], [str(n)])]
     F0, (favg, FN, vN) = float(rows[0][3]), [float(x) for x in rows[-1][2:5]]
     m = theory.sphere_mass(1e-5, 2500.0)
-    assert dt * (favg * (n + 1) - 0.5 * (F0 + FN)) == pytest.approx(m * vN, rel=1e-9)
+    assert F0 != FN
+    assert n * dt * favg == pytest.approx(m * vN, rel=1e-9)
 
 
 def test_high_particle_reynolds_number_is_warned_about_once(tmp_path):
@@ -188,8 +190,8 @@ def test_high_particle_reynolds_number_is_warned_about_once(tmp_path):
 
 
 def test_fix_modify_reset_average_starts_a_new_interval(tmp_path):
-    # Two runs with a reset between them: the average then covers only the second run's
-    # evaluations (its setup + N steps), and matches that run's momentum balance (1e-9).
+    # Two runs with a reset between them: the average then covers only the second run's N steps,
+    # and N dt F_avg is that run's momentum gain (1e-9).
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
     dt, n = tau / 1000, 500
     extra = "variable favg equal f_ff[1][4]\nvariable finst equal f_ff[1][1]"
@@ -204,7 +206,7 @@ def test_fix_modify_reset_average_starts_a_new_interval(tmp_path):
     rows = [l.split() for l in second.splitlines() if l.split()[:1] in ([str(n)], [str(2 * n)])]
     (F0, v0), (favg, FN, vN) = (float(rows[0][3]), float(rows[0][4])), [float(x) for x in rows[-1][2:5]]
     m = theory.sphere_mass(1e-5, 2500.0)
-    assert dt * (favg * (n + 1) - 0.5 * (F0 + FN)) == pytest.approx(m * (vN - v0), rel=1e-9)
+    assert n * dt * favg == pytest.approx(m * (vN - v0), rel=1e-9)
 
 
 def test_source_fix_with_bso_matches_the_prescribed_field(tmp_path):
