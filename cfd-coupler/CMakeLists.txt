@@ -1,6 +1,6 @@
 # cfd-coupler: the DEM <-> CFD exchange library (MPI only in its interface).
 find_package(Threads REQUIRED)
-add_library(jkrcoupler SHARED src/intercomm.cpp src/watchdog.cpp src/routing.cpp src/exchange.cpp)
+add_library(jkrcoupler SHARED src/intercomm.cpp src/watchdog.cpp src/routing.cpp src/exchange.cpp src/session.cpp)
 target_include_directories(jkrcoupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(jkrcoupler PUBLIC MPI::MPI_CXX PRIVATE Threads::Threads)
 target_compile_options(jkrcoupler PRIVATE -Wall -Wextra)

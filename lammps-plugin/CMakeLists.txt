@@ -9,8 +9,9 @@ add_library(jkrflow MODULE
   fix_wall_jkr.cpp
   fix_fluid_force.cpp
   compute_agglomerate.cpp
+  fix_cfd_couple.cpp
   material_input.cpp)
-target_link_libraries(jkrflow PRIVATE lammps_headers jkrflow_models)
+target_link_libraries(jkrflow PRIVATE lammps_headers jkrflow_models jkrcoupler)
 
 # Run output (fix jkrflow/hdf5) needs parallel HDF5 (Debian: libhdf5-openmpi-dev); without it the
 # plugin builds and runs, and that one style is left out.

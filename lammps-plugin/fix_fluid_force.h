@@ -36,6 +36,8 @@ class FixFluidForce : public Fix {
   // explains the half-step weights), so m dv = N dt F_avg exactly under velocity Verlet.
   void reset_average();
   int average_steps() const { return nsum; }
+  double fluid_density() const { return rho_f; }
+  double fluid_viscosity() const { return mu; }
 
   // Per-atom output columns (array_atom, 1-based in the input): 1-3 fluid force, 4-6 its average
   // over the coupling interval, 7-9 fluid torque.

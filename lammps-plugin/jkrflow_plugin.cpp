@@ -3,6 +3,7 @@
 #include "version.h"
 
 #include "compute_agglomerate.h"
+#include "fix_cfd_couple.h"
 #include "fix_fluid_force.h"
 #ifdef JKRFLOW_HAVE_HDF5
 #include "fix_jkrflow_hdf5.h"
@@ -21,6 +22,7 @@ static Compute *compute_agglomerate_creator(LAMMPS *lmp, int argc, char **argv)
 #ifdef JKRFLOW_HAVE_HDF5
 static Fix *fix_hdf5_creator(LAMMPS *lmp, int argc, char **argv) { return new FixJkrflowHDF5(lmp, argc, argv); }
 #endif
+static Fix *fix_cfd_couple_creator(LAMMPS *lmp, int argc, char **argv) { return new FixCfdCouple(lmp, argc, argv); }
 static Fix *fix_wall_jkr_creator(LAMMPS *lmp, int argc, char **argv) { return new FixWallJKR(lmp, argc, argv); }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -46,6 +48,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "fluid/force";
   plugin.info = "jkrflow " JKRFLOW_VERSION ": drag, lift and fluid torque from a prescribed field or the CFD coupler";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_fluid_force_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cfd/couple";
+  plugin.info = "jkrflow " JKRFLOW_VERSION ": two-way coupling with a spawned CFD solver (lesDemFoam)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_cfd_couple_creator;
   (*register_plugin)(&plugin, lmp);
 
 #ifdef JKRFLOW_HAVE_HDF5

@@ -11,6 +11,7 @@ set(JKRFLOW_MPI_ENV
   OMPI_MCA_mpi_yield_when_idle=1 OMPI_MCA_btl_vader_single_copy_mechanism=none)
 set(JKRFLOW_TEST_ENV ${JKRFLOW_MPI_ENV}
   JKRFLOW_LMP=${LAMMPS_EXECUTABLE} JKRFLOW_PLUGIN=$<TARGET_FILE:jkrflow>
+  JKRFLOW_MIXED_FLUID=$<TARGET_FILE:coupler_mixed_fluid_peer>
   PYTHONPATH=${CMAKE_SOURCE_DIR}/python PYTHONDONTWRITEBYTECODE=1)
 
 # --- C++ unit tests of the pure laws
@@ -63,6 +64,9 @@ foreach(np 1 2)
                          ENVIRONMENT "${JKRFLOW_MPI_ENV};JKRFLOW_TEST_NCFD=${ncfd}")
   endforeach()
 endforeach()
+# A well-mixed stand-in CFD solver that speaks the whole protocol (LAMMPS-side coupling tests).
+add_executable(coupler_mixed_fluid_peer coupler/mixed_fluid_peer.cpp)
+target_link_libraries(coupler_mixed_fluid_peer PRIVATE jkrcoupler)
 # Without mpirun: LAMMPS run as a plain program (a singleton) spawns the solver too.
 add_test(NAME coupler.OneChild.singleton COMMAND $<TARGET_FILE:test_spawn_hello> --gtest_filter=SpawnHello.OneChild)
 set_tests_properties(coupler.OneChild.singleton PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 120)

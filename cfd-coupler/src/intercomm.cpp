@@ -1,7 +1,11 @@
 #include "jkrflow/coupler/intercomm.h"
 #include "jkrflow/coupler/watchdog.h"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <fstream>
 
 #include <algorithm>
 #include <chrono>
@@ -50,22 +54,70 @@ void share_error(std::string &message, MPI_Comm comm, int root)
 
 }  // namespace
 
-bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status)
+namespace {
+std::vector<long> watched;
+std::string failure;
+
+// A process that has exited (gone, or a zombie not yet reaped).
+bool process_ended(long pid)
+{
+  if (kill(pid_t(pid), 0) != 0) return errno == ESRCH;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const std::size_t close = line.rfind(')');
+  return close != std::string::npos && close + 2 < line.size() && (line[close + 2] == 'Z' || line[close + 2] == 'X');
+}
+
+bool peers_alive()
+{
+  for (long pid : watched)
+    if (process_ended(pid)) {
+      failure = "the peer process " + std::to_string(pid) + " has ended (crashed or exited early)";
+      return false;
+    }
+  return true;
+}
+}  // namespace
+
+void watch_processes(const std::vector<long> &pids) { watched = pids; }
+std::string peer_failure() { return failure; }
+
+bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status, bool cancellable)
 {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
-  auto pause = std::chrono::microseconds(50);
+  auto last_check = start;
+  // A short phase of polls that yield the core (replies within the exchange come in microseconds),
+  // then sleeps growing from 20 us to 2 ms: a long wait (the other side computing) costs no CPU
+  // and adds at most ~2 ms of latency.
+  for (int k = 0; k < 200; k++) {
+    int done = 0;
+    MPI_Test(&request, &done, status);
+    if (done) return true;
+    std::this_thread::yield();
+  }
+  auto pause = std::chrono::microseconds(20);
   for (;;) {
     int done = 0;
     MPI_Test(&request, &done, status);
     if (done) return true;
-    if (timeout_s > 0.0 && std::chrono::duration<double>(clock::now() - start).count() > timeout_s) {
-      MPI_Cancel(&request);
-      MPI_Request_free(&request);
+    const auto now = clock::now();
+    const bool late = timeout_s > 0.0 && std::chrono::duration<double>(now - start).count() > timeout_s;
+    bool dead = false;
+    if (!watched.empty() && now - last_check > std::chrono::milliseconds(100)) {
+      last_check = now;
+      dead = !peers_alive();
+    }
+    if (late || dead) {
+      if (cancellable) {
+        MPI_Cancel(&request);
+        MPI_Request_free(&request);
+      }
       return false;
     }
     std::this_thread::sleep_for(pause);
-    pause = std::min(pause * 2, std::chrono::microseconds(5000));
+    pause = std::min(pause * 2, std::chrono::microseconds(2000));
   }
 }
 

@@ -36,10 +36,20 @@ MPI_Comm parent_intercomm();
 Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s = 60.0,
                 std::int32_t my_version = protocol_version);
 
-/// Wait for a request to complete, sleeping with back-off between polls (50 us .. 5 ms) so the
-/// waiting side does not spin a core the other side needs. Returns false on timeout (the request
+/// Wait for a request to complete: 200 polls that yield the core, then sleeps with back-off
+/// between polls (20 us .. 2 ms), so the waiting side does not spin a core the other side needs. Returns false on timeout (the request
 /// is then cancelled). timeout_s <= 0: wait forever.
-bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status = MPI_STATUS_IGNORE);
+/// A point-to-point request is cancelled on timeout; pass cancellable = false for collectives
+/// (they cannot be cancelled: the caller must end the run). Also returns false, at once, when a
+/// watched peer process has ended (watch_processes; peer_failure() then says which).
+bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status = MPI_STATUS_IGNORE,
+              bool cancellable = true);
+
+/// Watch the peer's processes (those on this host) while waiting: an MPI runtime does not always
+/// tear a job down when a spawned process dies, and a wait would otherwise run to its timeout.
+void watch_processes(const std::vector<long> &pids);
+/// Why the last wait gave up early (a watched process ended), or empty.
+std::string peer_failure();
 
 /// Collective: disconnect and free the intercommunicator (guarded by a watchdog of timeout_s).
 void disconnect(MPI_Comm &inter, double timeout_s = 60.0);

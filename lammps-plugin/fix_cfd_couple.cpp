@@ -1,0 +1,293 @@
+/* -------------------------------------------------------------------------
+   jkrflow: fix cfd/couple (see fix_cfd_couple.h and doc/fix_cfd_couple.rst).
+
+   fix ID group cfd/couple every N solver CMD [args n a1 .. an] [nprocs P] [case DIR] force FLUID-FIX-ID
+                                [two_way yes|no] [timeout T] [margin M]
+   (solver "CMD A1 A2" in quotes works too; LAMMPS substitutes no variables inside quotes)
+------------------------------------------------------------------------- */
+#include "fix_cfd_couple.h"
+
+#include "errors.h"
+#include "fix_fluid_force.h"
+
+#include "jkrflow/coupler/intercomm.h"
+#include "jkrflow/coupler/session.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cstring>
+#include <set>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace cpl = jkrflow::coupler;
+
+namespace {
+enum { SU = 0, SW = 3, SALPHA = 6, NS = 7 };   // per-atom sample: u_f, omega_f, alpha_f
+
+// Live couplers: an MPI_COMM_SELF attribute's delete callback (run first thing in MPI_Finalize)
+// stops them when LAMMPS ends on an error before the fix's destructor: the solver then ends too
+// instead of waiting for the next command.
+std::set<FixCfdCouple *> live;
+int on_finalize(MPI_Comm, int, void *fix, void *)
+{
+  auto *f = static_cast<FixCfdCouple *>(fix);
+  if (live.count(f)) f->shutdown();
+  return MPI_SUCCESS;
+}
+}  // namespace
+
+FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
+    keyval(MPI_KEYVAL_INVALID), t_exchange(0.0), t_dem_start(0.0), nexchange(0)
+{
+  nevery = 0;
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "fix cfd/couple: keyword '{}' needs a value", key);
+    const char *v = arg[iarg + 1];
+    if (key == "every") {
+      nevery = utils::inumeric(FLERR, v, false, lmp);
+      if (nevery < 1) error->all(FLERR, "fix cfd/couple: every = {} must be >= 1 (DEM steps per CFD step)", nevery);
+    } else if (key == "solver") {
+      command = v;
+    } else if (key == "args") {
+      const int n = utils::inumeric(FLERR, v, false, lmp);
+      if (n < 0 || iarg + 1 + n >= narg)
+        error->all(FLERR, "fix cfd/couple: args {} needs {} words after it", n, n);
+      for (int k = 0; k < n; k++) extra_args.push_back(arg[iarg + 2 + k]);
+      iarg += n;
+    } else if (key == "nprocs") {
+      ncfd = utils::inumeric(FLERR, v, false, lmp);
+      if (ncfd < 1) error->all(FLERR, "fix cfd/couple: nprocs = {} must be >= 1", ncfd);
+    } else if (key == "case") {
+      case_dir = v;
+    } else if (key == "force") {
+      force_id = v;
+    } else if (key == "two_way") {
+      const std::string s = v;
+      if (s != "yes" && s != "no") error->all(FLERR, "fix cfd/couple: two_way must be yes or no, not '{}'", s);
+      two_way = s == "yes";
+    } else if (key == "timeout") {
+      timeout = utils::numeric(FLERR, v, false, lmp);
+      if (!(timeout > 0.0)) error->all(FLERR, "fix cfd/couple: timeout = {} must be > 0 (seconds)", timeout);
+    } else if (key == "margin") {
+      margin = utils::numeric(FLERR, v, false, lmp);
+      if (!(margin >= 0.0)) error->all(FLERR, "fix cfd/couple: margin = {} must be >= 0", margin);
+    } else {
+      error->all(FLERR, "fix cfd/couple: unknown keyword '{}' (expected every, solver, nprocs, case, force, "
+                        "two_way, timeout or margin)", key);
+    }
+    iarg += 2;
+  }
+  if (nevery == 0) error->all(FLERR, "fix cfd/couple: missing 'every N' (DEM steps per CFD step)");
+  if (command.empty()) error->all(FLERR, "fix cfd/couple: missing 'solver \"CMD [ARGS]\"'");
+  if (force_id.empty()) error->all(FLERR, "fix cfd/couple: missing 'force ID' (the fix fluid/force whose forces go to the fluid)");
+  if (!atom->sphere_flag) error->all(FLERR, "fix cfd/couple requires atom_style sphere");
+
+  peratom_flag = 1;
+  size_peratom_cols = NS;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  extvector = 0;
+  FixCfdCouple::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+FixCfdCouple::~FixCfdCouple()
+{
+  shutdown();
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(array_atom);
+}
+
+int FixCfdCouple::setmask() { return PRE_FORCE | END_OF_STEP; }
+
+void FixCfdCouple::init()
+{
+  const int i = modify->find_fix(force_id);
+  if (i < 0) error->all(FLERR, "fix cfd/couple: no fix with ID '{}' (force keyword)", force_id);
+  fluid = dynamic_cast<FixFluidForce *>(modify->fix[i]);
+  if (!fluid) error->all(FLERR, "fix cfd/couple: fix '{}' is a {}, not a fluid/force (force keyword)", force_id,
+                         modify->fix[i]->style);
+  if (domain->triclinic) error->all(FLERR, "fix cfd/couple does not support triclinic boxes");
+}
+
+void FixCfdCouple::coupling_error(const char *what)
+{
+  jkrflow::error_one(lmp, FLERR, "fix cfd/couple: {}", what);
+  std::abort();   // not reached: error_one does not return
+}
+
+void FixCfdCouple::start()
+{
+  std::istringstream words(command);
+  cpl::SpawnRequest req;
+  words >> req.command;
+  for (std::string w; words >> w;) req.args.push_back(w);
+  req.args.insert(req.args.end(), extra_args.begin(), extra_args.end());
+  if (!case_dir.empty()) {
+    req.args.push_back("-case");
+    req.args.push_back(case_dir);
+  }
+  if (ncfd > 1) req.args.push_back("-parallel");
+  req.nprocs = ncfd;
+  req.start_timeout_s = timeout;
+
+  cpl::Setup s;
+  s.dt_dem = update->dt;
+  s.steps_per_exchange = nevery;
+  s.two_way = two_way ? 1 : 0;
+  for (int d = 0; d < 3; d++) {
+    s.lo[d] = domain->boxlo[d];
+    s.hi[d] = domain->boxhi[d];
+    s.periodic[d] = domain->periodicity[d];
+  }
+  s.rho_f = fluid->fluid_density();
+  s.mu_f = fluid->fluid_viscosity();
+  double rmax = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, atom->radius[i]);
+  MPI_Allreduce(&rmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  s.margin = margin >= 0.0 ? margin : 2.0 * all;
+
+  try {
+    inter = cpl::spawn_peer(req, world);
+    cpl::handshake(inter, world, cpl::Role::dem, timeout);
+    session = std::make_unique<cpl::DemSession>(inter, world, timeout);
+    const cpl::Domain &dom = session->setup(s);
+    if (comm->me == 0)
+      utils::logmesg(lmp, "fix cfd/couple: solver '{}' on {} rank(s), CFD step {:.6g} s = {} DEM steps, {}\n",
+                     req.command, int(dom.boxes.size()), nevery * update->dt, nevery,
+                     two_way ? "two-way" : "one-way (the fluid ignores the particles)");
+  } catch (const cpl::CouplingError &e) {
+    coupling_error(e.what());
+  }
+  live.insert(this);
+  MPI_Comm_create_keyval(MPI_COMM_NULL_COPY_FN, on_finalize, &keyval, nullptr);
+  MPI_Comm_set_attr(MPI_COMM_SELF, keyval, this);
+}
+
+void FixCfdCouple::shutdown()
+{
+  if (!live.count(this)) return;
+  live.erase(this);
+  try {
+    if (session) session->stop(update->ntimestep);
+    cpl::disconnect(inter, 30.0);
+  } catch (const cpl::CouplingError &e) {
+    if (comm->me == 0) fprintf(stderr, "fix cfd/couple: while stopping the solver: %s\n", e.what());
+  }
+  session.reset();
+  if (keyval != MPI_KEYVAL_INVALID) {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized) {
+      // Not from the callback itself (deleting the attribute there would recurse).
+      int flag = 0;
+      void *val = nullptr;
+      MPI_Comm_get_attr(MPI_COMM_SELF, keyval, &val, &flag);
+      if (flag) {
+        MPI_Comm_set_attr(MPI_COMM_SELF, keyval, nullptr);
+        MPI_Comm_free_keyval(&keyval);
+      }
+    }
+  }
+}
+
+void FixCfdCouple::setup_pre_force(int)
+{
+  if (!session) start();
+  exchange(false);   // the fluid at the particles now, without a fluid step
+}
+
+void FixCfdCouple::end_of_step()
+{
+  exchange(true);
+  fluid->reset_average();
+}
+
+void FixCfdCouple::exchange(bool advance)
+{
+  const double t0 = MPI_Wtime();
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x, **v = atom->v, **favg = fluid->array_atom;
+  const int W = cpl::particle_width, S = cpl::sample_width;
+  std::vector<int> local;   // atoms of the group, in record order
+  records.clear();
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    local.push_back(i);
+    const double rec[W] = {double(atom->tag[i]), x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2],
+                           atom->radius[i],
+                           advance ? favg[i][FixFluidForce::AVG] : 0.0,
+                           advance ? favg[i][FixFluidForce::AVG + 1] : 0.0,
+                           advance ? favg[i][FixFluidForce::AVG + 2] : 0.0};
+    records.insert(records.end(), rec, rec + W);
+  }
+  try {
+    session->exchange(advance ? cpl::Command::step : cpl::Command::sample, update->ntimestep, records.data(),
+                      int(local.size()), samples);
+  } catch (const cpl::CouplingError &e) {
+    coupling_error(e.what());
+  }
+  for (std::size_t k = 0; k < local.size(); k++) {
+    const int i = local[k];
+    const double *s = &samples[k * S];
+    if (s[cpl::s_found] == 0.0)
+      jkrflow::error_one(lmp, FLERR, "fix cfd/couple: atom {} at ({:.6g}, {:.6g}, {:.6g}) is outside the CFD mesh "
+                         "(no CFD rank holds it) at step {}", atom->tag[i], x[i][0], x[i][1], x[i][2],
+                         update->ntimestep);
+    for (int c = 0; c < 3; c++) {
+      array_atom[i][SU + c] = s[cpl::s_ux + c];
+      array_atom[i][SW + c] = s[cpl::s_wx + c];
+    }
+    array_atom[i][SALPHA] = s[cpl::s_alpha];
+  }
+  t_exchange += MPI_Wtime() - t0;
+  nexchange++;
+}
+
+double FixCfdCouple::compute_vector(int n)
+{
+  if (n == 0) return double(nexchange);
+  if (n == 1) return t_exchange;
+  const cpl::Timings none;
+  const cpl::Timings &t = session ? session->timings() : none;
+  if (n == 2) return t.wait;
+  return t.pack + t.unpack;
+}
+
+double FixCfdCouple::memory_usage() { return double(atom->nmax) * NS * sizeof(double); }
+
+void FixCfdCouple::grow_arrays(int nmax) { memory->grow(array_atom, nmax, NS, "cfd/couple:sample"); }
+
+void FixCfdCouple::copy_arrays(int i, int j, int) { std::memcpy(array_atom[j], array_atom[i], sizeof(double) * NS); }
+
+void FixCfdCouple::set_arrays(int i)
+{
+  for (int m = 0; m < NS; m++) array_atom[i][m] = 0.0;
+  array_atom[i][SALPHA] = 1.0;
+}
+
+int FixCfdCouple::pack_exchange(int i, double *buf)
+{
+  for (int m = 0; m < NS; m++) buf[m] = array_atom[i][m];
+  return NS;
+}
+
+int FixCfdCouple::unpack_exchange(int nlocal, double *buf)
+{
+  for (int m = 0; m < NS; m++) array_atom[nlocal][m] = buf[m];
+  return NS;
+}

@@ -1,0 +1,68 @@
+/* -*- c++ -*- -------------------------------------------------------------
+   jkrflow: fix cfd/couple — two-way coupling with a CFD solver that LAMMPS spawns
+   (MPI_Comm_spawn, DESIGN.md §2). Every N steps it sends each particle (id, position, velocity,
+   radius, the interval-averaged fluid force of fix fluid/force) to the CFD ranks whose
+   sub-domains hold it and receives the fluid sample (u_f, omega_f, alpha_f) that fix fluid/force
+   uses until the next exchange: it is that fix's fluid field source (field fix ID).
+------------------------------------------------------------------------- */
+#pragma once
+
+#include "fix.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace jkrflow {
+namespace coupler {
+class DemSession;
+}
+}  // namespace jkrflow
+
+namespace LAMMPS_NS {
+
+class FixCfdCouple : public Fix {
+ public:
+  FixCfdCouple(class LAMMPS *, int, char **);
+  ~FixCfdCouple() override;
+
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override {}
+  void end_of_step() override;
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+
+  // Ends the CFD side (sends stop, disconnects); called by the destructor and, through an
+  // MPI_COMM_SELF attribute, at MPI_Finalize if LAMMPS ends on an error first.
+  void shutdown();
+
+ private:
+  std::string command;                 // solver executable and its arguments (split on blanks)
+  std::vector<std::string> extra_args; // the 'args' keyword's words
+  std::string case_dir;
+  int ncfd;
+  std::string force_id;
+  class FixFluidForce *fluid;
+  bool two_way;
+  double timeout, margin;
+  MPI_Comm inter;
+  std::unique_ptr<jkrflow::coupler::DemSession> session;
+  std::vector<double> records, samples;
+  int keyval;                          // MPI_COMM_SELF attribute that calls shutdown()
+  double t_exchange, t_dem_start;      // timings for the vector output
+  bigint nexchange;
+
+  void start();
+  void exchange(bool advance);
+  [[noreturn]] void coupling_error(const char *what);
+};
+
+}  // namespace LAMMPS_NS
