@@ -24,7 +24,8 @@ namespace coupler {
 /// What a particle record holds (DEM -> CFD), in doubles.
 enum ParticleField : int { p_id, p_x, p_y, p_z, p_vx, p_vy, p_vz, p_radius, p_fx, p_fy, p_fz, particle_width };
 /// What a sample holds (CFD -> DEM), in doubles: found (1: the position is in one of this rank's
-/// cells), the fluid velocity, vorticity / 2 (the fluid's angular velocity) and volume fraction.
+/// cells), the fluid velocity, its vorticity curl u (what fix fluid/force takes as omega_f) and
+/// the fluid volume fraction.
 enum SampleField : int { s_found, s_ux, s_uy, s_uz, s_wx, s_wy, s_wz, s_alpha, sample_width };
 
 struct Setup {
