@@ -141,6 +141,7 @@ void FixCfdCouple::start()
     req.args.push_back(case_dir);
   }
   if (ncfd > 1) req.args.push_back("-parallel");
+  req.args.push_back("-coupled");   // lesDemFoam's switch into its coupled loop
   req.nprocs = ncfd;
   req.start_timeout_s = timeout;
 

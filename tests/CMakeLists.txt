@@ -91,6 +91,11 @@ endforeach()
 
 # --- OpenFOAM-level: lesDemFoam on a tiny periodic LES channel, against Debian's pimpleFoam
 if(JKRFLOW_BUILD_OPENFOAM)
+  # LAMMPS spawning lesDemFoam (fix cfd/couple) on a periodic box
+  add_test(NAME lammps.lesdemfoam_coupling
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_coupling.py)
+  set_tests_properties(lammps.lesdemfoam_coupling PROPERTIES TIMEOUT 900
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
   add_test(NAME openfoam.lesDemFoam_tiny_channel
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
   set_tests_properties(openfoam.lesDemFoam_tiny_channel PROPERTIES TIMEOUT 600

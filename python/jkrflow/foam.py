@@ -28,6 +28,20 @@ def run(tool, case, args=(), log=None, timeout=600, env=None):
     return out
 
 
+_ENV = None
+
+
+def environment():
+    """OpenFOAM's environment (the variables its bashrc sets), for processes that start OpenFOAM
+    programs themselves, e.g. LAMMPS spawning lesDemFoam."""
+    global _ENV
+    if _ENV is None:
+        out = subprocess.run(["bash", "-c", f"source {shlex.quote(BASHRC)} >/dev/null 2>&1; env -0"],
+                             capture_output=True, check=True).stdout.decode()
+        _ENV = dict(kv.split("=", 1) for kv in out.split("\0") if "=" in kv)
+    return dict(_ENV)
+
+
 _VECTOR_FIELD = re.compile(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", re.S)
 
 

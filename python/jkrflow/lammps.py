@@ -32,9 +32,9 @@ def plugin_path():
     return path
 
 
-def run(input_text, workdir, variables=None, timeout=600, nprocs=1):
+def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None):
     """Run lmp on an input script in workdir (under mpiexec when nprocs > 1); return its screen
-    output. Raises on failure."""
+    output. Raises on failure. env: the environment to run in (default: this process's)."""
     workdir = pathlib.Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     script = workdir / "in.lmp"
@@ -45,7 +45,7 @@ def run(input_text, workdir, variables=None, timeout=600, nprocs=1):
         cmd = ["mpiexec", "-np", str(nprocs), "--oversubscribe"] + cmd
     for name, value in (variables or {}).items():
         cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
-    env = dict(os.environ, **MPI_ENV)
+    env = dict(env if env is not None else os.environ, **MPI_ENV)
     proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0:
         # An error on one rank ends LAMMPS with MPI_Abort, which may drop buffered screen output:

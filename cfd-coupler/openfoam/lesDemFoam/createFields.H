@@ -27,3 +27,11 @@ autoPtr<incompressible::turbulenceModel> turbulence
 );
 
 #include "createFvOptions.H"
+
+// The particles' momentum source per unit fluid mass (zero unless coupled two-way).
+volVectorField particleSource
+(
+    IOobject("particleSource", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedVector("zero", dimAcceleration, Zero)
+);

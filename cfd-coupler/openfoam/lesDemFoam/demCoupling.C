@@ -1,0 +1,366 @@
+/*---------------------------------------------------------------------------*\
+    demCoupling: the CFD side of the jkrflow coupling (see demCoupling.H).
+\*---------------------------------------------------------------------------*/
+
+#include "demCoupling.H"
+#include "cellPointWeight.H"
+#include "emptyPolyPatch.H"
+#include "syncTools.H"
+#include "fvcCurl.H"
+
+#include "jkrflow/coupler/intercomm.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace cpl = jkrflow::coupler;
+
+namespace
+{
+
+// Zhao & Shan's divided sphere: the centre and, on two shells, the 6 axis points and the 8
+// points at polar angles pi/4, 3pi/4 and azimuths pi/4 .. 7pi/4, each carrying V_p/29.
+const int nSub = 29;
+
+std::vector<Foam::vector> subPointOffsets()
+{
+    std::vector<Foam::vector> d;
+    d.push_back(Foam::vector::zero);
+    const double shells[2] = {0.623926, 0.917902};
+    const double h = std::sqrt(0.5);
+    for (double s : shells)
+    {
+        for (int a = 0; a < 3; a++)
+        {
+            for (double sign : {-1.0, 1.0})
+            {
+                Foam::vector e(Foam::vector::zero);
+                e[a] = sign*s;
+                d.push_back(e);
+            }
+        }
+        for (double z : {h, -h})
+        {
+            for (int k = 0; k < 4; k++)
+            {
+                const double phi = M_PI/4 + k*M_PI/2;
+                d.push_back(s*Foam::vector(h*std::cos(phi), h*std::sin(phi), z));
+            }
+        }
+    }
+    return d;
+}
+
+const std::vector<Foam::vector> offsets = subPointOffsets();
+
+} // namespace
+
+
+Foam::demCoupling::demCoupling
+(
+    const fvMesh& mesh,
+    const dimensionedScalar& nu,
+    MPI_Comm inter
+)
+:
+    mesh_(mesh),
+    session_(inter, MPI_COMM_WORLD, 300.0),
+    setup_(session_.receive_setup()),
+    search_(mesh),
+    alpha_
+    (
+        IOobject("alphaf", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0)
+    ),
+    fParticles_
+    (
+        IOobject("fParticles", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh,
+        dimensionedVector("zero", dimensionSet(1, -2, -2, 0, 0), Foam::vector::zero)
+    ),
+    alphaMin_(0.05)
+{
+    // The case must be the DEM side's: its viscosity, and a mesh that fills the DEM box along the
+    // periodic directions (the cyclic patches are the box's periodic faces).
+    std::string error;
+    const double nuDem = setup_.mu_f/setup_.rho_f;
+    if (std::abs(nu.value() - nuDem) > 1e-6*nuDem)
+    {
+        error = "the kinematic viscosity nu = " + std::to_string(nu.value())
+            + " of constant/transportProperties differs from mu/rho = " + std::to_string(nuDem)
+            + " of fix fluid/force";
+    }
+    const boundBox global(mesh.points(), true);
+    for (int d = 0; d < 3 && error.empty(); d++)
+    {
+        const double L = setup_.hi[d] - setup_.lo[d];
+        if (setup_.periodic[d]
+         && (std::abs(global.min()[d] - setup_.lo[d]) > 1e-9*L || std::abs(global.max()[d] - setup_.hi[d]) > 1e-9*L))
+        {
+            error = std::string("the mesh spans ") + std::to_string(global.min()[d]) + " .. "
+                + std::to_string(global.max()[d]) + " along the periodic direction " + char('x' + d)
+                + ", the LAMMPS box " + std::to_string(setup_.lo[d]) + " .. " + std::to_string(setup_.hi[d]);
+        }
+    }
+    const boundBox local(mesh.points(), false);
+    cpl::Box mine;
+    for (int d = 0; d < 3; d++)
+    {
+        mine.lo[d] = local.min()[d];
+        mine.hi[d] = local.max()[d];
+    }
+    session_.send_domain(error, setup_.rho_f, setup_.mu_f, mine);
+    if (!error.empty())
+    {
+        FatalErrorInFunction << "jkrflow coupling refused: " << error.c_str() << exit(FatalError);
+    }
+    Info<< "jkrflow coupling: CFD step " << setup_.steps_per_exchange*setup_.dt_dem << " s = "
+        << setup_.steps_per_exchange << " DEM steps, " << (setup_.two_way ? "two-way" : "one-way") << nl << endl;
+}
+
+
+Foam::scalar Foam::demCoupling::particleVolume() const
+{
+    return gSum((1.0 - alpha_.primitiveField())*mesh_.V().field());
+}
+
+
+void Foam::demCoupling::log(std::int64_t step, const volVectorField& U) const
+{
+    const scalarField& V = mesh_.V().field();
+    const Foam::vector P = setup_.rho_f*gSum(U.primitiveField()*V);
+    const Foam::vector Pa = setup_.rho_f*gSum(alpha_.primitiveField()*U.primitiveField()*V);
+    const scalar vp = particleVolume();
+    if (!Pstream::master()) return;
+    const fileName path = mesh_.time().rootPath()/mesh_.time().globalCaseName()/"jkrflow.dat";
+    if (FILE* f = std::fopen(path.c_str(), "a"))
+    {
+        std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", (long long) step,
+                     mesh_.time().value(), vp, P[0], P[1], P[2], Pa[0], Pa[1], Pa[2]);
+        std::fclose(f);
+    }
+}
+
+
+jkrflow::coupler::Command Foam::demCoupling::next(std::int64_t& step)
+{
+    return session_.next(step);
+}
+
+
+void Foam::demCoupling::receive()
+{
+    records_ = session_.receive_particles();
+    const int W = cpl::particle_width;
+    const label n = label(records_.size()/W);
+    cells_.setSize(n);
+
+    scalarField Vp(mesh_.nCells(), 0.0);
+    vectorField Fp(mesh_.nCells(), Foam::vector::zero);
+    std::vector<int> found(n, 0);
+
+    // Points are located after a tiny shift in a fixed, irrational direction: a point exactly on
+    // a face (a sphere centred on a processor boundary, say) then has one cell on one rank, not
+    // one on each side, and no sub-volume is counted twice.
+    const Foam::vector tieBreak(0.5377218, 0.2183311, 0.8142876);
+    auto wrap = [this](point p)
+    {
+        for (int d = 0; d < 3; d++)
+        {
+            if (!setup_.periodic[d]) continue;
+            const double L = setup_.hi[d] - setup_.lo[d];
+            p[d] -= L*std::floor((p[d] - setup_.lo[d])/L);
+        }
+        return p;
+    };
+
+    // Walk from a seed cell (meshSearch walks through internal faces only), then search the
+    // octree: a walk stops at cyclic and processor boundaries and in concave corners.
+    auto locate = [this](const point& p, label seed)
+    {
+        label c = seed >= 0 ? search_.findCell(p, seed) : -1;
+        return c >= 0 ? c : search_.findCell(p, -1);
+    };
+
+    for (label k = 0; k < n; k++)
+    {
+        const double* r = &records_[std::size_t(k)*W];
+        const long id = long(r[cpl::p_id]);
+        const point x0 = wrap(point(r[cpl::p_x], r[cpl::p_y], r[cpl::p_z]));
+        auto it = lastCell_.find(id);
+        const label seed = (it != lastCell_.end() && it->second < mesh_.nCells()) ? it->second : -1;
+        const double rad = r[cpl::p_radius];
+        const label c0 = locate(wrap(x0 + 1e-9*rad*tieBreak), seed);
+        cells_[k] = c0;
+        if (c0 >= 0) lastCell_[id] = c0;
+
+        const double vSub = 4.0/3.0*M_PI*rad*rad*rad/nSub;
+        const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
+        for (const Foam::vector& off : offsets)
+        {
+            const label c = (mag(off) == 0) ? c0 : locate(wrap(x0 + rad*(off + 1e-9*tieBreak)), c0);
+            if (c < 0) continue;
+            Vp[c] += vSub;
+            Fp[c] += fSub;
+            found[k]++;
+        }
+    }
+
+    // Sub-points outside the whole mesh (beyond a wall) go to the centre's cell. A rank that
+    // holds only part of a particle's points reports its count, so the centre's rank knows how
+    // many no rank holds; only such boundary particles are exchanged.
+    std::vector<double> partial;
+    for (label k = 0; k < n; k++)
+    {
+        if (found[k] > 0 && found[k] < nSub)
+        {
+            partial.push_back(records_[std::size_t(k)*W + cpl::p_id]);
+            partial.push_back(found[k]);
+        }
+    }
+    int nmine = int(partial.size()), nprocs = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    std::vector<int> counts(nprocs), displs(nprocs, 0);
+    MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+    std::vector<double> all(displs[nprocs - 1] + counts[nprocs - 1] + 1);
+    MPI_Allgatherv(partial.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                   MPI_COMM_WORLD);
+    std::unordered_map<long, int> held;
+    for (std::size_t m = 0; m + 1 < all.size(); m += 2) held[long(all[m])] += int(all[m + 1]);
+    for (label k = 0; k < n; k++)
+    {
+        if (cells_[k] < 0 || found[k] == nSub) continue;
+        const double* r = &records_[std::size_t(k)*W];
+        const int missing = nSub - held[long(r[cpl::p_id])];
+        const double rad = r[cpl::p_radius];
+        Vp[cells_[k]] += missing*4.0/3.0*M_PI*rad*rad*rad/nSub;
+        Fp[cells_[k]] += missing*Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
+    }
+
+    const scalarField& V = mesh_.V().field();
+    scalarField& a = alpha_.primitiveFieldRef();
+    label floored = 0;
+    forAll(a, c)
+    {
+        a[c] = 1.0 - Vp[c]/V[c];
+        if (a[c] < alphaMin_)
+        {
+            a[c] = alphaMin_;
+            floored++;
+        }
+    }
+    alpha_.correctBoundaryConditions();
+    fParticles_.primitiveFieldRef() = Fp/V;
+    fParticles_.correctBoundaryConditions();
+    reduce(floored, sumOp<label>());
+    if (floored)
+    {
+        WarningInFunction << floored << " cells with alpha_f below " << alphaMin_ << " floored to it" << endl;
+    }
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::demCoupling::source() const
+{
+    const dimensionedScalar s("minusOneOverRho", dimless/dimDensity, setup_.two_way ? -1.0/setup_.rho_f : 0.0);
+    return tmp<volVectorField>(new volVectorField("particleSource", s*fParticles_));
+}
+
+
+template<class Type>
+Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
+(
+    const GeometricField<Type, fvPatchField, volMesh>& psi
+) const
+{
+    const pointField& P = mesh_.points();
+    const vectorField& C = mesh_.C().primitiveField();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    Field<Type> sum(P.size(), Zero);
+    scalarField wsum(P.size(), 0.0);
+
+    // Points on a wall-type (not coupled, not empty) patch take that patch's face values.
+    boolList onWall(P.size(), false);
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if (pp.coupled() || isA<emptyPolyPatch>(pp)) continue;
+        for (const label p : pp.meshPoints()) onWall[p] = true;
+    }
+    syncTools::syncPointList(mesh_, onWall, orEqOp<bool>(), false);
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if (pp.coupled() || isA<emptyPolyPatch>(pp)) continue;
+        const vectorField& Cf = mesh_.boundary()[patchi].Cf();
+        const Field<Type>& pf = psi.boundaryField()[patchi];
+        forAll(pp, f)
+        {
+            for (const label p : pp[f])
+            {
+                const scalar w = 1.0/max(mag(P[p] - Cf[f]), VSMALL);
+                sum[p] += w*pf[f];
+                wsum[p] += w;
+            }
+        }
+    }
+    const labelListList& pointCells = mesh_.pointCells();
+    forAll(P, p)
+    {
+        if (onWall[p]) continue;
+        for (const label c : pointCells[p])
+        {
+            const scalar w = 1.0/max(mag(P[p] - C[c]), VSMALL);
+            sum[p] += w*psi[c];
+            wsum[p] += w;
+        }
+    }
+    // Every coupled copy of a point (cyclic halves, processors, both at once) gets the sum of all.
+    syncTools::syncPointList(mesh_, sum, plusEqOp<Type>(), Type(Zero));
+    syncTools::syncPointList(mesh_, wsum, plusEqOp<scalar>(), scalar(0));
+    return tmp<Field<Type>>(new Field<Type>(sum/wsum));
+}
+
+
+void Foam::demCoupling::send(const volVectorField& U)
+{
+    // Point values on every rank first: they communicate (DESIGN.md §2b).
+    const volVectorField vorticity(fvc::curl(U));
+    const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
+    const vectorField& pU = tpU(), &pW = tpW();
+    auto interpolate = [this](const volVectorField& psi, const vectorField& psip, const point& x, label c)
+    {
+        const cellPointWeight cpw(mesh_, x, c);
+        const barycentric& w = cpw.weights();
+        const triFace& fv = cpw.faceVertices();
+        return Foam::vector(psi[c]*w[0] + psip[fv[0]]*w[1] + psip[fv[1]]*w[2] + psip[fv[2]]*w[3]);
+    };
+    const int W = cpl::particle_width, S = cpl::sample_width;
+    std::vector<double> out(std::size_t(cells_.size())*S, 0.0);
+    forAll(cells_, k)
+    {
+        const label c = cells_[k];
+        if (c < 0) continue;
+        const double* r = &records_[std::size_t(k)*W];
+        point x(r[cpl::p_x], r[cpl::p_y], r[cpl::p_z]);
+        for (int d = 0; d < 3; d++)
+        {
+            if (!setup_.periodic[d]) continue;
+            const double L = setup_.hi[d] - setup_.lo[d];
+            x[d] -= L*std::floor((x[d] - setup_.lo[d])/L);
+        }
+        const Foam::vector u = interpolate(U, pU, x, c), w = interpolate(vorticity, pW, x, c);
+        double* s = &out[std::size_t(k)*S];
+        s[cpl::s_found] = 1.0;
+        for (int d = 0; d < 3; d++)
+        {
+            s[cpl::s_ux + d] = u[d];
+            s[cpl::s_wx + d] = w[d];
+        }
+        s[cpl::s_alpha] = alpha_[c];
+    }
+    session_.send_samples(out);
+}

@@ -1,0 +1,185 @@
+"""LAMMPS coupled to lesDemFoam (spawned by fix cfd/couple) on a fully periodic 1 mm cube of 8^3
+cells (tests/openfoam/periodic_box): the divided-particle volume fraction holds exactly the
+particles' volume, a one-way uniform stream gives the prescribed-field trajectory, the explicit
+momentum exchange conserves momentum, 1 and 2 CFD ranks agree, and the two-way Stokes relaxation
+has the analytic rate. (alpha_f is computed, written and sent, but not yet in the fluid equations:
+the fluid momentum here is rho_f sum(U V).)"""
+import math
+import os
+import pathlib
+import shutil
+
+import numpy as np
+import pytest
+
+from jkrflow import foam, lammps, theory
+
+LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
+CASE = pathlib.Path(__file__).resolve().parents[1] / "openfoam" / "periodic_box"
+pytestmark = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
+
+RHO_P, RHO_F, MU, L = 2500.0, 1.2, 1.8e-5, 1e-3
+
+INPUT = """
+plugin load ${plugin}
+units       si
+atom_style  sphere
+atom_modify map array
+comm_modify vel yes
+processors  ${px} 1 1
+boundary    p p p
+region      box block 0 1e-3 0 1e-3 0 1e-3
+create_box  1 box
+${atoms}
+set         type 1 density 2500
+neighbor    1e-6 bin
+neigh_modify binsize 2.5e-4
+atom_modify sort 0 0
+pair_style  jkr/rolling
+pair_coeff  * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.0
+${field}
+fix         integrate all nve/sphere
+timestep    ${dt}
+variable    pmx atom mass*vx
+variable    pmy atom mass*vy
+compute     p all reduce sum v_pmx v_pmy
+thermo_style custom step c_p[1] c_p[2]
+thermo_modify format float %.17g
+thermo      ${every}
+run         ${nsteps}
+write_dump  all custom final.dump id x y z vx vy vz modify sort id format float %.17g
+"""
+COUPLED = ("fix cpl all cfd/couple every ${every} solver ${solver} nprocs ${ncfd} case case force ff "
+           "two_way ${two_way} timeout 120\n"
+           "fix ff all fluid/force rho 1.2 mu 1.8e-5 field fix cpl drag stokes lift_shear no lift_rotation no torque no")
+PRESCRIBED = ("fix ff all fluid/force rho 1.2 mu 1.8e-5 field uniform 1.0 0 0 drag stokes lift_shear no "
+              "lift_rotation no torque no")
+
+
+def make_case(d, U=(0, 0, 0), ncfd=1):
+    case = d / "case"
+    shutil.copytree(CASE, case)
+    u = (case / "0" / "U").read_text().replace("uniform (1 0 0)", f"uniform ({U[0]} {U[1]} {U[2]})")
+    (case / "0" / "U").write_text(u)
+    foam.run("blockMesh", case)
+    if ncfd > 1:
+        foam.run("decomposePar", case)
+    return case
+
+
+def atoms(spheres):
+    lines = []
+    for k, (x, y, z, d) in enumerate(spheres, start=1):
+        lines.append(f"create_atoms 1 single {x!r} {y!r} {z!r}\nset atom {k} diameter {d!r}")
+    return "\n".join(lines)
+
+
+def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
+        prescribed=False):
+    d.mkdir(parents=True, exist_ok=True)
+    if not prescribed:
+        make_case(d, U, ncfd)
+    text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
+        "${field}", PRESCRIBED if prescribed else COUPLED)
+    v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way)
+    out = lammps.run(text, d, v, nprocs=nprocs, env=foam.environment(), timeout=600)
+    fin = np.atleast_2d(np.loadtxt(d / "final.dump", skiprows=9))
+    dat = None if prescribed else np.atleast_2d(np.loadtxt(d / "case" / "jkrflow.dat"))
+    return out, fin, dat
+
+
+def thermo(d):
+    # From LAMMPS's log file: the spawned solver writes to the same stdout as LAMMPS.
+    rows = {}
+    for line in (d / "log.lammps").read_text().split("Loop time")[0].splitlines():
+        w = line.split()
+        if len(w) == 3 and w[0].isdigit():
+            rows[int(w[0])] = (float(w[1]), float(w[2]))
+    return rows
+
+
+# Spheres of 0.8 cell diameter placed across cell faces, cell corners, the processor boundary of
+# the 2-rank decomposition (x = 0.5 mm), and the cyclic patches (near x, y, z = 0 and 1 mm).
+STRADDLING = [(5e-4, 5e-4, 5e-4, 1e-4), (0.99e-3, 2.5e-4, 1e-6, 1e-4), (1.25e-4, 1.25e-4, 1.25e-4, 1e-4),
+              (4.9e-4, 0.999e-3, 6.3e-4, 0.8e-4), (2e-5, 3.75e-4, 0.97e-3, 0.6e-4)]
+
+
+@pytest.mark.parametrize("ncfd", [1, 2])
+def test_volume_fraction_holds_the_particle_volume(tmp_path, ncfd):
+    # sum over cells of (1 - alpha_f) V_cell = sum of V_p (1e-12 relative, round-off) at every
+    # exchange while the spheres move across cells, the processor boundary and cyclic patches.
+    vp = sum(math.pi / 6 * s[3] ** 3 for s in STRADDLING)
+    _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, U=(0, 0, 0), two_way="no", nsteps=300,
+                    velocity="velocity all set 0.3 -0.2 0.1")
+    assert len(dat) == 31
+    assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)
+
+
+def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
+    # A sphere at rest in the uniform stream U = 1 m/s of the mesh: the cell-point interpolation
+    # of a uniform field is exact, so the trajectory equals the prescribed-field one (1e-10).
+    s = [(3e-4, 4e-4, 6e-4, 2e-5)]
+    _, fc, _ = run(tmp_path / "c", s, U=(1, 0, 0), two_way="no", nsteps=500)
+    _, fp, _ = run(tmp_path / "p", s, prescribed=True, nsteps=500)
+    assert fc[0, 4] == pytest.approx(fp[0, 4], rel=1e-10)
+    assert fc[0, 1] == pytest.approx(fp[0, 1], rel=1e-10)
+    assert fc[0, 4] > 0.1
+
+
+@pytest.mark.parametrize("ncfd", [1, 2])
+def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
+    # Spheres moving through fluid at rest in the closed periodic box: particles' momentum plus
+    # the fluid's rho_f sum(U V) stays constant to 1e-10 relative at every exchange (the fluid
+    # takes N dt F_avg, exactly what the particles received; the rest is the PISO solver's
+    # tolerance, 1e-10 absolute on U).
+    _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0")
+    p = thermo(tmp_path)
+    P0 = p[0]
+    n = 0
+    for r in dat:
+        s = int(r[0])
+        if s in p:
+            n += 1
+            assert p[s][0] + r[3] == pytest.approx(P0[0], rel=1e-10), f"step {s}"
+            assert p[s][1] + r[4] == pytest.approx(P0[1], rel=1e-10), f"step {s}"
+    assert n == 51
+    assert dat[-1, 3] > 0.01 * P0[0]   # the fluid did take momentum
+
+
+def test_one_and_two_cfd_ranks_agree(tmp_path):
+    # The same two-way run on 1 and 2 CFD ranks (and 2 DEM ranks): final velocities within
+    # 1e-8 relative (the pressure solver's tolerance; the decomposition changes its iterations).
+    kw = dict(nsteps=300, velocity="velocity all set 0.5 0.2 0")
+    _, a, _ = run(tmp_path / "a", STRADDLING, ncfd=1, **kw)
+    _, b, _ = run(tmp_path / "b", STRADDLING, ncfd=2, nprocs=2, **kw)
+    np.testing.assert_allclose(b[:, 4:7], a[:, 4:7], rtol=1e-8, atol=1e-12)
+
+
+def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
+    # One sphere at the centre of each of the 512 cells, all moving at v0 through fluid at rest,
+    # mass loading rho_p phi / rho_f = 1: the fluid stays uniform, so the slip decays at
+    # (1 + loading)/tau (fitted rate within 1 %) and both phases end at v0 loading/(1 + loading)
+    # (1 %). (The model-A loading would divide by alpha_f = 0.9995 too: 0.05 %, inside the bound.)
+    h = L / 8
+    vcell = h**3
+    d = (6 * vcell * RHO_F / RHO_P / math.pi) ** (1 / 3)    # rho_p V_p = rho_f V_cell
+    tau = theory.response_time(d, RHO_P, MU)
+    spheres = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h, d) for i in range(8) for j in range(8) for k in range(8)]
+    dt, every, nsteps, v0 = tau / 1000, 5, 4000, 0.1
+    _, fin, dat = run(tmp_path, spheres, dt=dt, every=every, nsteps=nsteps, velocity=f"velocity all set {v0} 0 0")
+    p = thermo(tmp_path)
+    m_total = RHO_P * math.pi / 6 * d**3 * len(spheres)
+    Mf = RHO_F * L**3
+    t, slip = [], []
+    for r in dat:
+        s = int(r[0])
+        if s in p and 0.1 * tau <= s * dt <= 2 * tau:
+            t.append(s * dt)
+            slip.append(p[s][0] / m_total - r[3] / Mf)
+    rate = -np.polyfit(np.array(t), np.log(np.array(slip) / v0), 1)[0]
+    loading = m_total / Mf
+    assert loading == pytest.approx(1.0, rel=1e-12)
+    assert rate * tau == pytest.approx(1 + loading, rel=0.01)
+    mean = v0 * loading / (1 + loading)
+    assert np.mean(fin[:, 4]) == pytest.approx(mean, rel=0.01)
+    assert dat[-1, 3] / Mf == pytest.approx(mean, rel=0.01)
