@@ -207,8 +207,10 @@ void CfdSession::send_domain(const std::string &error, double rho_f, double mu_f
 Command CfdSession::next(std::int64_t &step)
 {
   CommandMsg m = {0, 0, 0};
+  const double t0 = MPI_Wtime();   // the CFD side's idle time: the DEM steps between exchanges
   if (me == 0) recv_root(&m, sizeof(m), MPI_BYTE, tag_command, inter, timeout, "command");
   bcast(&m, sizeof(m), MPI_BYTE, local, timeout, "a command");
+  times.wait += MPI_Wtime() - t0;
   step = m.step;
   if (m.cmd < 1 || m.cmd > 3) throw CouplingError("unknown command " + std::to_string(m.cmd) + " from the DEM side");
   return static_cast<Command>(m.cmd);

@@ -56,9 +56,12 @@ PRESCRIBED = ("fix ff all fluid/force rho 1.2 mu 1.8e-5 field uniform 1.0 0 0 dr
               "lift_rotation no torque no")
 
 
-def make_case(d, U=(0, 0, 0), ncfd=1):
+def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit"):
     case = d / "case"
     shutil.copytree(CASE, case)
+    (case / "constant" / "demCouplingProperties").write_text(
+        'FoamFile { version 2.0; format ascii; class dictionary; object demCouplingProperties; }\n'
+        f"momentumCoupling {coupling};\n")
     u = (case / "0" / "U").read_text().replace("uniform (1 0 0)", f"uniform ({U[0]} {U[1]} {U[2]})")
     (case / "0" / "U").write_text(u)
     foam.run("blockMesh", case)
@@ -75,10 +78,10 @@ def atoms(spheres):
 
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
-        prescribed=False):
+        prescribed=False, coupling="explicit"):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd)
+        make_case(d, U, ncfd, coupling)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
     v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way)
@@ -155,16 +158,58 @@ def test_one_and_two_cfd_ranks_agree(tmp_path):
     np.testing.assert_allclose(b[:, 4:7], a[:, 4:7], rtol=1e-8, atol=1e-12)
 
 
+def stokes_lattice():
+    # One sphere at the centre of each of the 512 cells, mass loading rho_p phi / rho_f = 1.
+    h = L / 8
+    d = (6 * h**3 * RHO_F / RHO_P / math.pi) ** (1 / 3)    # rho_p V_p = rho_f V_cell
+    spheres = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h, d) for i in range(8) for j in range(8) for k in range(8)]
+    return spheres, theory.response_time(d, RHO_P, MU)
+
+
+@pytest.mark.parametrize("every", [5, 50])
+def test_implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(tmp_path, every):
+    # Implicit coupling hands the fluid -K (U^{n+1} - <v>) = -F_avg - K (U^{n+1} - U^n): per CFD
+    # step K dt_cfd dU less than the particles received. Summed over the run that is
+    # K dt_cfd rho_f V dU_f = (loading dt_cfd / tau) x the momentum exchanged (K = loading/tau
+    # here): the bound is 1.1 x that. (Explicit coupling is exact: the test above.)
+    spheres, tau = stokes_lattice()
+    d = tmp_path / "run"
+    _, fin, dat = run(d, spheres, dt=tau / 1000, every=every, nsteps=4000, velocity="velocity all set 0.1 0 0",
+                      coupling="implicit")
+    p = thermo(d)
+    P0, last = p[0][0], int(dat[-1, 0])
+    exchanged = P0 - p[last][0]
+    drift = abs(p[last][0] + dat[-1, 3] - P0)
+    assert exchanged > 0.4 * P0
+    assert drift <= 1.1 * (every / 1000) * exchanged
+    assert drift >= 0.5 * (every / 1000) * exchanged    # the error is the one derived, not luck
+
+
+def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
+    # A CFD step of 2 tau at loading 1: the explicit exchange would amplify the slip by
+    # |1 - (1 + loading) dt/tau| = 3 per step. The implicit one stays bounded: every fluid and
+    # particle velocity stays within [0, v0] (no overshoot, no NaN), though at this step it loses
+    # most of the momentum (the first-order error above: use a CFD step << tau for accuracy).
+    spheres, tau = stokes_lattice()
+    d = tmp_path / "run"
+    _, fin, dat = run(d, spheres, dt=tau / 1000, every=2000, nsteps=8000, velocity="velocity all set 0.1 0 0",
+                      coupling="implicit")
+    p = thermo(d)
+    m_total = RHO_P * math.pi / 6 * spheres[0][3] ** 3 * len(spheres)
+    uf = dat[:, 3] / (RHO_F * L**3)
+    vp = np.array([p[s][0] / m_total for s in dat[:, 0].astype(int) if s in p])
+    assert np.all(np.isfinite(fin[:, 4]))
+    assert np.all((uf >= -1e-12) & (uf <= 0.1)) and np.all((vp >= 0) & (vp <= 0.1 + 1e-12))
+    assert np.all(np.diff(vp) <= 1e-15)
+
+
 def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
     # One sphere at the centre of each of the 512 cells, all moving at v0 through fluid at rest,
     # mass loading rho_p phi / rho_f = 1: the fluid stays uniform, so the slip decays at
     # (1 + loading)/tau (fitted rate within 1 %) and both phases end at v0 loading/(1 + loading)
     # (1 %). (The model-A loading would divide by alpha_f = 0.9995 too: 0.05 %, inside the bound.)
-    h = L / 8
-    vcell = h**3
-    d = (6 * vcell * RHO_F / RHO_P / math.pi) ** (1 / 3)    # rho_p V_p = rho_f V_cell
-    tau = theory.response_time(d, RHO_P, MU)
-    spheres = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h, d) for i in range(8) for j in range(8) for k in range(8)]
+    spheres, tau = stokes_lattice()
+    d = spheres[0][3]
     dt, every, nsteps, v0 = tau / 1000, 5, 4000, 0.1
     _, fin, dat = run(tmp_path, spheres, dt=dt, every=every, nsteps=nsteps, velocity=f"velocity all set {v0} 0 0")
     p = thermo(tmp_path)

@@ -1,5 +1,5 @@
 // Momentum predictor. fvOptions supply S_U (meanVelocityForce in the periodic pipe); the
-// particles' source S_p is explicit (exactly minus their interval-averaged fluid force).
+// particles' source S_p = particleSource - particleK U (demCoupling::sources).
 tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(U) + fvm::div(phi, U)
@@ -7,6 +7,7 @@ tmp<fvVectorMatrix> tUEqn
  ==
     fvOptions(U)
   + particleSource
+  - fvm::Sp(particleK, U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 

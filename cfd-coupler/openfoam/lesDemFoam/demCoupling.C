@@ -80,8 +80,28 @@ Foam::demCoupling::demCoupling
         mesh,
         dimensionedVector("zero", dimensionSet(1, -2, -2, 0, 0), Foam::vector::zero)
     ),
+    Up_
+    (
+        IOobject("Up", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh,
+        dimensionedVector("zero", dimVelocity, Foam::vector::zero)
+    ),
+    implicit_(true),
     alphaMin_(0.05)
 {
+    IOdictionary props
+    (
+        IOobject("demCouplingProperties", mesh.time().constant(), mesh, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE)
+    );
+    const word coupling = props.lookupOrDefault<word>("momentumCoupling", "implicit");
+    if (coupling != "implicit" && coupling != "explicit")
+    {
+        FatalIOErrorInFunction(props) << "momentumCoupling " << coupling
+            << " is not one of: explicit implicit" << exit(FatalIOError);
+    }
+    implicit_ = coupling == "implicit";
+    alphaMin_ = props.lookupOrDefault<scalar>("alphaMin", 0.05);
+
     // The case must be the DEM side's: its viscosity, and a mesh that fills the DEM box along the
     // periodic directions (the cyclic patches are the box's periodic faces).
     std::string error;
@@ -150,15 +170,48 @@ jkrflow::coupler::Command Foam::demCoupling::next(std::int64_t& step)
 }
 
 
+void Foam::demCoupling::writeTimings(double tSolve) const
+{
+    double t[5] = {session_.timings().wait, tLocate_, tAlpha_, tSolve, tSample_}, tmax[5];
+    MPI_Reduce(t, tmax, 5, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    if (!Pstream::master()) return;
+    const fileName path = mesh_.time().rootPath()/mesh_.time().globalCaseName()/"jkrflow_timing.dat";
+    if (FILE* f = std::fopen(path.c_str(), "w"))
+    {
+        std::fprintf(f, "# exchanges wait_dem locate alpha_source solve sample  (s, max over %d CFD ranks)\n%ld",
+                     Pstream::nProcs(), session_.timings().exchanges);
+        for (double v : tmax) std::fprintf(f, " %.6g", v);
+        std::fprintf(f, "\n");
+        std::fclose(f);
+    }
+}
+
+
+bool Foam::demCoupling::sphereInside(const point& x, scalar r, label c) const
+{
+    // Distance from x to each face plane of the cell, measured inward (face centre and normal).
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+    for (const label f : mesh_.cells()[c])
+    {
+        const Foam::vector n = (own[f] == c ? 1.0 : -1.0)*Sf[f]/mag(Sf[f]);   // outward
+        if (((Cf[f] - x) & n) <= r*(1.0 + 1e-9)) return false;
+    }
+    return true;
+}
+
+
 void Foam::demCoupling::receive()
 {
     records_ = session_.receive_particles();
+    double t0 = MPI_Wtime();
     const int W = cpl::particle_width;
     const label n = label(records_.size()/W);
     cells_.setSize(n);
 
     scalarField Vp(mesh_.nCells(), 0.0);
-    vectorField Fp(mesh_.nCells(), Foam::vector::zero);
+    vectorField Fp(mesh_.nCells(), Foam::vector::zero), Vv(mesh_.nCells(), Foam::vector::zero);
     std::vector<int> found(n, 0);
 
     // Points are located after a tiny shift in a fixed, irrational direction: a point exactly on
@@ -198,15 +251,31 @@ void Foam::demCoupling::receive()
 
         const double vSub = 4.0/3.0*M_PI*rad*rad*rad/nSub;
         const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
+        const Foam::vector vSubV = vSub*Foam::vector(r[cpl::p_vx], r[cpl::p_vy], r[cpl::p_vz]);
+        if (c0 >= 0 && sphereInside(x0, rad, c0))
+        {
+            Vv[c0] += nSub*vSubV;
+            // The whole sphere is in its centre's cell (the common case for cells larger than
+            // the particles): no search for the sub-points.
+            Vp[c0] += nSub*vSub;
+            Fp[c0] += nSub*fSub;
+            found[k] = nSub;
+            continue;
+        }
         for (const Foam::vector& off : offsets)
         {
             const label c = (mag(off) == 0) ? c0 : locate(wrap(x0 + rad*(off + 1e-9*tieBreak)), c0);
             if (c < 0) continue;
             Vp[c] += vSub;
             Fp[c] += fSub;
+            Vv[c] += vSubV;
             found[k]++;
         }
     }
+
+    const double t1 = MPI_Wtime();
+    tLocate_ += t1 - t0;   // the sub-points' search is most of it: counted as locating
+    t0 = t1;
 
     // Sub-points outside the whole mesh (beyond a wall) go to the centre's cell. A rank that
     // holds only part of a particle's points reports its count, so the centre's rank knows how
@@ -237,6 +306,7 @@ void Foam::demCoupling::receive()
         const int missing = nSub - held[long(r[cpl::p_id])];
         const double rad = r[cpl::p_radius];
         Vp[cells_[k]] += missing*4.0/3.0*M_PI*rad*rad*rad/nSub;
+        Vv[cells_[k]] += missing*4.0/3.0*M_PI*rad*rad*rad/nSub*Foam::vector(r[cpl::p_vx], r[cpl::p_vy], r[cpl::p_vz]);
         Fp[cells_[k]] += missing*Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
     }
 
@@ -255,6 +325,12 @@ void Foam::demCoupling::receive()
     alpha_.correctBoundaryConditions();
     fParticles_.primitiveFieldRef() = Fp/V;
     fParticles_.correctBoundaryConditions();
+    vectorField& up = Up_.primitiveFieldRef();
+    forAll(up, c)
+    {
+        up[c] = Vp[c] > 0 ? Vv[c]/Vp[c] : Foam::vector::zero;
+    }
+    tAlpha_ += MPI_Wtime() - t0;
     reduce(floored, sumOp<label>());
     if (floored)
     {
@@ -263,10 +339,39 @@ void Foam::demCoupling::receive()
 }
 
 
-Foam::tmp<Foam::volVectorField> Foam::demCoupling::source() const
+void Foam::demCoupling::sources
+(
+    const volVectorField& U,
+    volVectorField& explicitPart,
+    volScalarField& implicitCoeff
+) const
 {
-    const dimensionedScalar s("minusOneOverRho", dimless/dimDensity, setup_.two_way ? -1.0/setup_.rho_f : 0.0);
-    return tmp<volVectorField>(new volVectorField("particleSource", s*fParticles_));
+    vectorField& S = explicitPart.primitiveFieldRef();
+    scalarField& K = implicitCoeff.primitiveFieldRef();
+    S = Foam::vector::zero;
+    K = 0.0;
+    if (setup_.two_way)
+    {
+        const scalar rho = setup_.rho_f;
+        const vectorField& f = fParticles_.primitiveField();   // force on particles per volume
+        forAll(S, c)
+        {
+            const Foam::vector slip = U[c] - Up_[c];
+            const scalar ms = mag(slip);
+            if (implicit_ && ms > 1e-12*(mag(U[c]) + mag(Up_[c])) && ms > VSMALL)
+            {
+                // -K (U - <v>) = -f at the current U; K implicit
+                K[c] = mag(f[c])/(rho*ms);
+                S[c] = K[c]*Up_[c];
+            }
+            else
+            {
+                S[c] = -f[c]/rho;
+            }
+        }
+    }
+    explicitPart.correctBoundaryConditions();
+    implicitCoeff.correctBoundaryConditions();
 }
 
 
@@ -327,6 +432,7 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
 
 void Foam::demCoupling::send(const volVectorField& U)
 {
+    const double t0 = MPI_Wtime();
     // Point values on every rank first: they communicate (DESIGN.md §2b).
     const volVectorField vorticity(fvc::curl(U));
     const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
@@ -362,5 +468,6 @@ void Foam::demCoupling::send(const volVectorField& U)
         }
         s[cpl::s_alpha] = alpha_[c];
     }
+    tSample_ += MPI_Wtime() - t0;
     session_.send_samples(out);
 }

@@ -48,8 +48,19 @@ class demCoupling
     volScalarField alpha_;
     volVectorField fParticles_;
 
+    //- The cell-averaged particle velocity <v> (sub-volume weighted), for the implicit source
+    volVectorField Up_;
+
+    //- Momentum coupling (constant/demCouplingProperties, momentumCoupling): explicit, the fluid
+    //  takes exactly -sum(F); or implicit (the paper's), -K (U - <v>) with K = |sum F|/(V|U - <v>|)
+    //  taken implicitly in U: stable for any CFD step, momentum conserved to O(dU) per step
+    bool implicit_;
+
     //- alpha_f is floored here (with a count in the log)
     scalar alphaMin_;
+
+    //- Wall time (s) of this rank: locating, alpha_f and source, sampling (interpolation)
+    double tLocate_ = 0, tAlpha_ = 0, tSample_ = 0;
 
     //- Point values for the cell-point interpolation: inverse-distance averages of the cell
     //  values around each point, of the face values on wall-type patches, summed over every
@@ -57,6 +68,9 @@ class demCoupling
     //  shared by a processorCyclic and another cyclic patch: up to 20x off in a test field)
     template<class Type>
     tmp<Field<Type>> pointValues(const GeometricField<Type, fvPatchField, volMesh>& psi) const;
+
+    //- Whether the sphere (x, r) lies inside cell c, clear of all its face planes
+    bool sphereInside(const point& x, scalar r, label c) const;
 
 public:
 
@@ -73,9 +87,9 @@ public:
     //- Receive the particles, locate them, build alpha_f and the momentum source
     void receive();
 
-    //- The particles' momentum source in U's equation, per unit fluid mass: -sum(F)/(rho_f V)
-    //  (explicit: the fluid takes exactly the momentum the particles received); zero one-way
-    tmp<volVectorField> source() const;
+    //- The particles' momentum source in U's equation, per unit fluid mass: S - K U with S set
+    //  in `explicitPart` and K (1/s, taken implicitly) in `implicitCoeff`; zero one-way
+    void sources(const volVectorField& U, volVectorField& explicitPart, volScalarField& implicitCoeff) const;
 
     //- Send the fluid samples at the particles
     void send(const volVectorField& U);
@@ -86,6 +100,10 @@ public:
     //- Append one line to <case>/jkrflow.dat (master): DEM step, time, the particle volume the
     //  mesh holds, the fluid momentum rho_f sum(U V) and rho_f sum(alpha_f U V) (17 digits)
     void log(std::int64_t step, const volVectorField& U) const;
+
+    //- Write <case>/jkrflow_timing.dat (master; the maximum over ranks of each phase): exchanges,
+    //  waiting for the DEM side, locating, alpha_f + source, fluid solve, sampling, in seconds
+    void writeTimings(double tSolve) const;
 };
 
 } // End namespace Foam

@@ -85,6 +85,7 @@ int main(int argc, char *argv[])
         runTime.setDeltaT(coupling.setup().steps_per_exchange*coupling.setup().dt_dem);
         runTime.setEndTime(GREAT);
         Info<< "\nStarting the coupled time loop\n" << endl;
+        double tSolve = 0.0;
         try
         {
             for (;;)
@@ -95,7 +96,8 @@ int main(int argc, char *argv[])
                 coupling.receive();
                 if (cmd == jkrflow::coupler::Command::step)
                 {
-                    particleSource = coupling.source();
+                    coupling.sources(U, particleSource, particleK);
+                    const double t0 = MPI_Wtime();
                     ++runTime;
                     Info<< "Time = " << runTime.timeName() << "  (DEM step " << label(step) << ")" << nl << endl;
                     while (pimple.loop())
@@ -112,6 +114,7 @@ int main(int argc, char *argv[])
                         }
                     }
                     runTime.write();
+                    tSolve += MPI_Wtime() - t0;
                     runTime.printExecutionTime(Info);
                 }
                 coupling.send(U);
@@ -123,6 +126,7 @@ int main(int argc, char *argv[])
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
         runTime.writeNow();
+        coupling.writeTimings(tSolve);
         jkrflow::coupler::disconnect(inter);
         Info<< "End\n" << endl;
         if (ownMpi) MPI_Finalize();
