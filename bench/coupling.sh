@@ -1,6 +1,6 @@
 #!/bin/bash
 # Wall-time split of a coupling step, LAMMPS + lesDemFoam, on a periodic box of 37^3 = 50 653
-# cells (2.97 mm, laminar air at 0.1 m/s) with 5 000 and 50 000 spheres of 10 um (singles,
+# cells (2.97 mm, laminar air at 0.1 m/s) with 5 000 and 50 000 spheres of 10 um (singles at 1 mm/s,
 # bench/agglomerate/scene.py), 1 DEM rank + 1 CFD rank on these 2 cores:
 #   bash bench/coupling.sh [OUT]      (env: NSTEPS=1000 EVERY=100)
 # Per coupling step: DEM steps, pack/route/unpack (DEM side), locate, alpha_f + source, CFD solve,
@@ -34,10 +34,10 @@ make_case() {   # $1: folder, $2: the scene's box length (the mesh must fill the
 } > "$OUT/coupling.md"
 for n in 5000 50000; do
   /usr/bin/python3 "$REPO/bench/agglomerate/scene.py" --n "$n" --phi "$(/usr/bin/python3 -c "print($n/50000*1e-3)")" \
-    --in-agg 0 --kmax 2 --vrms 0.01 -o "$WORK/scene$n.data" > /dev/null
+    --in-agg 0 --kmax 2 --vrms 0.001 -o "$WORK/scene$n.data" > /dev/null
   make_case "$WORK/case$n" "$(awk '/xlo xhi/ {print $2}' "$WORK/scene$n.data")"
   (cd "$WORK" && "$LMP" -nocite -in "$REPO/bench/coupling/run.lmp" -var plugin "$PLUGIN" -var data "$WORK/scene$n.data" \
-     -var solver "$SOLVER" -var ncfd 1 -var case "$WORK/case$n" -var every "$EVERY" -var nsteps "$NSTEPS" -var dt 5e-6 \
+     -var solver "$SOLVER" -var ncfd 1 -var case "$WORK/case$n" -var every "$EVERY" -var nsteps "$NSTEPS" -var dt 1e-6 \
      -log "$WORK/log$n" -screen none)
   /usr/bin/python3 - "$n" "$WORK/log$n" "$WORK/case$n/jkrflow_timing.dat" >> "$OUT/coupling.md" <<'PY'
 import re, sys

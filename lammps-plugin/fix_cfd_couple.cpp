@@ -46,7 +46,8 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
 
 FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
-    keyval(MPI_KEYVAL_INVALID), t_exchange(0.0), t_dem_start(0.0), nexchange(0)
+    keyval(MPI_KEYVAL_INVALID), t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0),
+    base_wait(0.0), base_pack(0.0)
 {
   nevery = 0;
   int iarg = 3;
@@ -209,6 +210,11 @@ void FixCfdCouple::setup_pre_force(int)
 {
   if (!session) start();
   exchange(false);   // the fluid at the particles now, without a fluid step
+  // The vector reports the run's exchanges (from here on), not the set-up ones.
+  base_exchanges = nexchange;
+  base_exchange = t_exchange;
+  base_wait = session->timings().wait;
+  base_pack = session->timings().pack + session->timings().unpack;
 }
 
 void FixCfdCouple::end_of_step()
@@ -261,12 +267,12 @@ void FixCfdCouple::exchange(bool advance)
 
 double FixCfdCouple::compute_vector(int n)
 {
-  if (n == 0) return double(nexchange);
-  if (n == 1) return t_exchange;
+  if (n == 0) return double(nexchange - base_exchanges);
+  if (n == 1) return t_exchange - base_exchange;
   const cpl::Timings none;
   const cpl::Timings &t = session ? session->timings() : none;
-  if (n == 2) return t.wait;
-  return t.pack + t.unpack;
+  if (n == 2) return t.wait - base_wait;
+  return t.pack + t.unpack - base_pack;
 }
 
 double FixCfdCouple::memory_usage() { return double(atom->nmax) * NS * sizeof(double); }

@@ -57,8 +57,10 @@ class FixCfdCouple : public Fix {
   std::unique_ptr<jkrflow::coupler::DemSession> session;
   std::vector<double> records, samples;
   int keyval;                          // MPI_COMM_SELF attribute that calls shutdown()
-  double t_exchange, t_dem_start;      // timings for the vector output
+  double t_exchange;                   // wall time in exchange(), all of them
   bigint nexchange;
+  bigint base_exchanges;               // the counters at the start of the current run
+  double base_exchange, base_wait, base_pack;
 
   void start();
   void exchange(bool advance);

@@ -172,14 +172,14 @@ jkrflow::coupler::Command Foam::demCoupling::next(std::int64_t& step)
 
 void Foam::demCoupling::writeTimings(double tSolve) const
 {
-    double t[5] = {session_.timings().wait, tLocate_, tAlpha_, tSolve, tSample_}, tmax[5];
+    double t[5] = {session_.timings().wait - max(waitFirst_, 0.0), tLocate_, tAlpha_, tSolve, tSample_}, tmax[5];
     MPI_Reduce(t, tmax, 5, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
     if (!Pstream::master()) return;
     const fileName path = mesh_.time().rootPath()/mesh_.time().globalCaseName()/"jkrflow_timing.dat";
     if (FILE* f = std::fopen(path.c_str(), "w"))
     {
-        std::fprintf(f, "# exchanges wait_dem locate alpha_source solve sample  (s, max over %d CFD ranks)\n%ld",
-                     Pstream::nProcs(), session_.timings().exchanges);
+        std::fprintf(f, "# exchanges wait_dem locate alpha_source solve sample  (s, max over %d CFD ranks, "
+                     "after the first exchange)\n%ld", Pstream::nProcs(), session_.timings().exchanges - 1);
         for (double v : tmax) std::fprintf(f, " %.6g", v);
         std::fprintf(f, "\n");
         std::fclose(f);
@@ -199,6 +199,36 @@ bool Foam::demCoupling::sphereInside(const point& x, scalar r, label c) const
         if (((Cf[f] - x) & n) <= r*(1.0 + 1e-9)) return false;
     }
     return true;
+}
+
+
+Foam::label Foam::demCoupling::walk(const point& p, label c) const
+{
+    // Cross the face whose plane p lies farthest beyond, until p is inside every face plane of
+    // the cell (exact for cells with planar faces). -1 when the walk reaches a boundary or does
+    // not settle: the caller then searches the octree (another rank's cells, a wrapped image).
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    for (int it = 0; it < 64 && c >= 0; it++)
+    {
+        label worstFace = -1;
+        scalar worst = 0;
+        for (const label f : mesh_.cells()[c])
+        {
+            const scalar d = ((p - Cf[f]) & Sf[f])*(own[f] == c ? 1.0 : -1.0)/mag(Sf[f]);
+            if (d > worst)
+            {
+                worst = d;
+                worstFace = f;
+            }
+        }
+        if (worstFace < 0) return c;
+        if (!mesh_.isInternalFace(worstFace)) return -1;
+        c = own[worstFace] == c ? nei[worstFace] : own[worstFace];
+    }
+    return -1;
 }
 
 
@@ -229,11 +259,11 @@ void Foam::demCoupling::receive()
         return p;
     };
 
-    // Walk from a seed cell (meshSearch walks through internal faces only), then search the
-    // octree: a walk stops at cyclic and processor boundaries and in concave corners.
+    // Walk across face planes from a seed cell, then search the octree: a walk stops at cyclic
+    // and processor boundaries (the point is another rank's, or a wrapped image).
     auto locate = [this](const point& p, label seed)
     {
-        label c = seed >= 0 ? search_.findCell(p, seed) : -1;
+        const label c = seed >= 0 ? walk(p, seed) : -1;
         return c >= 0 ? c : search_.findCell(p, -1);
     };
 
@@ -375,19 +405,13 @@ void Foam::demCoupling::sources
 }
 
 
-template<class Type>
-Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
-(
-    const GeometricField<Type, fvPatchField, volMesh>& psi
-) const
+void Foam::demCoupling::buildPointWeights() const
 {
+    // Inverse-distance weights of the cells around each point, or of the faces of wall-type
+    // patches for points on them; normalised by the sum over every coupled copy of the point.
     const pointField& P = mesh_.points();
     const vectorField& C = mesh_.C().primitiveField();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    Field<Type> sum(P.size(), Zero);
-    scalarField wsum(P.size(), 0.0);
-
-    // Points on a wall-type (not coupled, not empty) patch take that patch's face values.
     boolList onWall(P.size(), false);
     forAll(patches, patchi)
     {
@@ -396,19 +420,20 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
         for (const label p : pp.meshPoints()) onWall[p] = true;
     }
     syncTools::syncPointList(mesh_, onWall, orEqOp<bool>(), false);
+
+    List<DynamicList<label>> from(P.size());
+    List<DynamicList<scalar>> w(P.size());
+    const label nCells = mesh_.nCells();
     forAll(patches, patchi)
     {
         const polyPatch& pp = patches[patchi];
         if (pp.coupled() || isA<emptyPolyPatch>(pp)) continue;
-        const vectorField& Cf = mesh_.boundary()[patchi].Cf();
-        const Field<Type>& pf = psi.boundaryField()[patchi];
         forAll(pp, f)
         {
             for (const label p : pp[f])
             {
-                const scalar w = 1.0/max(mag(P[p] - Cf[f]), VSMALL);
-                sum[p] += w*pf[f];
-                wsum[p] += w;
+                from[p].append(nCells + pp.start() - mesh_.nInternalFaces() + f);   // a boundary face
+                w[p].append(1.0/max(mag(P[p] - mesh_.faceCentres()[pp.start() + f]), VSMALL));
             }
         }
     }
@@ -418,15 +443,57 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
         if (onWall[p]) continue;
         for (const label c : pointCells[p])
         {
-            const scalar w = 1.0/max(mag(P[p] - C[c]), VSMALL);
-            sum[p] += w*psi[c];
-            wsum[p] += w;
+            from[p].append(c);
+            w[p].append(1.0/max(mag(P[p] - C[c]), VSMALL));
+        }
+    }
+    scalarField wsum(P.size(), 0.0);
+    forAll(P, p)
+    {
+        for (const scalar x : w[p]) wsum[p] += x;
+    }
+    syncTools::syncPointList(mesh_, wsum, plusEqOp<scalar>(), scalar(0));
+    pointFrom_.setSize(P.size());
+    pointWeight_.setSize(P.size());
+    forAll(P, p)
+    {
+        pointFrom_[p].transfer(from[p]);
+        pointWeight_[p].transfer(w[p]);
+        for (scalar& x : pointWeight_[p]) x /= wsum[p];
+    }
+}
+
+
+template<class Type>
+Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
+(
+    const GeometricField<Type, fvPatchField, volMesh>& psi
+) const
+{
+    if (pointFrom_.size() != mesh_.nPoints()) buildPointWeights();
+    const label nCells = mesh_.nCells();
+    // Boundary values in one list, indexed like the boundary faces.
+    Field<Type> bnd(mesh_.nFaces() - mesh_.nInternalFaces(), Zero);
+    forAll(psi.boundaryField(), patchi)
+    {
+        const fvPatchField<Type>& pf = psi.boundaryField()[patchi];
+        const label start = mesh_.boundaryMesh()[patchi].start() - mesh_.nInternalFaces();
+        forAll(pf, f) bnd[start + f] = pf[f];
+    }
+    tmp<Field<Type>> tsum(new Field<Type>(mesh_.nPoints(), Zero));
+    Field<Type>& sum = tsum.ref();
+    forAll(sum, p)
+    {
+        const labelList& from = pointFrom_[p];
+        const scalarList& w = pointWeight_[p];
+        forAll(from, k)
+        {
+            sum[p] += w[k]*(from[k] < nCells ? psi[from[k]] : bnd[from[k] - nCells]);
         }
     }
     // Every coupled copy of a point (cyclic halves, processors, both at once) gets the sum of all.
     syncTools::syncPointList(mesh_, sum, plusEqOp<Type>(), Type(Zero));
-    syncTools::syncPointList(mesh_, wsum, plusEqOp<scalar>(), scalar(0));
-    return tmp<Field<Type>>(new Field<Type>(sum/wsum));
+    return tsum;
 }
 
 
@@ -437,11 +504,11 @@ void Foam::demCoupling::send(const volVectorField& U)
     const volVectorField vorticity(fvc::curl(U));
     const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
     const vectorField& pU = tpU(), &pW = tpW();
-    auto interpolate = [this](const volVectorField& psi, const vectorField& psip, const point& x, label c)
+    auto interpolate = [](const cellPointWeight& cpw, const volVectorField& psi, const vectorField& psip)
     {
-        const cellPointWeight cpw(mesh_, x, c);
         const barycentric& w = cpw.weights();
         const triFace& fv = cpw.faceVertices();
+        const label c = cpw.cell();
         return Foam::vector(psi[c]*w[0] + psip[fv[0]]*w[1] + psip[fv[1]]*w[2] + psip[fv[2]]*w[3]);
     };
     const int W = cpl::particle_width, S = cpl::sample_width;
@@ -458,7 +525,8 @@ void Foam::demCoupling::send(const volVectorField& U)
             const double L = setup_.hi[d] - setup_.lo[d];
             x[d] -= L*std::floor((x[d] - setup_.lo[d])/L);
         }
-        const Foam::vector u = interpolate(U, pU, x, c), w = interpolate(vorticity, pW, x, c);
+        const cellPointWeight cpw(mesh_, x, c);   // the tet and weights, once for both fields
+        const Foam::vector u = interpolate(cpw, U, pU), w = interpolate(cpw, vorticity, pW);
         double* s = &out[std::size_t(k)*S];
         s[cpl::s_found] = 1.0;
         for (int d = 0; d < 3; d++)
@@ -470,4 +538,10 @@ void Foam::demCoupling::send(const volVectorField& U)
     }
     tSample_ += MPI_Wtime() - t0;
     session_.send_samples(out);
+    if (waitFirst_ < 0)
+    {
+        // The first exchange builds the search tree and the addressing: timings start after it.
+        waitFirst_ = session_.timings().wait;
+        tLocate_ = tAlpha_ = tSample_ = 0;
+    }
 }

@@ -59,8 +59,9 @@ class demCoupling
     //- alpha_f is floored here (with a count in the log)
     scalar alphaMin_;
 
-    //- Wall time (s) of this rank: locating, alpha_f and source, sampling (interpolation)
-    double tLocate_ = 0, tAlpha_ = 0, tSample_ = 0;
+    //- Wall time (s) of this rank: locating, alpha_f and source, sampling (interpolation), and
+    //  the DEM side's wait at the first exchange (not counted: it builds the search tree)
+    double tLocate_ = 0, tAlpha_ = 0, tSample_ = 0, waitFirst_ = -1;
 
     //- Point values for the cell-point interpolation: inverse-distance averages of the cell
     //  values around each point, of the face values on wall-type patches, summed over every
@@ -68,6 +69,14 @@ class demCoupling
     //  shared by a processorCyclic and another cyclic patch: up to 20x off in a test field)
     template<class Type>
     tmp<Field<Type>> pointValues(const GeometricField<Type, fvPatchField, volMesh>& psi) const;
+
+    //- The point values' sources (cells, or nCells + boundary face index) and weights, built once
+    mutable labelListList pointFrom_;
+    mutable List<scalarList> pointWeight_;
+    void buildPointWeights() const;
+
+    //- Walk across face planes from cell c to the cell holding p (-1: not reached)
+    label walk(const point& p, label c) const;
 
     //- Whether the sphere (x, r) lies inside cell c, clear of all its face planes
     bool sphereInside(const point& x, scalar r, label c) const;
@@ -102,7 +111,8 @@ public:
     void log(std::int64_t step, const volVectorField& U) const;
 
     //- Write <case>/jkrflow_timing.dat (master; the maximum over ranks of each phase): exchanges,
-    //  waiting for the DEM side, locating, alpha_f + source, fluid solve, sampling, in seconds
+    //  waiting for the DEM side, locating, alpha_f + source, fluid solve, sampling, in seconds,
+    //  from the end of the first exchange on (the first builds the search tree)
     void writeTimings(double tSolve) const;
 };
 
