@@ -56,9 +56,24 @@ PRESCRIBED = ("fix ff all fluid/force rho 1.2 mu 1.8e-5 field uniform 1.0 0 0 dr
               "lift_rotation no torque no")
 
 
-def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit"):
+def to_channel(case):
+    # Walls at y = 0 and 1 mm instead of the y cyclics (a channel, periodic in x and z).
+    bm = case / "system" / "blockMeshDict"
+    t = bm.read_text()
+    t = t.replace("ylo { type cyclic; neighbourPatch yhi; faces ((0 1 5 4)); }", "ylo { type wall; faces ((0 1 5 4)); }")
+    t = t.replace("yhi { type cyclic; neighbourPatch ylo; faces ((3 7 6 2)); }", "yhi { type wall; faces ((3 7 6 2)); }")
+    bm.write_text(t)
+    for name, wall in (("U", "noSlip"), ("p", "zeroGradient")):
+        f = case / "0" / name
+        f.write_text(f.read_text().replace('boundaryField   { ".*" { type cyclic; } }',
+                                           f'boundaryField   {{ "y.*" {{ type {wall}; }} "(x|z).*" {{ type cyclic; }} }}'))
+
+
+def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit", channel=False):
     case = d / "case"
     shutil.copytree(CASE, case)
+    if channel:
+        to_channel(case)
     (case / "constant" / "demCouplingProperties").write_text(
         'FoamFile { version 2.0; format ascii; class dictionary; object demCouplingProperties; }\n'
         f"momentumCoupling {coupling};\n")
@@ -78,12 +93,14 @@ def atoms(spheres):
 
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
-        prescribed=False, coupling="explicit"):
+        prescribed=False, coupling="explicit", channel=False):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling)
+        make_case(d, U, ncfd, coupling, channel)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
+    if channel:
+        text = text.replace("boundary    p p p", "boundary    p f p")
     v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way)
     out = lammps.run(text, d, v, nprocs=nprocs, env=foam.environment(), timeout=600)
     fin = np.atleast_2d(np.loadtxt(d / "final.dump", skiprows=9))
@@ -116,6 +133,20 @@ def test_volume_fraction_holds_the_particle_volume(tmp_path, ncfd):
                     velocity="velocity all set 0.3 -0.2 0.1")
     assert len(dat) == 31
     assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("ncfd", [1, 2])
+def test_volume_fraction_next_to_walls_keeps_the_sub_volumes_beyond_the_wall(tmp_path, ncfd):
+    # A channel (walls at y = 0 and 1 mm): spheres reaching 20 um beyond a wall, whose outer
+    # sub-points lie outside the mesh, which puts them in the centre's cell. The total is still
+    # the particles' volume (1e-12), and the fluid at the wall is sampled from the no-slip wall
+    # values (a sphere in the wall's cell sees less than the bulk flow).
+    spheres = [(2.5e-4, 3e-5, 5e-4, 1e-4), (7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (5e-4, 5e-4, 0.98e-3, 6e-5)]
+    vp = sum(math.pi / 6 * s[3] ** 3 for s in spheres)
+    out, fin, dat = run(tmp_path, spheres, ncfd=ncfd, U=(1, 0, 0), two_way="no", nsteps=100,
+                        velocity="velocity all set 0.2 0 0.1", channel=True)
+    assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)
+    assert np.all(fin[:2, 4] < fin[2, 4])   # slower next to the walls
 
 
 def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
@@ -228,3 +259,36 @@ def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
     mean = v0 * loading / (1 + loading)
     assert np.mean(fin[:, 4]) == pytest.approx(mean, rel=0.01)
     assert dat[-1, 3] / Mf == pytest.approx(mean, rel=0.01)
+
+
+def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
+    # SIGKILL to the solver after a few exchanges: LAMMPS exits non-zero, naming the cause, within
+    # 30 s (the DEM side watches the solver's processes).
+    import signal
+    import subprocess
+    import time
+    case = make_case(tmp_path)
+    text = INPUT.replace("${atoms}", atoms([(5e-4, 5e-4, 5e-4, 2e-5)])).replace("${field}", COUPLED)
+    (tmp_path / "in.lmp").write_text(text)
+    v = dict(px=1, dt=1e-5, every=10, nsteps=10**8, solver=LESDEMFOAM, ncfd=1, two_way="yes")
+    cmd = [lammps.lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", "in.lmp", "-var", "plugin",
+           lammps.plugin_path()]
+    for k, val in v.items():
+        cmd += ["-var", k, str(val)]
+    proc = subprocess.Popen(cmd, cwd=tmp_path, env=dict(foam.environment(), **lammps.MPI_ENV),
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    dat = case / "jkrflow.dat"
+    deadline = time.time() + 120
+    while time.time() < deadline and (not dat.exists() or len(dat.read_text().splitlines()) < 5):
+        time.sleep(0.05)
+    pids = [p for p in subprocess.run(["pgrep", "-f", "lesDemFoam -case case"], capture_output=True,
+                                      text=True).stdout.split()
+            if pathlib.Path(f"/proc/{p}/cwd").resolve() == tmp_path.resolve()]   # this test's solver
+    assert pids, "lesDemFoam is not running"
+    t0 = time.time()
+    for pid in pids:
+        os.kill(int(pid), signal.SIGKILL)
+    out, _ = proc.communicate(timeout=60)
+    assert time.time() - t0 < 30
+    assert proc.returncode != 0
+    assert "has ended (crashed or exited early)" in out + (tmp_path / "log.lammps").read_text()

@@ -383,11 +383,14 @@ void Foam::demCoupling::sources
     if (setup_.two_way)
     {
         const scalar rho = setup_.rho_f;
+        const scalar dt = setup_.steps_per_exchange*setup_.dt_dem;
         const vectorField& f = fParticles_.primitiveField();   // force on particles per volume
+        scalar worst = 0;   // explicit: the fluid's relaxation per CFD step, K dt (unstable near 2)
         forAll(S, c)
         {
             const Foam::vector slip = U[c] - Up_[c];
             const scalar ms = mag(slip);
+            if (!implicit_ && ms > VSMALL) worst = max(worst, mag(f[c])/(rho*ms)*dt);
             if (implicit_ && ms > 1e-12*(mag(U[c]) + mag(Up_[c])) && ms > VSMALL)
             {
                 // -K (U - <v>) = -f at the current U; K implicit
@@ -398,6 +401,16 @@ void Foam::demCoupling::sources
             {
                 S[c] = -f[c]/rho;
             }
+        }
+        reduce(worst, maxOp<scalar>());
+        if (worst > 1 && !warnedExplicit_)
+        {
+            warnedExplicit_ = true;
+            WarningInFunction
+                << "explicit momentum coupling: the CFD step times the particles' relaxation rate K"
+                << " reaches " << worst << " (> 1) in a cell: the exchange oscillates and diverges near 2."
+                << " Use momentumCoupling implicit (constant/demCouplingProperties) or a smaller CFD step"
+                << " (fix cfd/couple every)." << endl;
         }
     }
     explicitPart.correctBoundaryConditions();

@@ -55,6 +55,7 @@ class demCoupling
     //  takes exactly -sum(F); or implicit (the paper's), -K (U - <v>) with K = |sum F|/(V|U - <v>|)
     //  taken implicitly in U: stable for any CFD step, momentum conserved to O(dU) per step
     bool implicit_;
+    mutable bool warnedExplicit_ = false;
 
     //- alpha_f is floored here (with a count in the log)
     scalar alphaMin_;
