@@ -32,9 +32,10 @@ def plugin_path():
     return path
 
 
-def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None):
+def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None, with_stderr=False):
     """Run lmp on an input script in workdir (under mpiexec when nprocs > 1); return its screen
-    output. Raises on failure. env: the environment to run in (default: this process's)."""
+    output (with stderr appended when with_stderr: a spawned solver's warnings go there). Raises on
+    failure. env: the environment to run in (default: this process's)."""
     workdir = pathlib.Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     script = workdir / "in.lmp"
@@ -54,7 +55,7 @@ def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None):
         tail = "\n".join(log.read_text(errors="replace").splitlines()[-15:]) if log.exists() else ""
         raise RuntimeError(f"lmp failed ({proc.returncode}) in {workdir}:\n{proc.stdout[-3000:]}\n"
                            f"{proc.stderr[-2000:]}\n--- log.lammps (end):\n{tail}")
-    return proc.stdout
+    return proc.stdout + (proc.stderr if with_stderr else "")
 
 
 def results(output, tag="JKRFLOW_RESULT"):

@@ -102,7 +102,7 @@ def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every
     if channel:
         text = text.replace("boundary    p p p", "boundary    p f p")
     v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way)
-    out = lammps.run(text, d, v, nprocs=nprocs, env=foam.environment(), timeout=600)
+    out = lammps.run(text, d, v, nprocs=nprocs, env=foam.environment(), timeout=600, with_stderr=True)
     fin = np.atleast_2d(np.loadtxt(d / "final.dump", skiprows=9))
     dat = None if prescribed else np.atleast_2d(np.loadtxt(d / "case" / "jkrflow.dat"))
     return out, fin, dat
@@ -232,6 +232,20 @@ def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     assert np.all(np.isfinite(fin[:, 4]))
     assert np.all((uf >= -1e-12) & (uf <= 0.1)) and np.all((vp >= 0) & (vp <= 0.1 + 1e-12))
     assert np.all(np.diff(vp) <= 1e-15)
+
+
+def test_unstable_explicit_step_is_warned_about(tmp_path):
+    # The same lattice with explicit coupling at a CFD step of 2 tau: K dt > 1 (K from the
+    # interval's mean force over the end-of-step slip), so the solver warns, naming the setting to
+    # change, at the first step (two steps run: it diverges after that).
+    spheres, tau = stokes_lattice()
+    out, _, _ = run(tmp_path, spheres, dt=tau / 1000, every=2000, nsteps=4000, velocity="velocity all set 0.1 0 0",
+                    coupling="explicit")
+    import re
+    m = re.search(r"explicit momentum coupling: the CFD step times the particles' relaxation rate K reaches "
+                  r"([0-9.eE+-]+) \(> 1\)", out)
+    assert m and float(m.group(1)) > 1.5
+    assert "Use momentumCoupling implicit" in out
 
 
 def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
