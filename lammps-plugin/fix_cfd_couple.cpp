@@ -46,7 +46,7 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
 
 FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
-    keyval(MPI_KEYVAL_INVALID), t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0),
+    keyval(MPI_KEYVAL_INVALID), dt_started(0.0), t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0),
     base_wait(0.0), base_pack(0.0)
 {
   nevery = 0;
@@ -208,7 +208,14 @@ void FixCfdCouple::shutdown()
 
 void FixCfdCouple::setup_pre_force(int)
 {
-  if (!session) start();
+  if (!session) {
+    start();
+    dt_started = update->dt;
+  } else if (update->dt != dt_started) {
+    error->all(FLERR, "fix cfd/couple: the time step changed from {:.6g} to {:.6g} after the solver started (its "
+               "step is fixed at every x dt = {:.6g}): keep the time step while coupled", dt_started, update->dt,
+               nevery * dt_started);
+  }
   exchange(false);   // the fluid at the particles now, without a fluid step
   // The vector reports the run's exchanges (from here on), not the set-up ones.
   base_exchanges = nexchange;
@@ -229,6 +236,9 @@ void FixCfdCouple::exchange(bool advance)
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **x = atom->x, **v = atom->v, **favg = fluid->array_atom;
+  // The fluid advances N dt per step; an interval of other length (a run that did not start on a
+  // multiple of N) hands over its impulse all the same: scale the average by its steps / N.
+  const double scale = advance ? double(fluid->average_steps()) / nevery : 0.0;
   const int W = cpl::particle_width, S = cpl::sample_width;
   std::vector<int> local;   // atoms of the group, in record order
   records.clear();
@@ -237,9 +247,8 @@ void FixCfdCouple::exchange(bool advance)
     local.push_back(i);
     const double rec[W] = {double(atom->tag[i]), x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2],
                            atom->radius[i],
-                           advance ? favg[i][FixFluidForce::AVG] : 0.0,
-                           advance ? favg[i][FixFluidForce::AVG + 1] : 0.0,
-                           advance ? favg[i][FixFluidForce::AVG + 2] : 0.0};
+                           scale * favg[i][FixFluidForce::AVG], scale * favg[i][FixFluidForce::AVG + 1],
+                           scale * favg[i][FixFluidForce::AVG + 2]};
     records.insert(records.end(), rec, rec + W);
   }
   try {

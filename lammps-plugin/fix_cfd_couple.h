@@ -57,6 +57,7 @@ class FixCfdCouple : public Fix {
   std::unique_ptr<jkrflow::coupler::DemSession> session;
   std::vector<double> records, samples;
   int keyval;                          // MPI_COMM_SELF attribute that calls shutdown()
+  double dt_started;                   // the time step the solver was set up with
   double t_exchange;                   // wall time in exchange(), all of them
   bigint nexchange;
   bigint base_exchanges;               // the counters at the start of the current run

@@ -352,6 +352,9 @@ template <int DRAG> void FixFluidForce::eval()
       jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
                  atom->tag[i], update->ntimestep, w[0], w[1], w[2]);
     for (int c = 0; c < 3; c++) {
+      // A run that continues an interval: its setup force (at the full-step velocity) gives the
+      // next step's first half kick instead of the last step's force: swap that half.
+      if (open == 0) fsum[i][c] += 0.5 * (F[c] - out[FX + c]);
       f[i][c] += F[c];
       torque[i][c] += T[c];
       out[FX + c] = F[c];

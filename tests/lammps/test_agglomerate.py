@@ -106,10 +106,10 @@ def test_constructed_agglomerates_are_exact(tmp_path, nprocs, newton):
     assert rows[:, 3].tolist() == expect_dep
     # Exact global numbers (doubles of small integers and their ratios).
     assert res["v1"] == len(sizes)                       # 5 agglomerates
-    assert res["v2"] == pytest.approx(sum(sizes) / N, rel=1e-12)
-    assert res["v3"] == pytest.approx(sum(sizes) / len(sizes), rel=1e-12)
+    assert res["v2"] == pytest.approx(sum(sizes) / N, rel=1e-12, abs=0)
+    assert res["v3"] == pytest.approx(sum(sizes) / len(sizes), rel=1e-12, abs=0)
     assert res["v4"] == max(sizes)
-    assert res["v5"] == pytest.approx(deposited / N, rel=1e-12)
+    assert res["v5"] == pytest.approx(deposited / N, rel=1e-12, abs=0)
     assert res["v6"] == N
     assert res["v7"] == contacts
     assert res["v8"] == 1                                # the wall dimer
@@ -209,6 +209,6 @@ def test_uniform_particles_give_flat_radial_profile(tmp_path, nprocs, norm):
         p = (2 * k + 1) / 100
         bound = 4 * math.sqrt((1 - p) / (n * p)) * (1 if norm == "volume" else 2)
         assert res[f"c{k + 1}"] == pytest.approx(1.0, abs=bound), f"section {k}"
-        assert res[f"m{k + 1}"] == pytest.approx((k + 0.5) / 10, rel=1e-12)
+        assert res[f"m{k + 1}"] == pytest.approx((k + 0.5) / 10, rel=1e-12, abs=0)
         if norm == "volume":   # exact: the normalisation itself
-            assert res[f"c{k + 1}"] == pytest.approx(res[f"n{k + 1}"] / (n * p), rel=1e-12)
+            assert res[f"c{k + 1}"] == pytest.approx(res[f"n{k + 1}"] / (n * p), rel=1e-12, abs=0)

@@ -24,7 +24,7 @@ def test_undamped_jkr_rebound_matches_theory_within_1_percent(tmp_path, ratio):
     # e = sqrt(1 - v_s^2/v0^2): 0.4166 at 1.1, 0.8660 at 2.0; tolerance 1 % (the contact issue's).
     e, stuck = collision.collide(ratio * V_S, tmp_path)
     assert not stuck
-    assert e == pytest.approx(theory.undamped_restitution(ratio * V_S, V_S), rel=0.01)
+    assert e == pytest.approx(theory.undamped_restitution(ratio * V_S, V_S), rel=0.01, abs=0)
 
 
 @pytest.mark.parametrize("e_in", [0.3, 0.7, 0.95])
@@ -32,7 +32,7 @@ def test_hertz_path_restitution_equals_input_within_1_percent(tmp_path, e_in):
     # gamma = 0 takes the Hertz path; the damping law (S_n = 2Ea, beta from e) must return e.
     e, stuck = collision.collide(0.1, tmp_path, gamma=0.0, e=e_in)
     assert not stuck
-    assert e == pytest.approx(e_in, rel=0.01)
+    assert e == pytest.approx(e_in, rel=0.01, abs=0)
 
 
 @pytest.mark.parametrize("ratio", [0.9, 1.1, 2.0])
@@ -46,7 +46,7 @@ def test_reduced_stiffness_keeps_restitution_and_outcome(tmp_path, ratio):
                                    tend=6e-6 * stretch)
     assert soft["stuck"] == real["stuck"] == (ratio < 1.0)
     if ratio > 1.0:
-        assert soft["e"] == pytest.approx(real["e"], rel=0.01)
+        assert soft["e"] == pytest.approx(real["e"], rel=0.01, abs=0)
     assert "stiffness reduction 0.001" in soft["output"]
 
 
@@ -57,8 +57,8 @@ def test_oblique_impact_without_friction_applies_no_torque(tmp_path):
     r = collision.run_collision(0.1, tmp_path, vt=0.05, gamma=0.0, mu=0.0, e=0.7)
     assert not r["stuck"]
     assert r["spin"] == 0.0
-    assert r["L"] == pytest.approx(r["L0"], rel=1e-9)
-    assert r["vt"] == pytest.approx(0.05, rel=0.02)   # tangential: changed only by the turn of the normal
+    assert r["L"] == pytest.approx(r["L0"], rel=1e-9, abs=0)
+    assert r["vt"] == pytest.approx(0.05, rel=0.02, abs=0)   # tangential: changed only by the turn of the normal
 
 
 @pytest.mark.parametrize("gamma", [0.0, 0.01])
@@ -70,7 +70,7 @@ def test_oblique_impact_with_friction_conserves_total_angular_momentum(tmp_path,
     r = collision.run_collision(0.1, tmp_path, vt=0.05, gamma=gamma, mu=0.3, e=0.7)
     assert r["vt"] < 0.05 * 0.99
     assert abs(r["spin"]) > 1e-3 * abs(r["L0"])
-    assert r["L"] == pytest.approx(r["L0"], rel=1e-9)
+    assert r["L"] == pytest.approx(r["L0"], rel=1e-9, abs=0)
 
 
 def test_too_large_time_step_is_warned_about(tmp_path):

@@ -102,11 +102,11 @@ def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
                                                                 alpha=repr(alpha), dt=TAU / 1000, nsteps=2000,
                                                                 every=10, px=1))
     fin_p = np.loadtxt(tmp_path / "p" / "final.dump", skiprows=9)
-    assert fin_c[4] == pytest.approx(fin_p[4], rel=1e-12)
-    assert fin_c[1] == pytest.approx(fin_p[1], rel=1e-12)
+    assert fin_c[4] == pytest.approx(fin_p[4], rel=1e-12, abs=0)
+    assert fin_c[1] == pytest.approx(fin_p[1], rel=1e-12, abs=0)
     # and it is the Stokes relaxation v = U (1 - exp(-t/tau)), to the first-order error of a drag
     # evaluated at the half-step velocity of velocity Verlet: ~ (t/tau) e^(-t/tau) dt/(2 tau) = 1.4e-4
-    assert fin_c[4] == pytest.approx(1.0 - math.exp(-2.0), rel=3e-4)
+    assert fin_c[4] == pytest.approx(1.0 - math.exp(-2.0), rel=3e-4, abs=0)
 
 
 def slab_positions(n, L, seed=3):
@@ -145,7 +145,7 @@ def test_two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
     steps = fluid[:, 0].astype(int)
     for s, pf in zip(steps, Pf):
         if s in rows:
-            assert rows[s] + pf == pytest.approx(P0, rel=1e-10), f"step {s}"
+            assert rows[s] + pf == pytest.approx(P0, rel=1e-10, abs=0), f"step {s}"
     # The decay rate: a least-squares fit of ln(slip) against t over the exchanges in 0.1..2 tau.
     t, slip = [], []
     for s, uf in zip(steps, fluid[:, 1]):
@@ -153,10 +153,10 @@ def test_two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
             t.append(s * dt)
             slip.append(rows[s] / (n * m) - uf)
     rate = -np.polyfit(np.array(t), np.log(np.array(slip) / v0), 1)[0]
-    assert rate * TAU == pytest.approx(1 + loading, rel=0.01)
+    assert rate * TAU == pytest.approx(1 + loading, rel=0.01, abs=0)
     up, uf = np.mean(fin[:, 4]), fluid[-1, 1]
     mean = v0 * loading / (1 + loading)
-    assert up == pytest.approx(mean, rel=0.01) and uf == pytest.approx(mean, rel=0.01)
+    assert up == pytest.approx(mean, rel=0.01, abs=0) and uf == pytest.approx(mean, rel=0.01, abs=0)
 
 
 @pytest.mark.parametrize("nprocs,ncfd", [(2, 1), (1, 2), (2, 2)])
@@ -240,3 +240,39 @@ def test_lammps_error_after_a_coupled_run_stops_the_solver(tmp_path):
     assert "Unknown command: bogus_command" in out
     assert secs < 30
     assert len(np.atleast_2d(np.loadtxt(log))) == 11   # the sample at setup + 10 steps
+
+
+def test_runs_that_split_an_interval_still_hand_over_exactly_the_impulse(tmp_path):
+    # A run that starts at step 5 with an exchange every 10 (the first interval has 5 steps, the
+    # fluid step is still 10 dt: the coupler hands over 5/10 of the average), then a second run
+    # from step 155 (the interval across the run boundary is whole). Momentum (particles +
+    # fluid) stays constant to 1e-10 at every exchange of both runs.
+    n = 16
+    L = two_way_box(n, 1.0)
+    log = tmp_path / "fluid.log"
+    text = (COUPLED + TAIL).replace("${atoms}", atoms(slab_positions(n, L)) + "\nvelocity all set 0.1 0 0")
+    text = text.replace("run         ${nsteps}", "reset_timestep 5\nrun         150\nrun         245")
+    v = dict(L=L, bin=L / 4, peer=PEER, nargs=2, peerargs=f"--log {log}", ncfd=1, every=10, two_way="yes",
+             dt=TAU / 2000, nsteps=0, px=1)
+    lammps.run(text, tmp_path, v)
+    fluid = np.loadtxt(log)
+    m = theory.sphere_mass(D, RHO_P)
+    Vf = L**3 - n * math.pi / 6 * D**3
+    rows = {}
+    for line in (tmp_path / "log.lammps").read_text().splitlines():
+        w = line.split()
+        if len(w) == 2 and w[0].isdigit():
+            rows[int(w[0])] = float(w[1])
+    P0 = n * m * 0.1
+    checked = 0
+    for s, u in zip(fluid[:, 0].astype(int), fluid[:, 1]):
+        if s in rows and s % 10 == 0:
+            assert rows[s] + RHO_F * Vf * u == pytest.approx(P0, rel=1e-10, abs=0), f"step {s}"
+            checked += 1
+    assert checked >= 30
+
+
+def test_changing_the_time_step_while_coupled_is_an_error(tmp_path):
+    rc, out, _ = run_failing(tmp_path, "", extra_after="timestep 1e-7\nrun 10\n", nsteps=20)
+    assert rc != 0
+    assert "the time step changed from" in out and "keep the time step while coupled" in out

@@ -64,7 +64,7 @@ def test_release_in_a_uniform_stream_follows_stokes_relaxation(tmp_path):
     assert len(rows) == 31
     for r in rows[1:]:
         t, vx = r[1], r[2]
-        assert vx == pytest.approx(1.0 - math.exp(-t / tau), rel=0.005), t
+        assert vx == pytest.approx(1.0 - math.exp(-t / tau), rel=0.005, abs=0), t
 
 
 def test_a_fix_can_supply_the_fluid_sample(tmp_path):
@@ -75,7 +75,7 @@ def test_a_fix_can_supply_the_fluid_sample(tmp_path):
                        "fix src all store/state 0 v_one v_zero v_zero v_zero v_zero v_zero v_one"])
     _, rows = run(tmp_path, dt=tau / 1000, nsteps=2000, field="fix src", extra=extra)
     t, vx = rows[-1][1], rows[-1][2]
-    assert vx == pytest.approx(1.0 - math.exp(-t / tau), rel=0.005)
+    assert vx == pytest.approx(1.0 - math.exp(-t / tau), rel=0.005, abs=0)
 
 
 @pytest.mark.parametrize("law,alpha", [("stokes", 1.0), ("bso", 0.9)])
@@ -92,7 +92,7 @@ def test_settling_reaches_the_terminal_velocity(tmp_path, law, alpha):
     vz = -rows[-1][4]
     expected = ((rho_p - rho_f) * g * d * d / (18 * mu) if law == "stokes"
                 else theory.terminal_velocity_bso(d, rho_p, rho_f, mu, g, alpha))
-    assert vz == pytest.approx(expected, rel=0.005)
+    assert vz == pytest.approx(expected, rel=0.005, abs=0)
     if law == "bso":
         assert expected < 0.5 * (rho_p - rho_f) * g * d * d / (18 * mu)   # the dense drag is much larger
 
@@ -104,7 +104,7 @@ def test_spin_decays_in_still_fluid(tmp_path):
     _, rows = run(tmp_path, wx=1000.0, dt=tau_r / 1000, nsteps=2000, every=1000,
                   terms="drag stokes lift_shear no lift_rotation no torque yes", field="uniform 0 0 0")
     for r in rows[1:]:
-        assert r[5] == pytest.approx(1000.0 * math.exp(-r[1] / tau_r), rel=0.01)
+        assert r[5] == pytest.approx(1000.0 * math.exp(-r[1] / tau_r), rel=0.01, abs=0)
 
 
 def test_lagging_particle_in_shear_drifts_to_the_faster_fluid_with_saffman_lift(tmp_path):
@@ -118,7 +118,7 @@ def test_lagging_particle_in_shear_drifts_to_the_faster_fluid_with_saffman_lift(
     _, rows = run(tmp_path, vx=-1e-3, dt=tau / 1000, nsteps=100, every=1, field=f"shear {G} 0.0",
                   terms="drag stokes lift_shear yes lift_rotation no torque no")
     saffman = 1.615 * mu * d * 1e-3 * math.sqrt(G * d * d / nu)
-    assert rows[0][7] == pytest.approx(saffman, rel=0.01)
+    assert rows[0][7] == pytest.approx(saffman, rel=0.01, abs=0)
     assert rows[-1][3] > 0.0   # vy: toward the faster fluid
 
 
@@ -178,7 +178,7 @@ def test_interval_average_is_the_momentum_handed_over(tmp_path):
     F0, (favg, FN, vN) = float(rows[0][3]), [float(x) for x in rows[-1][2:5]]
     m = theory.sphere_mass(1e-5, 2500.0)
     assert F0 != FN
-    assert n * dt * favg == pytest.approx(m * vN, rel=1e-9)
+    assert n * dt * favg == pytest.approx(m * vN, rel=1e-9, abs=0)
 
 
 def test_high_particle_reynolds_number_is_warned_about_once(tmp_path):
@@ -206,7 +206,7 @@ def test_fix_modify_reset_average_starts_a_new_interval(tmp_path):
     rows = [l.split() for l in second.splitlines() if l.split()[:1] in ([str(n)], [str(2 * n)])]
     (F0, v0), (favg, FN, vN) = (float(rows[0][3]), float(rows[0][4])), [float(x) for x in rows[-1][2:5]]
     m = theory.sphere_mass(1e-5, 2500.0)
-    assert n * dt * favg == pytest.approx(m * (vN - v0), rel=1e-9)
+    assert n * dt * favg == pytest.approx(m * (vN - v0), rel=1e-9, abs=0)
 
 
 def test_source_fix_with_bso_matches_the_prescribed_field(tmp_path):
@@ -218,5 +218,5 @@ def test_source_fix_with_bso_matches_the_prescribed_field(tmp_path):
     terms = "drag bso lift_shear no lift_rotation no torque no"
     _, src = run(tmp_path / "src", dt=tau / 1000, nsteps=500, field="fix src", extra=extra, terms=terms)
     _, pre = run(tmp_path / "pre", dt=tau / 1000, nsteps=500, field="uniform 1 0 0", terms=terms + " alpha 0.9")
-    assert src[-1][2] == pytest.approx(pre[-1][2], rel=1e-12)
+    assert src[-1][2] == pytest.approx(pre[-1][2], rel=1e-12, abs=0)
     assert src[-1][2] > 1.0 - math.exp(-0.5)   # t = tau/2: BSO at alpha 0.9 relaxes faster than Stokes

@@ -62,7 +62,7 @@ def test_stats_equal_thermo_and_ave_time(run_dir):
     for k, name in enumerate(h5.SCALARS):
         # thermo prints %.17g: the round trip is exact
         assert run.stats[name].tolist() == th[:, 1 + k].tolist(), name
-    assert run.stats["time"] == pytest.approx(th[:, 0] * 1e-8, rel=1e-12)
+    assert run.stats["time"] == pytest.approx(th[:, 0] * 1e-8, rel=1e-12, abs=0)
     assert run.stats["fraction_in_agglomerates"][-1] > 0.1   # the scene does agglomerate
     # Radial profiles against fix ave/time (mode vector, one block of 10 rows per record).
     rows = [ln.split() for ln in (run_dir / "radial.txt").read_text().splitlines() if not ln.startswith("#")]
@@ -100,10 +100,10 @@ def test_parameters_and_xdmf(run_dir):
     run = h5.load(run_dir)
     assert run.params["U"] == 0.1 and run.params["D"] == 2.0e-4 and run.params["scene"] == "dry_pipe"
     assert run.attrs["units"] == "si" and run.attrs["timestep"] == 1e-8
-    assert run.t_plus() == pytest.approx(run.stats["time"] * 0.1 / 2e-4, rel=1e-14)
+    assert run.t_plus() == pytest.approx(run.stats["time"] * 0.1 / 2e-4, rel=1e-14, abs=0)
     root = ET.parse(run_dir / "agglomeration.xdmf").getroot()
     grids = root.findall("./Domain/Grid/Grid")
-    assert [float(g.find("Time").get("Value")) for g in grids] == pytest.approx([0.0, 5e-5, 1e-4], rel=1e-12)
+    assert [float(g.find("Time").get("Value")) for g in grids] == pytest.approx([0.0, 5e-5, 1e-4], rel=1e-12, abs=0)
     with h5py.File(run.path, "r") as f:
         for item in root.iter("DataItem"):
             fname, path = item.text.split(":")
@@ -126,7 +126,7 @@ def test_plots_hold_the_file_data(run_dir, tmp_path):
         assert np.array_equal(line.get_xdata(), t_plus)
         assert np.array_equal(line.get_ydata(), run.stats[key])
         assert fig.axes[0].get_xlabel() == r"$t^+ = tU/D$"
-    assert t_plus[-1] == pytest.approx(0.05, rel=1e-12)    # 1e-4 s at U/D = 500 1/s
+    assert t_plus[-1] == pytest.approx(0.05, rel=1e-12, abs=0)    # 1e-4 s at U/D = 500 1/s
     fig, records = plots.radial(run, "C_agglomerates", times=[0.01, 0.02, 0.04])
     assert records == [4, 8, 16]                          # records every 0.0025 in t+
     # times beyond the run (the paper's 25..100): panels at 1/4, 1/2, 3/4 and the end instead

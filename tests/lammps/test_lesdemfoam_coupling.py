@@ -155,8 +155,8 @@ def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
     s = [(3e-4, 4e-4, 6e-4, 2e-5)]
     _, fc, _ = run(tmp_path / "c", s, U=(1, 0, 0), two_way="no", nsteps=500)
     _, fp, _ = run(tmp_path / "p", s, prescribed=True, nsteps=500)
-    assert fc[0, 4] == pytest.approx(fp[0, 4], rel=1e-10)
-    assert fc[0, 1] == pytest.approx(fp[0, 1], rel=1e-10)
+    assert fc[0, 4] == pytest.approx(fp[0, 4], rel=1e-10, abs=0)
+    assert fc[0, 1] == pytest.approx(fp[0, 1], rel=1e-10, abs=0)
     assert fc[0, 4] > 0.1
 
 
@@ -174,8 +174,8 @@ def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
         s = int(r[0])
         if s in p:
             n += 1
-            assert p[s][0] + r[3] == pytest.approx(P0[0], rel=1e-10), f"step {s}"
-            assert p[s][1] + r[4] == pytest.approx(P0[1], rel=1e-10), f"step {s}"
+            assert p[s][0] + r[3] == pytest.approx(P0[0], rel=1e-10, abs=0), f"step {s}"
+            assert p[s][1] + r[4] == pytest.approx(P0[1], rel=1e-10, abs=0), f"step {s}"
     assert n == 51
     assert dat[-1, 3] > 0.01 * P0[0]   # the fluid did take momentum
 
@@ -268,11 +268,11 @@ def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
             slip.append(p[s][0] / m_total - r[3] / Mf)
     rate = -np.polyfit(np.array(t), np.log(np.array(slip) / v0), 1)[0]
     loading = m_total / Mf
-    assert loading == pytest.approx(1.0, rel=1e-12)
-    assert rate * tau == pytest.approx(1 + loading, rel=0.01)
+    assert loading == pytest.approx(1.0, rel=1e-12, abs=0)
+    assert rate * tau == pytest.approx(1 + loading, rel=0.01, abs=0)
     mean = v0 * loading / (1 + loading)
-    assert np.mean(fin[:, 4]) == pytest.approx(mean, rel=0.01)
-    assert dat[-1, 3] / Mf == pytest.approx(mean, rel=0.01)
+    assert np.mean(fin[:, 4]) == pytest.approx(mean, rel=0.01, abs=0)
+    assert dat[-1, 3] / Mf == pytest.approx(mean, rel=0.01, abs=0)
 
 
 def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):

@@ -78,7 +78,7 @@ def test_two_ranks_give_the_same_contacts_and_energies(tmp_path, serial):
     res1, pairs1 = serial
     res2, pairs2 = run(tmp_path, "np2", SETUP + MODEL + FINISH, nprocs=2)
     for key in ("ke", "rke", "pe", "wall"):
-        assert res2[key] == pytest.approx(res1[key], rel=1e-9), key
+        assert res2[key] == pytest.approx(res1[key], rel=1e-9, abs=0), key
     assert pairs2 == pairs1
 
 
@@ -93,5 +93,5 @@ def test_restart_split_matches_unsplit_run(tmp_path, serial):
     out = lammps.run(second, tmp_path / "split", dict(nsteps=2000))
     res2 = lammps.results(out)
     for key in ("ke", "rke", "pe", "wall"):
-        assert res2[key] == pytest.approx(res1[key], rel=1e-9), key
+        assert res2[key] == pytest.approx(res1[key], rel=1e-9, abs=0), key
     assert contacts(tmp_path / "split") == pairs1

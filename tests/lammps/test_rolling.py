@@ -32,7 +32,7 @@ variable    t2 equal c_tq[2]
 thermo_style custom step v_t1 v_t2
 thermo_modify format float %.15g
 thermo      10
-run         400
+run         3000
 """
 
 
@@ -57,6 +57,7 @@ def test_rolling_torque_is_kr_xi_up_to_xi_crit(tmp_path):
     assert len(rows) > 30
     for step, t1, t2 in rows[1:]:
         xi = min((step + 1) * 1e-9 * R * w, xi_crit)   # the step-0 computation adds the first increment
-        assert -t1 == pytest.approx(kr * xi, rel=1e-6), step   # opposes the spin (1e-6: a by bisection)
-        assert t2 == pytest.approx(-t1, rel=1e-12)             # and acts on the partner the other way
-    assert -rows[-1][1] == pytest.approx(kr * xi_crit, rel=1e-9)   # rolling: the torque stays at M_crit
+        assert -t1 == pytest.approx(kr * xi, rel=1e-6, abs=0), step   # opposes the spin (1e-6: a by bisection)
+        assert t2 == pytest.approx(-t1, rel=1e-12, abs=0)             # and acts on the partner the other way
+    assert (rows[-1][0] + 1) * 1e-9 * R * w > 1.2 * xi_crit               # the run goes past xi_crit
+    assert -rows[-1][1] == pytest.approx(kr * xi_crit, rel=1e-9, abs=0)   # rolling: the torque stays at M_crit

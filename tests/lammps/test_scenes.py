@@ -45,7 +45,7 @@ def wall_impact(tmp_path, wall, pos, vel, e=1.0, gamma=0.0, nsteps=3000):
 def test_plane_wall_restitution_equals_input(tmp_path, e_in):
     # gamma = 0, a sphere falling onto zplane 0 at 0.1 m/s: rebound at e (1 %, the issue's).
     r = wall_impact(tmp_path, "zplane 0.0 NULL", (0, 0, 5.002e-6), (0, 0, -0.1), e=e_in)
-    assert r["vz"] / 0.1 == pytest.approx(e_in, rel=0.01)
+    assert r["vz"] / 0.1 == pytest.approx(e_in, rel=0.01, abs=0)
 
 
 @pytest.mark.parametrize("e_in", [0.3, 0.7, 0.95])
@@ -55,8 +55,8 @@ def test_cylinder_wall_restitution_equals_input(tmp_path, e_in):
     s = (50e-6 - 5.002e-6) / math.sqrt(2.0)
     v = 0.1 / math.sqrt(2.0)
     r = wall_impact(tmp_path, "cylinder x 0.0 0.0 5.0e-5", (0, s, s), (0, v, v), e=e_in)
-    assert r["vy"] == pytest.approx(-e_in * v, rel=0.01)
-    assert r["vz"] == pytest.approx(-e_in * v, rel=0.01)
+    assert r["vy"] == pytest.approx(-e_in * v, rel=0.01, abs=0)
+    assert r["vz"] == pytest.approx(-e_in * v, rel=0.01, abs=0)
     assert r["vx"] == 0.0
 
 
@@ -69,7 +69,7 @@ def test_adhesive_wall_holds_a_slow_sphere_and_releases_a_fast_one(tmp_path):
     slow = wall_impact(tmp_path / "slow", "zplane 0.0 NULL", (0, 0, 5.002e-6), (0, 0, -0.8 * v_s), gamma=0.01, nsteps=8000)
     assert slow["z"] < 5e-6 + theory.jkr_scales(5e-6, 2e8, 0.01)[2]
     fast = wall_impact(tmp_path / "fast", "zplane 0.0 NULL", (0, 0, 5.002e-6), (0, 0, -2 * v_s), gamma=0.01, nsteps=8000)
-    assert fast["vz"] / (2 * v_s) == pytest.approx(theory.undamped_restitution(2 * v_s, v_s), rel=0.01)
+    assert fast["vz"] / (2 * v_s) == pytest.approx(theory.undamped_restitution(2 * v_s, v_s), rel=0.01, abs=0)
 
 
 def test_atom_beyond_the_wall_is_an_error_naming_it(tmp_path):
@@ -184,4 +184,4 @@ def test_settling_example_reaches_the_terminal_velocity(tmp_path):
     # the cloud falls at the Stokes terminal velocity 8.175 mm/s (1 %) before any sphere lands.
     text = (lammps.REPO / "examples" / "settling" / "settling.in").read_text()
     r = lammps.results(lammps.run(text, tmp_path, dict(nsteps=200000)))
-    assert -r["vz"] == pytest.approx(1500 * 9.81 * 1e-8 / 18e-3, rel=0.01)
+    assert -r["vz"] == pytest.approx(1500 * 9.81 * 1e-8 / 18e-3, rel=0.01, abs=0)

@@ -9,9 +9,9 @@ from jkrflow import theory
 def test_jkr_scales_closed_forms():
     R, E, g = 2.5e-6, 1e8, 0.01
     Fc, a0, dc = theory.jkr_scales(R, E, g)
-    assert Fc == pytest.approx(3 * math.pi * g * R, rel=1e-14)
+    assert Fc == pytest.approx(3 * math.pi * g * R, rel=1e-14, abs=0)
     # F(a0) = 0: 4 E a0^3/(3R) = 4 sqrt(pi g E) a0^1.5
-    assert 4 * E * a0**3 / (3 * R) == pytest.approx(4 * math.sqrt(math.pi * g * E) * a0**1.5, rel=1e-12)
+    assert 4 * E * a0**3 / (3 * R) == pytest.approx(4 * math.sqrt(math.pi * g * E) * a0**1.5, rel=1e-12, abs=0)
     # delta(a0) = 1.2114 deltaC (4 digits, DESIGN-physics.md §1)
     d_a0 = a0**2 / R - 2 * math.sqrt(math.pi * g * a0 / E)
     assert d_a0 / dc == pytest.approx(1.2114, abs=1e-4)
@@ -28,16 +28,16 @@ def test_reduced_stiffness_keeps_sticking_velocity():
     m = theory.sphere_mass(1e-5, 2500.0) / 2
     v1 = theory.sticking_velocity(2.5e-6, 1e8, 0.01, m)
     v2 = theory.sticking_velocity(2.5e-6, 1e6, 0.01 * (1e-2) ** 0.4, m)
-    assert v2 == pytest.approx(v1, rel=1e-12)
+    assert v2 == pytest.approx(v1, rel=1e-12, abs=0)
 
 
 def test_undamped_restitution_limits():
     assert theory.undamped_restitution(0.5, 1.0) == 0.0
-    assert theory.undamped_restitution(2.0, 1.0) == pytest.approx(math.sqrt(0.75), rel=1e-15)
+    assert theory.undamped_restitution(2.0, 1.0) == pytest.approx(math.sqrt(0.75), rel=1e-15, abs=0)
 
 
 def test_hertz_collision_time_scaling():
     # t_c ~ E^(-2/5) (DESIGN-physics.md §4)
     t1 = theory.hertz_collision_time(2.5e-6, 1e8, 6.5e-13, 0.1)
     t2 = theory.hertz_collision_time(2.5e-6, 1e6, 6.5e-13, 0.1)
-    assert t2 / t1 == pytest.approx(100 ** 0.4, rel=1e-12)
+    assert t2 / t1 == pytest.approx(100 ** 0.4, rel=1e-12, abs=0)
