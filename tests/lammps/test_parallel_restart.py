@@ -82,11 +82,15 @@ def test_two_ranks_give_the_same_contacts_and_energies(tmp_path, serial):
     assert pairs2 == pairs1
 
 
-def test_restart_split_matches_unsplit_run(tmp_path, serial):
+def test_restart_split_matches_unsplit_run(tmp_path):
     # 2000 steps, write_restart, then a new LAMMPS reads it and runs 2000 more: the history (which
     # contacts hold in tension, tangential and rolling displacements, the wall contacts) comes
-    # back, so the result matches the 4000-step run (1e-9 relative: atoms are re-sorted).
-    res1, pairs1 = serial
+    # back, so the result matches 'run 2000' twice in one LAMMPS (1e-9 relative: atoms are
+    # re-sorted; measured: identical). The reference is split too: a run's setup recomputes the
+    # velocity-dependent (damping) forces at the full-step velocity, which changes the next half
+    # kick, so one 4000-step run differs from two 2000-step runs (here by 6e-6 in ke) in LAMMPS
+    # itself, with or without a restart.
+    res1, pairs1 = run(tmp_path, "ref", SETUP + MODEL + "run 2000\n" + FINISH, nsteps=2000)
     first = SETUP + MODEL + "run 2000\nwrite_restart state.restart\n"
     lammps.run(first, tmp_path / "split", {})
     second = "plugin load ${plugin}\nread_restart state.restart\n" + MODEL + FINISH
