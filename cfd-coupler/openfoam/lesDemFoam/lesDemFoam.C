@@ -100,19 +100,7 @@ int main(int argc, char *argv[])
                     const double t0 = MPI_Wtime();
                     ++runTime;
                     Info<< "Time = " << runTime.timeName() << "  (DEM step " << label(step) << ")" << nl << endl;
-                    while (pimple.loop())
-                    {
-                        #include "UEqn.H"
-                        while (pimple.correct())
-                        {
-                            #include "pEqn.H"
-                        }
-                        if (pimple.turbCorr())
-                        {
-                            laminarTransport.correct();
-                            turbulence->correct();
-                        }
-                    }
+                    #include "fluidStep.H"
                     runTime.write();
                     tSolve += MPI_Wtime() - t0;
                     runTime.printExecutionTime(Info);
@@ -145,21 +133,7 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        while (pimple.loop())
-        {
-            #include "UEqn.H"
-
-            while (pimple.correct())
-            {
-                #include "pEqn.H"
-            }
-
-            if (pimple.turbCorr())
-            {
-                laminarTransport.correct();
-                turbulence->correct();
-            }
-        }
+        #include "fluidStep.H"
 
         runTime.write();
         runTime.printExecutionTime(Info);
