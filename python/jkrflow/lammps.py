@@ -32,6 +32,17 @@ def plugin_path():
     return path
 
 
+def command(script="in.lmp", variables=None, nprocs=1):
+    """The command line that runs lmp with the plugin on script (in the working folder), logging
+    to log.lammps, under mpiexec when nprocs > 1; floats are passed exactly (repr)."""
+    cmd = [lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", script, "-var", "plugin", plugin_path()]
+    if nprocs > 1:
+        cmd = ["mpiexec", "-np", str(nprocs), "--oversubscribe"] + cmd
+    for name, value in (variables or {}).items():
+        cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
+    return cmd
+
+
 def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None, with_stderr=False):
     """Run lmp on an input script in workdir (under mpiexec when nprocs > 1); return its screen
     output (with stderr appended when with_stderr: a spawned solver's warnings go there). Raises on
@@ -40,12 +51,7 @@ def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None, wi
     workdir.mkdir(parents=True, exist_ok=True)
     script = workdir / "in.lmp"
     script.write_text(input_text)
-    cmd = [lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", script.name,
-           "-var", "plugin", plugin_path()]
-    if nprocs > 1:
-        cmd = ["mpiexec", "-np", str(nprocs), "--oversubscribe"] + cmd
-    for name, value in (variables or {}).items():
-        cmd += ["-var", name, repr(value) if isinstance(value, float) else str(value)]
+    cmd = command(script.name, variables, nprocs)
     env = dict(env if env is not None else os.environ, **MPI_ENV)
     proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0:

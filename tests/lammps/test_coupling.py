@@ -183,10 +183,7 @@ def run_failing(tmp_path, peerargs, solver=None, extra_after="", nsteps=2000, ti
         del v["nargs"], v["peerargs"]
     tmp_path.mkdir(parents=True, exist_ok=True)
     (tmp_path / "in.lmp").write_text(text)
-    cmd = [lammps.lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", "in.lmp", "-var", "plugin",
-           lammps.plugin_path()]
-    for k, val in v.items():
-        cmd += ["-var", k, str(val)]
+    cmd = lammps.command("in.lmp", v)
     t0 = time.time()
     p = subprocess.run(cmd, cwd=tmp_path, env=dict(os.environ, **lammps.MPI_ENV), capture_output=True, text=True,
                        timeout=timeout)

@@ -158,8 +158,7 @@ def test_killed_run_leaves_completed_records(tmp_path):
     # A long run killed with SIGKILL after some records: the file opens and holds every record
     # whose thermo line (printed after the record is written and flushed) was seen.
     (tmp_path / "in.lmp").write_text(EXAMPLE)
-    cmd = [lammps.lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", "in.lmp", "-var", "plugin",
-           lammps.plugin_path(), "-var", "nsteps", "100000000", "-var", "every", "200", "-var", "snap", "1000"]
+    cmd = lammps.command("in.lmp", dict(nsteps=100000000, every=200, snap=1000))
     proc = subprocess.Popen(cmd, cwd=tmp_path, env=dict(os.environ, **lammps.MPI_ENV), stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     try:

@@ -285,10 +285,7 @@ def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     text = INPUT.replace("${atoms}", atoms([(5e-4, 5e-4, 5e-4, 2e-5)])).replace("${field}", COUPLED)
     (tmp_path / "in.lmp").write_text(text)
     v = dict(px=1, dt=1e-5, every=10, nsteps=10**8, solver=LESDEMFOAM, ncfd=1, two_way="yes")
-    cmd = [lammps.lmp_executable(), "-log", "log.lammps", "-echo", "none", "-in", "in.lmp", "-var", "plugin",
-           lammps.plugin_path()]
-    for k, val in v.items():
-        cmd += ["-var", k, str(val)]
+    cmd = lammps.command("in.lmp", v)
     proc = subprocess.Popen(cmd, cwd=tmp_path, env=dict(foam.environment(), **lammps.MPI_ENV),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     dat = case / "jkrflow.dat"
