@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include <algorithm>
@@ -183,6 +184,56 @@ MPI_Comm parent_intercomm()
   return parent;
 }
 
+namespace {
+// The processes of one side that run on this host: gathered to `local`'s root, sent to the peer's
+// root, which watches them while it waits (watch_processes). Process IDs mean nothing on another
+// host, so each entry carries its host name. Collective over `local`; only the roots talk.
+constexpr int host_len = 64;
+void exchange_processes(MPI_Comm inter, MPI_Comm local, double timeout_s, std::string &error)
+{
+  int me, nlocal;
+  MPI_Comm_rank(local, &me);
+  MPI_Comm_size(local, &nlocal);
+  char host[host_len] = {0};
+  gethostname(host, host_len - 1);
+  const long pid = long(getpid());
+  std::vector<long> pids(me == 0 ? nlocal : 0);
+  std::vector<char> hosts(me == 0 ? std::size_t(nlocal) * host_len : 0);
+  MPI_Gather(&pid, 1, MPI_LONG, pids.data(), 1, MPI_LONG, 0, local);
+  MPI_Gather(host, host_len, MPI_CHAR, hosts.data(), host_len, MPI_CHAR, 0, local);
+  if (me != 0 || !error.empty()) return;
+  MPI_Request send[3], recv;
+  int npeer = 0;
+  MPI_Isend(&nlocal, 1, MPI_INT, 0, tag_processes, inter, &send[0]);
+  MPI_Isend(pids.data(), nlocal, MPI_LONG, 0, tag_processes, inter, &send[1]);
+  MPI_Isend(hosts.data(), nlocal * host_len, MPI_CHAR, 0, tag_processes, inter, &send[2]);
+  MPI_Irecv(&npeer, 1, MPI_INT, 0, tag_processes, inter, &recv);
+  if (!wait_for(recv, timeout_s)) {
+    error = "the peer sent no process list within " + std::to_string(timeout_s) + " s after the handshake";
+    return;
+  }
+  std::vector<long> peer_pids(npeer);
+  std::vector<char> peer_hosts(std::size_t(npeer) * host_len);
+  MPI_Irecv(peer_pids.data(), npeer, MPI_LONG, 0, tag_processes, inter, &recv);
+  const bool got_pids = wait_for(recv, timeout_s);
+  MPI_Irecv(peer_hosts.data(), npeer * host_len, MPI_CHAR, 0, tag_processes, inter, &recv);
+  if (!got_pids || !wait_for(recv, timeout_s)) {
+    error = "the peer's process list was cut short";
+    return;
+  }
+  for (MPI_Request &r : send)
+    if (!wait_for(r, timeout_s)) {
+      error = "the peer did not take this side's process list within the timeout";
+      return;
+    }
+  std::vector<long> same_host;
+  for (int r = 0; r < npeer; r++)
+    if (std::strncmp(host, &peer_hosts[std::size_t(r) * host_len], host_len - 1) == 0)
+      same_host.push_back(peer_pids[r]);
+  watch_processes(same_host);
+}
+}  // namespace
+
 Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s, std::int32_t my_version)
 {
   int me, nlocal;
@@ -218,6 +269,11 @@ Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s, 
       if (error.empty()) error = "the peer did not take the handshake within the timeout";
     }
   }
+  share_error(error, local, 0);
+  if (!error.empty()) throw CouplingError(error);
+  // From here on a peer process that ends is noticed within 0.1 s by every wait: the solver
+  // shakes hands before it reads its case, so a broken case ends the run at once.
+  exchange_processes(inter, local, timeout_s, error);
   share_error(error, local, 0);
   if (!error.empty()) throw CouplingError(error);
   MPI_Bcast(&peer, n, MPI_INT32_T, 0, local);

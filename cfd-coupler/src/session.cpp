@@ -3,8 +3,6 @@
 #include "jkrflow/coupler/exchange.h"
 #include "jkrflow/coupler/intercomm.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstring>
 
@@ -82,19 +80,10 @@ const Domain &DemSession::setup(const Setup &s)
   bcast_string(error, local, timeout);
   bcast(head.data(), 3, MPI_DOUBLE, local, timeout, "the CFD domain");
   ncfd = int(head[2]);
-  std::vector<double> boxes(7 * ncfd);
-  std::vector<char> hosts(64 * ncfd);
-  if (me == 0 && ncfd) {
-    recv_root(boxes.data(), 7 * ncfd, MPI_DOUBLE, tag_domain, inter, timeout, "the CFD sub-domains");
-    recv_root(hosts.data(), 64 * ncfd, MPI_CHAR, tag_domain, inter, timeout, "the CFD sub-domains");
-    char host[64] = {0};
-    gethostname(host, sizeof(host) - 1);
-    std::vector<long> pids;
-    for (int r = 0; r < ncfd; r++)
-      if (std::strncmp(host, &hosts[64 * r], 63) == 0) pids.push_back(long(boxes[7 * r + 6]));
-    watch_processes(pids);
-  }
-  if (ncfd) bcast(boxes.data(), 7 * ncfd, MPI_DOUBLE, local, timeout, "the CFD sub-domains");
+  std::vector<double> boxes(6 * ncfd);
+  if (me == 0 && ncfd)
+    recv_root(boxes.data(), 6 * ncfd, MPI_DOUBLE, tag_domain, inter, timeout, "the CFD sub-domains");
+  if (ncfd) bcast(boxes.data(), 6 * ncfd, MPI_DOUBLE, local, timeout, "the CFD sub-domains");
   if (!error.empty()) throw CouplingError("the CFD solver refused the setup: " + error);
   domain.error = error;
   domain.rho_f = head[0];
@@ -102,8 +91,8 @@ const Domain &DemSession::setup(const Setup &s)
   domain.boxes.assign(ncfd, Box());
   for (int r = 0; r < ncfd; r++)
     for (int d = 0; d < 3; d++) {
-      domain.boxes[r].lo[d] = boxes[7 * r + d];
-      domain.boxes[r].hi[d] = boxes[7 * r + 3 + d];
+      domain.boxes[r].lo[d] = boxes[6 * r + d];
+      domain.boxes[r].hi[d] = boxes[6 * r + 3 + d];
     }
   Periodicity per;
   for (int d = 0; d < 3; d++) {
@@ -184,23 +173,16 @@ void CfdSession::send_domain(const std::string &error, double rho_f, double mu_f
 {
   int nlocal = 1;
   MPI_Comm_size(local, &nlocal);
-  // Per rank: its box, its process ID and its host name (the DEM side watches the
-  // processes on its own host, so a crash ends the run at once instead of at a timeout).
-  char host[64] = {0};
-  gethostname(host, sizeof(host) - 1);
-  double b[7] = {mine.lo[0], mine.lo[1], mine.lo[2], mine.hi[0], mine.hi[1], mine.hi[2], double(getpid())};
-  std::vector<double> all(7 * nlocal);
-  std::vector<char> hosts(64 * nlocal);
-  MPI_Gather(b, 7, MPI_DOUBLE, all.data(), 7, MPI_DOUBLE, 0, local);
-  MPI_Gather(host, 64, MPI_CHAR, hosts.data(), 64, MPI_CHAR, 0, local);
+  const double b[6] = {mine.lo[0], mine.lo[1], mine.lo[2], mine.hi[0], mine.hi[1], mine.hi[2]};
+  std::vector<double> all(6 * nlocal);
+  MPI_Gather(b, 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, 0, local);
   if (me == 0) {
     const int len = int(error.size());
     send_root(&len, 1, MPI_INT, tag_domain, inter, timeout, "the answer to the setup");
     if (len) send_root(error.data(), len, MPI_CHAR, tag_domain, inter, timeout, "the answer to the setup");
     const double head[3] = {rho_f, mu_f, double(nlocal)};
     send_root(head, 3, MPI_DOUBLE, tag_domain, inter, timeout, "the answer to the setup");
-    send_root(all.data(), 7 * nlocal, MPI_DOUBLE, tag_domain, inter, timeout, "the sub-domains");
-    send_root(hosts.data(), 64 * nlocal, MPI_CHAR, tag_domain, inter, timeout, "the sub-domains");
+    send_root(all.data(), 6 * nlocal, MPI_DOUBLE, tag_domain, inter, timeout, "the sub-domains");
   }
 }
 

@@ -1,12 +1,17 @@
 """LAMMPS coupled to lesDemFoam (spawned by fix cfd/couple) on a fully periodic 1 mm cube of 8^3
 cells (tests/openfoam/periodic_box): the divided-particle volume fraction holds exactly the
 particles' volume, a one-way uniform stream gives the prescribed-field trajectory, the explicit
-momentum exchange conserves momentum, 1 and 2 CFD ranks agree, and the two-way Stokes relaxation
-has the analytic rate. (alpha_f is computed, written and sent, but not yet in the fluid equations:
-the fluid momentum here is rho_f sum(U V).)"""
+momentum exchange conserves momentum, DEM x CFD decompositions agree, and the two-way Stokes
+relaxation has the analytic rate with alpha_f in the fluid's inertia (model A, the paper's
+eqs. 1-2: the fluid momentum is rho_f sum(alpha_f U V)).
+
+Columns of <case>/jkrflow.dat: step, time, particle volume on the mesh, rho_f sum(U V) (3),
+rho_f sum(alpha_f U V) (3), the pressure impulse on the particles' volume (3), fluid kinetic
+energy."""
 import math
 import os
 import pathlib
+import re
 import shutil
 
 import numpy as np
@@ -31,7 +36,7 @@ boundary    p p p
 region      box block 0 1e-3 0 1e-3 0 1e-3
 create_box  1 box
 ${atoms}
-set         type 1 density 2500
+set         type 1 density ${rho_p}
 neighbor    1e-6 bin
 neigh_modify binsize 2.5e-4
 atom_modify sort 0 0
@@ -69,11 +74,36 @@ def to_channel(case):
                                            f'boundaryField   {{ "y.*" {{ type {wall}; }} "(x|z).*" {{ type cyclic; }} }}'))
 
 
-def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit", channel=False):
+# PIMPLE iterated to convergence within each step: the momentum budget is then exact to round-off
+# (PISO's two correctors leave a splitting error of ~1e-5 of the momentum exchanged per step in
+# the straddling scene: bench/momentum_budget.sh).
+CONVERGED = ('PIMPLE { nOuterCorrectors 50; nCorrectors 2; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0;'
+             ' residualControl { "(U|p)" { tolerance 1e-13; relTol 0; } } }')
+WALE = """simulationType LES;
+LES { LESModel WALE; turbulence on; printCoeffs on; delta cubeRootVol; cubeRootVolCoeffs { deltaCoeff 1; } }
+"""
+
+
+NUT = """FoamFile { version 2.0; format ascii; class volScalarField; object nut; }
+dimensions      [0 2 -1 0 0 0 0];
+internalField   uniform 0;
+boundaryField   { ".*" { type cyclic; } }
+"""
+
+
+def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit", channel=False, converged=False, les=False, nut=True):
     case = d / "case"
     shutil.copytree(CASE, case)
     if channel:
         to_channel(case)
+    if converged:
+        fs = case / "system" / "fvSolution"
+        fs.write_text(re.sub(r"PIMPLE\s*\{[^}]*\}", CONVERGED, fs.read_text()))
+    if les:
+        tp = case / "constant" / "turbulenceProperties"
+        tp.write_text(tp.read_text().replace("simulationType  laminar;\n", WALE))
+        if nut:
+            (case / "0" / "nut").write_text(NUT)
     (case / "constant" / "demCouplingProperties").write_text(
         'FoamFile { version 2.0; format ascii; class dictionary; object demCouplingProperties; }\n'
         f"momentumCoupling {coupling};\n")
@@ -93,15 +123,16 @@ def atoms(spheres):
 
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
-        prescribed=False, coupling="explicit", channel=False):
+        prescribed=False, coupling="explicit", channel=False, converged=False, les=False, rho_p=RHO_P, nut=True):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling, channel)
+        make_case(d, U, ncfd, coupling, channel, converged, les, nut)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
     if channel:
         text = text.replace("boundary    p p p", "boundary    p f p")
-    v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way)
+    v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way,
+             rho_p=rho_p)
     out = lammps.run(text, d, v, nprocs=nprocs, env=foam.environment(), timeout=600, with_stderr=True)
     fin = np.atleast_2d(np.loadtxt(d / "final.dump", skiprows=9))
     dat = None if prescribed else np.atleast_2d(np.loadtxt(d / "case" / "jkrflow.dat"))
@@ -162,11 +193,16 @@ def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
 
 @pytest.mark.parametrize("ncfd", [1, 2])
 def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
-    # Spheres moving through fluid at rest in the closed periodic box: particles' momentum plus
-    # the fluid's rho_f sum(U V) stays constant to 1e-10 relative at every exchange (the fluid
-    # takes N dt F_avg, exactly what the particles received; the rest is the PISO solver's
-    # tolerance, 1e-10 absolute on U).
-    _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0")
+    # Spheres moving through fluid at rest in the closed periodic box, PIMPLE converged in each
+    # step: the particles' momentum plus the fluid's rho_f sum(alpha_f U V) changes at every
+    # exchange by exactly the logged pressure impulse on the particles' volume, to 1e-10 of the
+    # initial momentum (round-off: 5e-16 measured). The fluid takes N dt F_avg, exactly what the
+    # particles received. Model A (the paper's eqs. 1-2 and 7) gives -alpha_f grad p to the fluid
+    # and no pressure force to the particles: that impulse, dt rho_f sum((1 - alpha_f) grad p V),
+    # is the only momentum not conserved, and here it is 0.1 % of the total, so the check fails
+    # if alpha_f were left out of any term.
+    _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0",
+                    converged=True)
     p = thermo(tmp_path)
     P0 = p[0]
     n = 0
@@ -174,27 +210,44 @@ def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
         s = int(r[0])
         if s in p:
             n += 1
-            assert p[s][0] + r[3] == pytest.approx(P0[0], rel=1e-10, abs=0), f"step {s}"
-            assert p[s][1] + r[4] == pytest.approx(P0[1], rel=1e-10, abs=0), f"step {s}"
+            for k in (0, 1):
+                assert p[s][k] + r[6 + k] - r[9 + k] == pytest.approx(P0[k], rel=1e-10 * P0[0] / abs(P0[k]), abs=0), \
+                    f"step {s}, component {k}"
     assert n == 51
-    assert dat[-1, 3] > 0.01 * P0[0]   # the fluid did take momentum
+    assert dat[-1, 6] > 0.01 * P0[0]                            # the fluid did take momentum
+    assert abs(dat[-1, 9]) > 1e-4 * P0[0]                       # and the pressure impulse is resolved
 
 
-def test_one_and_two_cfd_ranks_agree(tmp_path):
-    # The same two-way run on 1 and 2 CFD ranks (and 2 DEM ranks): final velocities within
-    # 1e-8 relative (the pressure solver's tolerance; the decomposition changes its iterations).
-    kw = dict(nsteps=300, velocity="velocity all set 0.5 0.2 0")
-    _, a, _ = run(tmp_path / "a", STRADDLING, ncfd=1, **kw)
-    _, b, _ = run(tmp_path / "b", STRADDLING, ncfd=2, nprocs=2, **kw)
-    np.testing.assert_allclose(b[:, 4:7], a[:, 4:7], rtol=1e-8, atol=1e-12)
+@pytest.fixture(scope="module")
+def wale_reference(tmp_path_factory):
+    return run(tmp_path_factory.mktemp("ref"), STRADDLING, les=True, **DECOMPOSITION_RUN)
 
 
-def stokes_lattice():
-    # One sphere at the centre of each of the 512 cells, mass loading rho_p phi / rho_f = 1.
+DECOMPOSITION_RUN = dict(nsteps=300, velocity="velocity all set 0.5 0.2 0")
+
+
+@pytest.mark.parametrize("nprocs,ncfd", [(2, 1), (1, 2), (2, 2)])
+def test_decompositions_give_the_same_trajectories_and_fluid_energy(tmp_path, wale_reference, nprocs, ncfd):
+    # The same two-way WALE run on DEM x CFD = 2x1, 1x2, 2x2 ranks against 1x1: particle
+    # positions and velocities within 1e-8 relative and the fluid's kinetic energy at every
+    # exchange within 1e-8 (the linear solvers' tolerances, 1e-12 on p and 1e-10 on U; a
+    # decomposition changes the solver's iterations, not the discretisation).
+    _, ref, ref_dat = wale_reference
+    _, fin, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nprocs=nprocs, les=True, **DECOMPOSITION_RUN)
+    np.testing.assert_allclose(fin[:, 1:4], ref[:, 1:4], rtol=1e-8, atol=0)
+    np.testing.assert_allclose(fin[:, 4:7], ref[:, 4:7], rtol=1e-8, atol=1e-12)
+    assert ref_dat[-1, 12] > 0
+    np.testing.assert_allclose(dat[:, 12], ref_dat[:, 12], rtol=1e-8, atol=0)
+
+
+def stokes_lattice(rho_p=RHO_P, loading=1.0):
+    # One sphere at the centre of each of the 512 cells, mass loading
+    # rho_p phi / (rho_f alpha_f) = loading, alpha_f = 1 - phi.
     h = L / 8
-    d = (6 * h**3 * RHO_F / RHO_P / math.pi) ** (1 / 3)    # rho_p V_p = rho_f V_cell
+    phi = loading * RHO_F / (rho_p + loading * RHO_F)
+    d = (6 * phi / math.pi) ** (1 / 3) * h
     spheres = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h, d) for i in range(8) for j in range(8) for k in range(8)]
-    return spheres, theory.response_time(d, RHO_P, MU)
+    return spheres, theory.response_time(d, rho_p, MU)
 
 
 @pytest.mark.parametrize("every", [5, 50])
@@ -210,7 +263,7 @@ def test_implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(t
     p = thermo(d)
     P0, last = p[0][0], int(dat[-1, 0])
     exchanged = P0 - p[last][0]
-    drift = abs(p[last][0] + dat[-1, 3] - P0)
+    drift = abs(p[last][0] + dat[-1, 6] - P0)
     assert exchanged > 0.4 * P0
     assert drift <= 1.1 * (every / 1000) * exchanged
     assert drift >= 0.5 * (every / 1000) * exchanged    # the error is the one derived, not luck
@@ -227,7 +280,7 @@ def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
                       coupling="implicit")
     p = thermo(d)
     m_total = RHO_P * math.pi / 6 * spheres[0][3] ** 3 * len(spheres)
-    uf = dat[:, 3] / (RHO_F * L**3)
+    uf = dat[:, 6] / (RHO_F * (L**3 - dat[:, 2]))   # rho_f sum(alpha_f U V) / (rho_f alpha_f V)
     vp = np.array([p[s][0] / m_total for s in dat[:, 0].astype(int) if s in p])
     assert np.all(np.isfinite(fin[:, 4]))
     assert np.all((uf >= -1e-12) & (uf <= 0.1)) and np.all((vp >= 0) & (vp <= 0.1 + 1e-12))
@@ -250,29 +303,36 @@ def test_unstable_explicit_step_is_warned_about(tmp_path):
 
 def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
     # One sphere at the centre of each of the 512 cells, all moving at v0 through fluid at rest,
-    # mass loading rho_p phi / rho_f = 1: the fluid stays uniform, so the slip decays at
-    # (1 + loading)/tau (fitted rate within 1 %) and both phases end at v0 loading/(1 + loading)
-    # (1 %). (The model-A loading would divide by alpha_f = 0.9995 too: 0.05 %, inside the bound.)
-    spheres, tau = stokes_lattice()
+    # with rho_p = 10 rho_f and mass loading rho_p phi / (rho_f alpha_f) = 1 (phi = 1/11): the
+    # fluid stays uniform, so in model A (fluid inertia rho_f alpha_f) the slip decays at
+    # (1 + loading)/tau (fitted rate within 1 %; DESIGN-physics §7, the issue's formula) and both
+    # phases end at the momentum-weighted mean v0 loading/(1 + loading) (1 %). Leaving alpha_f
+    # out of the fluid's inertia would give the loading rho_p phi / rho_f = 0.91 instead: a rate
+    # 4.5 % lower, which this test rejects.
+    rho_p = 10 * RHO_F
+    spheres, tau = stokes_lattice(rho_p, loading=1.0)
     d = spheres[0][3]
     dt, every, nsteps, v0 = tau / 1000, 5, 4000, 0.1
-    _, fin, dat = run(tmp_path, spheres, dt=dt, every=every, nsteps=nsteps, velocity=f"velocity all set {v0} 0 0")
+    _, fin, dat = run(tmp_path, spheres, dt=dt, every=every, nsteps=nsteps, velocity=f"velocity all set {v0} 0 0",
+                      rho_p=rho_p)
     p = thermo(tmp_path)
-    m_total = RHO_P * math.pi / 6 * d**3 * len(spheres)
-    Mf = RHO_F * L**3
+    m_total = rho_p * math.pi / 6 * d**3 * len(spheres)
+    alpha = 1 - dat[:, 2] / L**3
+    assert np.allclose(alpha, 1 - 1 / 11, rtol=1e-12, atol=0)
+    Mf = RHO_F * alpha[0] * L**3                      # the fluid's mass, rho_f alpha_f V
     t, slip = [], []
     for r in dat:
         s = int(r[0])
         if s in p and 0.1 * tau <= s * dt <= 2 * tau:
             t.append(s * dt)
-            slip.append(p[s][0] / m_total - r[3] / Mf)
+            slip.append(p[s][0] / m_total - r[6] / Mf)
     rate = -np.polyfit(np.array(t), np.log(np.array(slip) / v0), 1)[0]
     loading = m_total / Mf
     assert loading == pytest.approx(1.0, rel=1e-12, abs=0)
     assert rate * tau == pytest.approx(1 + loading, rel=0.01, abs=0)
     mean = v0 * loading / (1 + loading)
     assert np.mean(fin[:, 4]) == pytest.approx(mean, rel=0.01, abs=0)
-    assert dat[-1, 3] / Mf == pytest.approx(mean, rel=0.01, abs=0)
+    assert dat[-1, 6] / Mf == pytest.approx(mean, rel=0.01, abs=0)
 
 
 def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
@@ -284,7 +344,7 @@ def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     case = make_case(tmp_path)
     text = INPUT.replace("${atoms}", atoms([(5e-4, 5e-4, 5e-4, 2e-5)])).replace("${field}", COUPLED)
     (tmp_path / "in.lmp").write_text(text)
-    v = dict(px=1, dt=1e-5, every=10, nsteps=10**8, solver=LESDEMFOAM, ncfd=1, two_way="yes")
+    v = dict(px=1, dt=1e-5, every=10, nsteps=10**8, solver=LESDEMFOAM, ncfd=1, two_way="yes", rho_p=RHO_P)
     cmd = lammps.command("in.lmp", v)
     proc = subprocess.Popen(cmd, cwd=tmp_path, env=dict(foam.environment(), **lammps.MPI_ENV),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -303,3 +363,16 @@ def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     assert time.time() - t0 < 30
     assert proc.returncode != 0
     assert "has ended (crashed or exited early)" in out + (tmp_path / "log.lammps").read_text()
+
+
+def test_a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
+    # The solver shakes hands before it reads its case, so a case it cannot read (here: the LES
+    # model's nut field is missing) ends the LAMMPS run within seconds naming the cause (not at the
+    # 120 s timeout of the fix); OpenFOAM's own FOAM FATAL ERROR goes to the same terminal.
+    import time
+    t0 = time.time()
+    with pytest.raises(RuntimeError) as err:
+        run(tmp_path, [(5e-4, 5e-4, 5e-4, 2e-5)], les=True, nut=False, nsteps=100)
+    assert time.time() - t0 < 30
+    msg = str(err.value)
+    assert "has ended (crashed or exited early)" in msg and "waiting for answer to the setup" in msg

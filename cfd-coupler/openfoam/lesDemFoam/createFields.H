@@ -14,6 +14,25 @@ volVectorField U
 
 #include "createPhi.H"
 
+// The fluid volume fraction in the equations (paper eqs. 1-2): the particles' alpha_f in two-way
+// coupling, set at each exchange (lesDemFoam.C), and exactly 1 otherwise. Its old time levels are
+// kept for ddt(alpha) from the first step on.
+volScalarField alpha
+(
+    IOobject("alpha", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+alpha.oldTime().oldTime();
+
+// The fluid's volume flux alpha_f phi (phi is the flux of U)
+surfaceScalarField alphaPhi
+(
+    IOobject("alphaPhi", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    fvc::interpolate(alpha)*phi
+);
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);

@@ -72,7 +72,8 @@ Foam::demCoupling::demCoupling
     (
         IOobject("alphaf", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
         mesh,
-        dimensionedScalar("one", dimless, 1.0)
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
     ),
     fParticles_
     (
@@ -147,18 +148,29 @@ Foam::scalar Foam::demCoupling::particleVolume() const
 }
 
 
+void Foam::demCoupling::addPressureImpulse(const volScalarField& alpha, const volScalarField& p)
+{
+    const volVectorField gradp(fvc::grad(p));
+    pressureImpulse_ += setup_.rho_f*mesh_.time().deltaTValue()
+        *gSum((1.0 - alpha.primitiveField())*gradp.primitiveField()*mesh_.V().field());
+}
+
+
 void Foam::demCoupling::log(std::int64_t step, const volVectorField& U) const
 {
     const scalarField& V = mesh_.V().field();
     const Foam::vector P = setup_.rho_f*gSum(U.primitiveField()*V);
     const Foam::vector Pa = setup_.rho_f*gSum(alpha_.primitiveField()*U.primitiveField()*V);
+    const scalar Ea = 0.5*setup_.rho_f*gSum(alpha_.primitiveField()*magSqr(U.primitiveField())*V);
     const scalar vp = particleVolume();
     if (!Pstream::master()) return;
     const fileName path = mesh_.time().rootPath()/mesh_.time().globalCaseName()/"jkrflow.dat";
     if (FILE* f = std::fopen(path.c_str(), "a"))
     {
-        std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", (long long) step,
-                     mesh_.time().value(), vp, P[0], P[1], P[2], Pa[0], Pa[1], Pa[2]);
+        const Foam::vector& I = pressureImpulse_;
+        std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                     (long long) step, mesh_.time().value(), vp, P[0], P[1], P[2], Pa[0], Pa[1], Pa[2],
+                     I[0], I[1], I[2], Ea);
         std::fclose(f);
     }
 }

@@ -57,6 +57,9 @@ class demCoupling
     bool implicit_;
     mutable bool warnedExplicit_ = false;
 
+    //- The pressure impulse on the particles' volume so far (addPressureImpulse)
+    Foam::vector pressureImpulse_ = Foam::vector::zero;
+
     //- alpha_f is floored here (with a count in the log)
     scalar alphaMin_;
 
@@ -107,8 +110,16 @@ public:
     //- Sum over all ranks of (1 - alpha_f) V_cell (the particle volume the mesh holds)
     scalar particleVolume() const;
 
+    //- After a two-way fluid step: add dt rho_f sum((1 - alpha) grad(p) V), the impulse of the
+    //  pressure gradient on the particles' volume. Model A gives -alpha grad p to the fluid and
+    //  nothing to the particles (the paper's eq. 7), so this is what total momentum gains besides
+    //  the exchange (sum(grad(p) V) = 0 in a closed periodic box).
+    void addPressureImpulse(const volScalarField& alpha, const volScalarField& p);
+
     //- Append one line to <case>/jkrflow.dat (master): DEM step, time, the particle volume the
-    //  mesh holds, the fluid momentum rho_f sum(U V) and rho_f sum(alpha_f U V) (17 digits)
+    //  mesh holds, the fluid momentum rho_f sum(U V) and rho_f sum(alpha_f U V), the pressure
+    //  impulse so far (addPressureImpulse), and the fluid's kinetic energy rho_f sum(alpha_f |U|^2 V)/2
+    //  (17 digits)
     void log(std::int64_t step, const volVectorField& U) const;
 
     //- Write <case>/jkrflow_timing.dat (master; the maximum over ranks of each phase): exchanges,

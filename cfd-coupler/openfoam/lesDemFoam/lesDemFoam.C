@@ -8,15 +8,18 @@ Description
     (WALE LES for the pipe) and fvOptions (meanVelocityForce drives the
     periodic pipe).
 
-    It solves the single-phase equations
-        ddt(U) + div(phi, U) - div(nuEff dev2(grad U)) = -grad(p) + S_U + S_p
-        div(U) = 0
-    on a static mesh. Started by LAMMPS's fix cfd/couple (option -coupled), it
-    runs one time step of N DEM steps per exchange: it receives the particles,
-    builds the fluid volume fraction alpha_f (written, not yet in the
-    equations) and the particles' momentum source S_p, advances, and sends the
-    fluid samples back (demCoupling.H); endTime is then LAMMPS's to decide.
-    Standalone (no -coupled) it is a plain PIMPLE LES solver.
+    It solves the paper's eqs. 1-2 (model A) for the fluid volume fraction
+    alpha and the fluid velocity U on a static mesh:
+        ddt(alpha) + div(alpha phi) = 0
+        ddt(alpha U) + div(alpha phi U) - div(alpha nuEff (grad U + dev2 grad U^T))
+            = -alpha grad(p) + S_U + S_p
+    Started by LAMMPS's fix cfd/couple (option -coupled), it runs one time
+    step of N DEM steps per exchange: it receives the particles, builds alpha_f
+    from their divided volumes and the particles' momentum source S_p,
+    advances, and sends the fluid samples back (demCoupling.H); endTime is
+    then LAMMPS's to decide. alpha = alpha_f in two-way coupling; one-way and
+    standalone (no -coupled), alpha = 1 and it is a plain PIMPLE LES solver
+    (pimpleFoam, bit for bit).
 
 \*---------------------------------------------------------------------------*/
 
@@ -57,6 +60,23 @@ int main(int argc, char *argv[])
     }
 
     #include "setRootCaseLists.H"
+
+    // Shake hands before reading the case: from then on the DEM side watches this process, so a
+    // case that fails to read (a missing field, a bad dictionary) ends the LAMMPS run at once.
+    MPI_Comm inter = MPI_COMM_NULL;
+    if (coupled)
+    {
+        try
+        {
+            inter = jkrflow::coupler::parent_intercomm();
+            jkrflow::coupler::handshake(inter, MPI_COMM_WORLD, jkrflow::coupler::Role::cfd, 300.0);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction << e.what() << exit(FatalError);
+        }
+    }
+
     #include "createTime.H"
     #include "createMesh.H"
     #include "createPimpleControl.H"
@@ -70,16 +90,6 @@ int main(int argc, char *argv[])
 
     if (coupled)
     {
-        MPI_Comm inter = MPI_COMM_NULL;
-        try
-        {
-            inter = jkrflow::coupler::parent_intercomm();
-            jkrflow::coupler::handshake(inter, MPI_COMM_WORLD, jkrflow::coupler::Role::cfd, 300.0);
-        }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction << e.what() << exit(FatalError);
-        }
         const dimensionedScalar nu("nu", dimViscosity, laminarTransport);
         demCoupling coupling(mesh, nu, inter);
         runTime.setDeltaT(coupling.setup().steps_per_exchange*coupling.setup().dt_dem);
@@ -93,14 +103,26 @@ int main(int argc, char *argv[])
                 std::int64_t step = 0;
                 const jkrflow::coupler::Command cmd = coupling.next(step);
                 if (cmd == jkrflow::coupler::Command::stop) break;
+                // A step advances the time first, so that alpha's old level is the previous
+                // exchange's (ddt(alpha) in the continuity equation).
+                const bool advance = cmd == jkrflow::coupler::Command::step;
+                if (advance)
+                {
+                    ++runTime;
+                    Info<< "Time = " << runTime.timeName() << "  (DEM step " << label(step) << ")" << nl << endl;
+                }
                 coupling.receive();
-                if (cmd == jkrflow::coupler::Command::step)
+                if (coupling.setup().two_way)
+                {
+                    alpha.primitiveFieldRef() = coupling.alpha().primitiveField();
+                    alpha.correctBoundaryConditions();
+                }
+                if (advance)
                 {
                     coupling.sources(U, particleSource, particleK);
                     const double t0 = MPI_Wtime();
-                    ++runTime;
-                    Info<< "Time = " << runTime.timeName() << "  (DEM step " << label(step) << ")" << nl << endl;
                     #include "fluidStep.H"
+                    if (coupling.setup().two_way) coupling.addPressureImpulse(alpha, p);
                     runTime.write();
                     tSolve += MPI_Wtime() - t0;
                     runTime.printExecutionTime(Info);

@@ -1,4 +1,7 @@
-// Pressure corrector (PISO step of the PIMPLE loop), with the optional SIMPLEC-consistent form.
+// Pressure corrector (PISO step of the PIMPLE loop) for the continuity equation with the fluid
+// volume fraction, ddt(alpha) + div(alpha phi) = 0: U = HbyA - rAU alpha grad p, so the
+// alpha-weighted face flux is alpha_f phiHbyA - (alpha^2 rAU)_f snGrad p |Sf|. With alpha = 1
+// (standalone, one-way) this is pimpleFoam's corrector, bit for bit.
 volScalarField rAU(1.0/UEqn.A());
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA
@@ -17,8 +20,8 @@ tmp<volScalarField> rAtU(rAU);
 if (pimple.consistent())
 {
     rAtU = 1.0/max(1.0/rAU - UEqn.H1(), 0.1/rAU);
-    phiHbyA += fvc::interpolate(rAtU() - rAU)*fvc::snGrad(p)*mesh.magSf();
-    HbyA -= (rAU - rAtU())*fvc::grad(p);
+    phiHbyA += fvc::interpolate(alpha*(rAtU() - rAU))*fvc::snGrad(p)*mesh.magSf();
+    HbyA -= (rAU - rAtU())*alpha*fvc::grad(p);
 }
 
 if (pimple.nCorrPISO() <= 1)
@@ -26,14 +29,19 @@ if (pimple.nCorrPISO() <= 1)
     tUEqn.clear();
 }
 
-// Keep the pressure boundary conditions consistent with the flux.
-constrainPressure(p, U, phiHbyA, rAtU());
+// Keep the pressure boundary conditions consistent with the flux (alpha rAtU: the coefficient
+// of snGrad p in the face flux phi).
+const volScalarField alphaRAtU("alphaRAtU", alpha*rAtU());
+constrainPressure(p, U, phiHbyA, alphaRAtU);
+
+const surfaceScalarField alphaf(fvc::interpolate(alpha));
+const volScalarField alpha2RAtU("alpha2RAtU", alpha*alphaRAtU);
 
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(rAtU(), p) == fvc::div(phiHbyA)
+        fvm::laplacian(alpha2RAtU, p) == fvc::div(alphaf*phiHbyA) + fvc::ddt(alpha)
     );
 
     pEqn.setReference(pRefCell, pRefValue);
@@ -41,14 +49,15 @@ while (pimple.correctNonOrthogonal())
 
     if (pimple.finalNonOrthogonalIter())
     {
-        phi = phiHbyA - pEqn.flux();
+        alphaPhi = alphaf*phiHbyA - pEqn.flux();
+        phi = alphaPhi/alphaf;
     }
 }
 
-#include "continuityErrs.H"
+#include "alphaContinuityErrs.H"
 
 p.relax();
 
-U = HbyA - rAtU*fvc::grad(p);
+U = HbyA - alphaRAtU*fvc::grad(p);
 U.correctBoundaryConditions();
 fvOptions.correct(U);

@@ -31,7 +31,9 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root = 0);
 MPI_Comm parent_intercomm();
 
 /// Collective over `local` (and the peer's side): exchange Hellos between the two roots, share the
-/// peer's Hello with every local rank, and check it. Returns the peer's Hello.
+/// peer's Hello with every local rank, and check it; then each root sends its side's process IDs
+/// and host names, and the other root watches those on its host (watch_processes). Returns the
+/// peer's Hello.
 /// Throws CouplingError naming the cause (wrong magic, version mismatch, unexpected role, timeout).
 Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s = 60.0,
                 std::int32_t my_version = protocol_version);
