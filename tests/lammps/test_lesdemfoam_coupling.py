@@ -91,14 +91,15 @@ boundaryField   { ".*" { type cyclic; } }
 """
 
 
-def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit", channel=False, converged=False, les=False, nut=True):
+def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit", channel=False, pimple=None, les=False, nut=True):
+    # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors)
     case = d / "case"
     shutil.copytree(CASE, case)
     if channel:
         to_channel(case)
-    if converged:
+    if pimple:
         fs = case / "system" / "fvSolution"
-        fs.write_text(re.sub(r"PIMPLE\s*\{[^}]*\}", CONVERGED, fs.read_text()))
+        fs.write_text(re.sub(r"PIMPLE\s*\{[^}]*\}", pimple, fs.read_text()))
     if les:
         tp = case / "constant" / "turbulenceProperties"
         tp.write_text(tp.read_text().replace("simulationType  laminar;\n", WALE))
@@ -123,10 +124,10 @@ def atoms(spheres):
 
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
-        prescribed=False, coupling="explicit", channel=False, converged=False, les=False, rho_p=RHO_P, nut=True):
+        prescribed=False, coupling="explicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling, channel, converged, les, nut)
+        make_case(d, U, ncfd, coupling, channel, pimple, les, nut)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
     if channel:
@@ -202,7 +203,7 @@ def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
     # is the only momentum not conserved, and here it is 0.1 % of the total, so the check fails
     # if alpha_f were left out of any term.
     _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0",
-                    converged=True)
+                    pimple=CONVERGED)
     p = thermo(tmp_path)
     P0 = p[0]
     n = 0

@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCoupling.H"
-#include "cellPointWeight.H"
 #include "emptyPolyPatch.H"
 #include "syncTools.H"
 #include "fvcCurl.H"
@@ -68,6 +67,7 @@ Foam::demCoupling::demCoupling
     session_(inter, MPI_COMM_WORLD, 300.0),
     setup_(session_.receive_setup()),
     search_(mesh),
+    planes_(mesh),
     alpha_
     (
         IOobject("alphaf", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
@@ -199,48 +199,25 @@ void Foam::demCoupling::writeTimings(double tSolve) const
 }
 
 
-bool Foam::demCoupling::sphereInside(const point& x, scalar r, label c) const
+Foam::label Foam::demCoupling::seedCell(long id) const
 {
-    // Distance from x to each face plane of the cell, measured inward (face centre and normal).
-    const vectorField& Sf = mesh_.faceAreas();
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& own = mesh_.faceOwner();
-    for (const label f : mesh_.cells()[c])
-    {
-        const Foam::vector n = (own[f] == c ? 1.0 : -1.0)*Sf[f]/mag(Sf[f]);   // outward
-        if (((Cf[f] - x) & n) <= r*(1.0 + 1e-9)) return false;
-    }
-    return true;
+    if (id >= 0 && id < long(lastCellById_.size())) return lastCellById_[id];
+    const auto it = lastCell_.find(id);
+    return it != lastCell_.end() ? it->second : -1;
 }
 
 
-Foam::label Foam::demCoupling::walk(const point& p, label c) const
+void Foam::demCoupling::rememberCell(long id, label c)
 {
-    // Cross the face whose plane p lies farthest beyond, until p is inside every face plane of
-    // the cell (exact for cells with planar faces). -1 when the walk reaches a boundary or does
-    // not settle: the caller then searches the octree (another rank's cells, a wrapped image).
-    const vectorField& Sf = mesh_.faceAreas();
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& own = mesh_.faceOwner();
-    const labelList& nei = mesh_.faceNeighbour();
-    for (int it = 0; it < 64 && c >= 0; it++)
+    if (id >= 0 && id < denseIds)
     {
-        label worstFace = -1;
-        scalar worst = 0;
-        for (const label f : mesh_.cells()[c])
-        {
-            const scalar d = ((p - Cf[f]) & Sf[f])*(own[f] == c ? 1.0 : -1.0)/mag(Sf[f]);
-            if (d > worst)
-            {
-                worst = d;
-                worstFace = f;
-            }
-        }
-        if (worstFace < 0) return c;
-        if (!mesh_.isInternalFace(worstFace)) return -1;
-        c = own[worstFace] == c ? nei[worstFace] : own[worstFace];
+        if (id >= long(lastCellById_.size())) lastCellById_.resize(std::size_t(id) + 1, -1);
+        lastCellById_[id] = c;
     }
-    return -1;
+    else
+    {
+        lastCell_[id] = c;
+    }
 }
 
 
@@ -272,11 +249,18 @@ void Foam::demCoupling::receive()
     };
 
     // Walk across face planes from a seed cell, then search the octree: a walk stops at cyclic
-    // and processor boundaries (the point is another rank's, or a wrapped image).
-    auto locate = [this](const point& p, label seed)
+    // and processor boundaries (the point is another rank's, or a wrapped image). `clearance`:
+    // p's distance to the nearest face plane of its cell (negative: unknown).
+    auto locate = [this](const point& p, label seed, scalar& clearance)
     {
-        const label c = seed >= 0 ? walk(p, seed) : -1;
-        return c >= 0 ? c : search_.findCell(p, -1);
+        clearance = -1;
+        label c = seed >= 0 ? planes_.walk(p, seed, clearance) : -1;
+        if (c < 0)
+        {
+            c = search_.findCell(p, -1);
+            if (c >= 0 && planes_.walk(p, c, clearance) != c) clearance = -1;
+        }
+        return c;
     };
 
     for (label k = 0; k < n; k++)
@@ -284,17 +268,17 @@ void Foam::demCoupling::receive()
         const double* r = &records_[std::size_t(k)*W];
         const long id = long(r[cpl::p_id]);
         const point x0 = wrap(point(r[cpl::p_x], r[cpl::p_y], r[cpl::p_z]));
-        auto it = lastCell_.find(id);
-        const label seed = (it != lastCell_.end() && it->second < mesh_.nCells()) ? it->second : -1;
+        const label seed = seedCell(id);
         const double rad = r[cpl::p_radius];
-        const label c0 = locate(wrap(x0 + 1e-9*rad*tieBreak), seed);
+        scalar clearance;
+        const label c0 = locate(wrap(x0 + 1e-9*rad*tieBreak), seed < mesh_.nCells() ? seed : -1, clearance);
         cells_[k] = c0;
-        if (c0 >= 0) lastCell_[id] = c0;
+        if (c0 >= 0) rememberCell(id, c0);
 
         const double vSub = 4.0/3.0*M_PI*rad*rad*rad/nSub;
         const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
         const Foam::vector vSubV = vSub*Foam::vector(r[cpl::p_vx], r[cpl::p_vy], r[cpl::p_vz]);
-        if (c0 >= 0 && sphereInside(x0, rad, c0))
+        if (c0 >= 0 && clearance > rad*(1.0 + 4e-9))   // (the located point is x0 + 1e-9 rad tieBreak)
         {
             Vv[c0] += nSub*vSubV;
             // The whole sphere is in its centre's cell (the common case for cells larger than
@@ -306,7 +290,8 @@ void Foam::demCoupling::receive()
         }
         for (const Foam::vector& off : offsets)
         {
-            const label c = (mag(off) == 0) ? c0 : locate(wrap(x0 + rad*(off + 1e-9*tieBreak)), c0);
+            scalar unused;
+            const label c = (mag(off) == 0) ? c0 : locate(wrap(x0 + rad*(off + 1e-9*tieBreak)), c0, unused);
             if (c < 0) continue;
             Vp[c] += vSub;
             Fp[c] += fSub;
@@ -529,13 +514,6 @@ void Foam::demCoupling::send(const volVectorField& U)
     const volVectorField vorticity(fvc::curl(U));
     const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
     const vectorField& pU = tpU(), &pW = tpW();
-    auto interpolate = [](const cellPointWeight& cpw, const volVectorField& psi, const vectorField& psip)
-    {
-        const barycentric& w = cpw.weights();
-        const triFace& fv = cpw.faceVertices();
-        const label c = cpw.cell();
-        return Foam::vector(psi[c]*w[0] + psip[fv[0]]*w[1] + psip[fv[1]]*w[2] + psip[fv[2]]*w[3]);
-    };
     const int W = cpl::particle_width, S = cpl::sample_width;
     std::vector<double> out(std::size_t(cells_.size())*S, 0.0);
     forAll(cells_, k)
@@ -550,8 +528,11 @@ void Foam::demCoupling::send(const volVectorField& U)
             const double L = setup_.hi[d] - setup_.lo[d];
             x[d] -= L*std::floor((x[d] - setup_.lo[d])/L);
         }
-        const cellPointWeight cpw(mesh_, x, c);   // the tet and weights, once for both fields
-        const Foam::vector u = interpolate(cpw, U, pU), w = interpolate(cpw, vorticity, pW);
+        scalar w4[4];
+        label v[3];
+        planes_.tetWeights(x, c, w4, v);   // the tet and weights, once for both fields
+        const Foam::vector u = w4[0]*U[c] + w4[1]*pU[v[0]] + w4[2]*pU[v[1]] + w4[3]*pU[v[2]];
+        const Foam::vector w = w4[0]*vorticity[c] + w4[1]*pW[v[0]] + w4[2]*pW[v[1]] + w4[3]*pW[v[2]];
         double* s = &out[std::size_t(k)*S];
         s[cpl::s_found] = 1.0;
         for (int d = 0; d < 3; d++)

@@ -11,7 +11,8 @@ Description
     interpolated velocity and vorticity, the cell's alpha_f) sent back.
 
     Particles are located by walking from the cell found at the previous
-    exchange (kept per particle ID), with an octree search as fallback.
+    exchange (kept per particle ID), with an octree search as fallback; the
+    walk and the interpolation read the packed face planes of cellFacePlanes.
 
 SourceFiles
     demCoupling.C
@@ -23,6 +24,7 @@ SourceFiles
 
 #include "fvCFD.H"
 #include "meshSearch.H"
+#include "cellFacePlanes.H"
 
 #include "jkrflow/coupler/session.h"
 
@@ -37,7 +39,15 @@ class demCoupling
     jkrflow::coupler::CfdSession session_;
     jkrflow::coupler::Setup setup_;
     meshSearch search_;
+    cellFacePlanes planes_;
+
+    //- Each particle's cell at the last exchange: by ID in a vector for LAMMPS's dense IDs
+    //  (below denseIds), in a map for any others
+    static constexpr long denseIds = 1L << 24;
+    std::vector<label> lastCellById_;
     std::unordered_map<long, label> lastCell_;
+    label seedCell(long id) const;
+    void rememberCell(long id, label c);
 
     //- Particle copies received at the last exchange and their centre cells (-1: not here)
     std::vector<double> records_;
@@ -78,12 +88,6 @@ class demCoupling
     mutable labelListList pointFrom_;
     mutable List<scalarList> pointWeight_;
     void buildPointWeights() const;
-
-    //- Walk across face planes from cell c to the cell holding p (-1: not reached)
-    label walk(const point& p, label c) const;
-
-    //- Whether the sphere (x, r) lies inside cell c, clear of all its face planes
-    bool sphereInside(const point& x, scalar r, label c) const;
 
 public:
 

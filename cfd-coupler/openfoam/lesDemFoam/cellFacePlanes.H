@@ -1,0 +1,63 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::cellFacePlanes
+
+Description
+    Every cell's face planes packed in one array (outward unit normal, offset,
+    the cell across, the face): what locating a particle and the cell-point
+    interpolation at it read, in cache order instead of through the mesh's
+    cells(), faceAreas() and faceCentres() lists (DESIGN.md §2: the coupling's
+    per-particle work must stay small against the DEM steps).
+
+    walk() crosses, from a seed cell, the face whose plane the point lies
+    farthest beyond until the point is inside every plane (exact for planar
+    faces); tetWeights() gives the cell-point interpolation weights: the tet
+    (cell centre, three vertices of the face the ray from the centre leaves
+    through, the face fanned from its first vertex) that holds the point.
+
+SourceFiles
+    cellFacePlanes.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cellFacePlanes_H
+#define cellFacePlanes_H
+
+#include "polyMesh.H"
+
+#include <vector>
+
+namespace Foam
+{
+
+class cellFacePlanes
+{
+    struct plane
+    {
+        Foam::vector n;    // outward unit normal
+        scalar offset;     // n & x <= offset inside
+        label next;        // the cell across (-1: a boundary face)
+        label face;
+    };
+
+    const polyMesh& mesh_;
+    std::vector<label> start_;
+    std::vector<plane> planes_;
+
+public:
+
+    explicit cellFacePlanes(const polyMesh& mesh);
+
+    //- The cell holding p reached by walking from cell c, or -1 (the walk reached a boundary or
+    //  did not settle: another rank's cell, or a wrapped image); `clearance` gets the distance
+    //  from p to the nearest face plane of that cell
+    label walk(const point& p, label c, scalar& clearance) const;
+
+    //- Cell-point weights at p in cell c: w[0] for the cell value and w[1..3] for the point
+    //  values of the vertices v (point labels); they sum to 1
+    void tetWeights(const point& p, label c, scalar w[4], label v[3]) const;
+};
+
+} // End namespace Foam
+
+#endif
