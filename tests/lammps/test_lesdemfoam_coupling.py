@@ -192,6 +192,22 @@ def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
     assert fc[0, 4] > 0.1
 
 
+def test_two_way_single_particle_follows_the_prescribed_field_history(tmp_path):
+    # The same with the feedback on: a 5 um sphere (tau_p = 0.19 ms) released at rest in the
+    # 1 m/s stream, 5 tau_p. Its mass is 1.4e-4 of the box's fluid and 7 % of its cell's, so the
+    # fluid it slows barely changes its history: its momentum at every exchange within 1 % of the
+    # prescribed-field run's final value (0.5 % measured; the bound), yet not identical
+    # (the feedback acts).
+    s = [(3e-4, 4e-4, 6e-4, 5e-6)]
+    _, fc, _ = run(tmp_path / "c", s, U=(1, 0, 0), two_way="yes", nsteps=960, dt=1e-6)
+    _, fp, _ = run(tmp_path / "p", s, prescribed=True, nsteps=960, dt=1e-6)
+    pc, pp = thermo(tmp_path / "c"), thermo(tmp_path / "p")
+    assert sorted(pc) == sorted(pp) and len(pp) == 97
+    diff = max(abs(pc[k][0] - pp[k][0]) for k in pp) / pp[960][0]
+    assert 1e-6 < diff < 0.01
+    assert fp[0, 4] > 0.99
+
+
 @pytest.mark.parametrize("ncfd", [1, 2])
 def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
     # Spheres moving through fluid at rest in the closed periodic box, PIMPLE converged in each

@@ -51,6 +51,23 @@ Foam::label Foam::cellFacePlanes::walk(const point& p, label c, scalar& clearanc
 }
 
 
+void Foam::cellFacePlanes::reached
+(
+    const point& p,
+    label c,
+    scalar r,
+    std::vector<std::pair<Foam::vector, scalar>>& out
+) const
+{
+    out.clear();
+    for (label k = start_[c]; k < start_[c + 1]; k++)
+    {
+        const scalar d = (planes_[k].n & p) - planes_[k].offset;
+        if (d > -r) out.emplace_back(planes_[k].n, d);
+    }
+}
+
+
 void Foam::cellFacePlanes::tetWeights(const point& p, label c, scalar w[4], label v[3]) const
 {
     const point& cc = mesh_.cellCentres()[c];

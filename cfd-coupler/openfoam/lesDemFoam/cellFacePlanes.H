@@ -25,6 +25,7 @@ SourceFiles
 
 #include "polyMesh.H"
 
+#include <utility>
 #include <vector>
 
 namespace Foam
@@ -52,6 +53,11 @@ public:
     //  did not settle: another rank's cell, or a wrapped image); `clearance` gets the distance
     //  from p to the nearest face plane of that cell
     label walk(const point& p, label c, scalar& clearance) const;
+
+    //- The face planes of cell c that the sphere (p, r) reaches: their normals and p's signed
+    //  distances to them (> -r; < 0 inside). A point p + o with |o| < r is in c (by the planes,
+    //  as walk() decides) iff d + (n & o) <= 0 for each of them.
+    void reached(const point& p, label c, scalar r, std::vector<std::pair<Foam::vector, scalar>>& out) const;
 
     //- Cell-point weights at p in cell c: w[0] for the cell value and w[1..3] for the point
     //  values of the vertices v (point labels); they sum to 1

@@ -232,6 +232,7 @@ void Foam::demCoupling::receive()
     scalarField Vp(mesh_.nCells(), 0.0);
     vectorField Fp(mesh_.nCells(), Foam::vector::zero), Vv(mesh_.nCells(), Foam::vector::zero);
     std::vector<int> found(n, 0);
+    std::vector<std::pair<Foam::vector, scalar>> near;
 
     // Points are located after a tiny shift in a fixed, irrational direction: a point exactly on
     // a face (a sphere centred on a processor boundary, say) then has one cell on one rank, not
@@ -288,10 +289,18 @@ void Foam::demCoupling::receive()
             found[k] = nSub;
             continue;
         }
+        // Only the face planes of c0 the sphere reaches can put a sub-point elsewhere: most
+        // sub-points are placed by those (1 to 3) distances without a walk.
+        if (c0 >= 0) planes_.reached(x0 + 1e-9*rad*tieBreak, c0, rad, near);
         for (const Foam::vector& off : offsets)
         {
+            bool inC0 = c0 >= 0;
+            for (std::size_t j = 0; j < near.size() && inC0 && mag(off) > 0; j++)
+            {
+                inC0 = near[j].second + rad*(near[j].first & off) <= 0;
+            }
             scalar unused;
-            const label c = (mag(off) == 0) ? c0 : locate(wrap(x0 + rad*(off + 1e-9*tieBreak)), c0, unused);
+            const label c = inC0 ? c0 : locate(wrap(x0 + rad*(off + 1e-9*tieBreak)), c0, unused);
             if (c < 0) continue;
             Vp[c] += vSub;
             Fp[c] += fSub;
