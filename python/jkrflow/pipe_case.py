@@ -1,0 +1,380 @@
+"""A periodic pipe case from the paper's dimensionless groups (Hærvig et al. 2018, §2.4, §3.3,
+Table 2): every physical value for LAMMPS and OpenFOAM, printed with the groups it reproduces,
+and a complete case folder (pipe.in, the particles, the OpenFOAM case in cfd/, params.json).
+
+    /usr/bin/python3 -m jkrflow.pipe_case --row 8 --mesh medium -o CASE
+    /usr/bin/python3 -m jkrflow.pipe_case --St-e 1 --Ad 0.01 --mesh m60k -o CASE
+
+Groups: Re = U D/nu, eps = d_p/D, St_e = chi eps^2 Re/18 (chi = rho_p/rho_f), lambda = E/(rho_p U^2)
+with E the effective modulus of a particle pair (1/E = 2 (1 - nu_p^2)/E_p), Ad = gamma/(rho_p U^2 d_p),
+e, phi = n_p V_p/V_pipe. Time steps: D/(U dt_CFD) = 160, dt_CFD/dt_DEM = 500 (§3.3). With
+--stiffness-reduction f the groups are the real material's and LAMMPS runs with f E and
+gamma f^(2/5) (eq. 23, pair_style jkr/rolling stiffness_reduction); Table 2's lambda and Ad are
+the already reduced values the paper ran (f = 1).
+"""
+import argparse
+import dataclasses
+import json
+import math
+import pathlib
+
+from jkrflow import particles, pipe_mesh
+
+
+@dataclasses.dataclass(frozen=True)
+class Groups:
+    Re: float = 1.0e4
+    eps: float = 0.005
+    St_e: float = 1.0
+    lam: float = 500.0
+    Ad: float = 0.05
+    e: float = 0.3
+    phi: float = 1.0e-3
+    hysteresis: float = 0.5         # adhesion hysteresis, Delta gamma / gamma (§2.3.2)
+    mu_s: float = 0.3               # sliding friction (not given in the paper)
+    nu_p: float = 0.3               # Poisson's ratio of the particles and the wall (not given)
+    length_over_d: float = 4.0
+    stiffness_reduction: float = 1.0
+
+    def check(self):
+        for name in ("Re", "eps", "St_e", "lam", "phi", "length_over_d"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name} must be > 0 (got {getattr(self, name)})")
+        if self.Ad < 0:
+            raise ValueError(f"Ad must be >= 0 (got {self.Ad})")
+        if not 0 < self.e <= 1:
+            raise ValueError(f"e must lie in (0, 1] (got {self.e})")
+        if not 0 < self.phi < 0.3:
+            raise ValueError(f"phi must lie in (0, 0.3) (got {self.phi})")
+        if not 0 < self.stiffness_reduction <= 1:
+            raise ValueError(f"stiffness_reduction must lie in (0, 1] (got {self.stiffness_reduction})")
+        if not 0 <= self.nu_p < 0.5:
+            raise ValueError(f"nu_p must lie in [0, 0.5) (got {self.nu_p})")
+
+
+def table2():
+    """The paper's Table 2: row number -> (Groups, LES mesh)."""
+    rows = {}
+    for x in range(7):
+        st = 0.4 * 2**x
+        for first, mesh in ((1, "coarse"), (8, "medium"), (15, "fine")):
+            rows[first + x] = (Groups(St_e=st, lam=500.0, Ad=0.05), mesh)
+        rows[22 + x] = (Groups(St_e=st, lam=5000.0, Ad=0.05 * 10 ** 0.4), "medium")
+        rows[29 + x] = (Groups(St_e=1.0, lam=500.0, Ad=0.001 * 2**x), "medium")
+        rows[36 + x] = (Groups(St_e=st, lam=500.0, Ad=0.0), "medium")
+    return rows
+
+
+@dataclasses.dataclass(frozen=True)
+class Fluid:
+    rho: float = 1.2        # air at about 20 C (kg/m3)
+    mu: float = 1.8e-5      # (Pa s)
+
+
+CFD_PER_D_OVER_U = 160     # D/(U dt_CFD), §3.3
+DEM_PER_CFD = 500          # dt_CFD/dt_DEM, §3.3
+
+
+def physical(g, fluid=Fluid(), D=2.0e-3):
+    """Every physical value of the case (SI) from the groups, the fluid and the pipe diameter."""
+    g.check()
+    nu = fluid.mu / fluid.rho
+    U = g.Re * nu / D
+    d = g.eps * D
+    rho_p = 18 * g.St_e / (g.eps**2 * g.Re) * fluid.rho
+    E_eff = g.lam * rho_p * U**2
+    L = g.length_over_d * D
+    n_p = max(int(round(1.5 * g.phi * L * D**2 / d**3)), 1)   # phi pi D^2 L/4 / (pi d^3/6)
+    dt_cfd = D / (CFD_PER_D_OVER_U * U)
+    return {
+        "D": D, "L": L, "R": D / 2, "U": U, "rho_f": fluid.rho, "mu_f": fluid.mu, "nu_f": nu,
+        "d_p": d, "rho_p": rho_p, "E_eff": E_eff, "E_p": 2 * (1 - g.nu_p**2) * E_eff, "nu_p": g.nu_p,
+        "gamma": g.Ad * rho_p * U**2 * d, "e": g.e, "mu_s": g.mu_s, "hysteresis": g.hysteresis,
+        "n_p": n_p, "dt_cfd": dt_cfd, "dt_dem": dt_cfd / DEM_PER_CFD, "steps_per_exchange": DEM_PER_CFD,
+        "stiffness_reduction": g.stiffness_reduction,
+        "tau_p": rho_p * d**2 / (18 * fluid.mu), "tau_e": D / U,
+    }
+
+
+def groups_of(p):
+    """The groups a set of physical values reproduces (the inverse of physical())."""
+    Re = p["U"] * p["D"] / p["nu_f"]
+    eps = p["d_p"] / p["D"]
+    chi = p["rho_p"] / p["rho_f"]
+    V_p = math.pi / 6 * p["d_p"] ** 3
+    return {
+        "Re": Re, "eps": eps, "St_e": chi * eps**2 * Re / 18, "St_e_direct": p["tau_p"] / p["tau_e"],
+        "lam": p["E_eff"] / (p["rho_p"] * p["U"] ** 2), "Ad": p["gamma"] / (p["rho_p"] * p["U"] ** 2 * p["d_p"]),
+        "e": p["e"], "phi": p["n_p"] * V_p / (math.pi / 4 * p["D"] ** 2 * p["L"]),
+        "D_over_U_dt_cfd": p["D"] / (p["U"] * p["dt_cfd"]), "dt_cfd_over_dt_dem": p["dt_cfd"] / p["dt_dem"],
+    }
+
+
+# The paper's tau_L = 0.138 D/U (its St_e/St_L pairs; DESIGN-physics §8), for the printed St_L.
+TAU_L_OVER_D_U = 0.138
+
+
+def summary(g, p, mesh, re_tau):
+    rg = groups_of(p)
+    res = mesh.resolution(p["D"], re_tau)
+    lines = [
+        f"groups:   Re = {rg['Re']:.6g}  eps = {rg['eps']:.6g}  St_e = {rg['St_e']:.6g}  "
+        f"(St_L ~ {rg['St_e'] / TAU_L_OVER_D_U:.3g})  lambda = {rg['lam']:.6g}  Ad = {rg['Ad']:.6g}  "
+        f"e = {rg['e']:.6g}  phi = {rg['phi']:.6g}",
+        f"fluid:    rho_f = {p['rho_f']:.6g} kg/m3  mu = {p['mu_f']:.6g} Pa s  U = {p['U']:.6g} m/s  "
+        f"D = {p['D']:.6g} m  L = {p['L']:.6g} m",
+        f"particles: n_p = {p['n_p']}  d_p = {p['d_p']:.6g} m  rho_p = {p['rho_p']:.6g} kg/m3  "
+        f"E_p = {p['E_p']:.6g} Pa (nu {p['nu_p']}; effective {p['E_eff']:.6g})  gamma = {p['gamma']:.6g} J/m2  "
+        f"tau_p = {p['tau_p']:.6g} s",
+        f"steps:    dt_CFD = {p['dt_cfd']:.6g} s (D/(U dt) = {rg['D_over_U_dt_cfd']:.6g})  "
+        f"dt_DEM = {p['dt_dem']:.6g} s (x {rg['dt_cfd_over_dt_dem']:.6g})",
+        f"mesh:     (N_theta, N_r, N_x) = ({mesh.n_theta}, {mesh.n_r}, {mesh.n_x}), {mesh.cells} cells; at "
+        f"Re_tau = {re_tau:.0f}: wall cell dr+ = {res['dr_wall+']:.3g}, R dtheta+ = {res['dtheta+']:.3g}, "
+        f"dx+ = {res['dx+']:.3g}",
+    ]
+    if g.stiffness_reduction != 1:
+        f = g.stiffness_reduction
+        lines.append(f"stiffness reduction {f}: LAMMPS runs with lambda = {g.lam * f:.6g}, "
+                     f"Ad = {g.Ad * f ** 0.4:.6g} (eq. 24)")
+    return "\n".join(lines)
+
+
+def blasius_re_tau(Re):
+    """Re_tau = (Re/2) sqrt(f/8) with Blasius' f = 0.316 Re^-1/4 (DESIGN-physics §8)."""
+    return Re / 2 * math.sqrt(0.316 * Re**-0.25 / 8)
+
+
+# --- the case folder
+
+PIPE_IN = """# jkrflow periodic pipe: {title}
+# Groups: {groups}
+# Generated by jkrflow.pipe_case (params.json holds every value). Run from this folder:
+#   lmp -in pipe.in -var plugin /path/to/jkrflow.so [-var solver /path/to/lesDemFoam] [-var tplus T]
+variable plugin index jkrflow.so
+variable solver index lesDemFoam
+variable ncfd   index {ncfd}
+variable tplus  index {tplus}             # run length in t+ = t U/D
+variable U      equal {U!r}
+variable D      equal {D!r}
+variable dt     equal {dt_dem!r}
+variable nsteps equal round(v_tplus*v_D/(v_U*v_dt)/{every})*{every}
+
+plugin load ${{plugin}}
+units       si
+atom_style  sphere
+atom_modify map array
+comm_modify vel yes
+boundary    p f f
+read_data   particles.data
+neighbor    {skin!r} bin
+neigh_modify delay 0 every 1 check yes binsize {bin!r}
+atom_modify sort 1000 {bin!r}
+
+pair_style  jkr/rolling{reduction}
+pair_coeff  * * E {E_p!r} nu {nu_p!r} e {e!r} mu {mu_s!r} gamma {gamma!r}{hyst}
+# The wall: the particles' material. Its radius is the mesh's inscribed one, R cos(pi/N_theta),
+# so every particle centre stays inside the faceted CFD mesh.
+fix         wall all wall/jkr E {E_p!r} nu {nu_p!r} e {e!r} mu {mu_s!r} gamma {gamma!r}{hyst} cylinder x 0.0 0.0 {R_wall!r}
+fix         cpl all cfd/couple every {every} solver ${{solver}} nprocs ${{ncfd}} case cfd force ff
+fix         ff all fluid/force rho {rho_f!r} mu {mu_f!r} field fix cpl drag bso lift_shear {lift} lift_rotation {lift} torque yes
+fix         integrate all nve/sphere
+timestep    ${{dt}}
+
+compute     agg all agglomerate radial x 0.0 0.0 {R_wall!r} 10 histogram 20
+fix         out all jkrflow/hdf5 pipe.h5 stats agg {stats_every} snapshot {snap_every} &
+            attribute Re {Re!r} attribute eps {eps!r} attribute St_e {St_e!r} attribute lambda {lam!r} &
+            attribute Ad {Ad!r} attribute e {e!r} attribute phi {phi!r} attribute U ${{U}} attribute D ${{D}} &
+            attribute d_p {d_p!r} attribute gamma {gamma!r} attribute scene pipe
+variable    tp equal step*dt*v_U/v_D
+thermo_style custom step v_tp c_agg[1] c_agg[2] c_agg[4] cpuremain
+thermo_modify flush yes
+thermo      {every}
+run         ${{nsteps}}
+"""
+
+
+def foam_header(cls, obj):
+    return f"FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
+
+
+def foam_files(p, mesh, ncfd, t_end_plus, write_plus):
+    """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
+    correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step."""
+    D, U, dt = p["D"], p["U"], p["dt_cfd"]
+    tau_e = D / U
+    f = {}
+    f["system/blockMeshDict"] = pipe_mesh.block_mesh_dict(mesh, D)
+    f["system/controlDict"] = foam_header("dictionary", "controlDict") + f"""application     lesDemFoam;
+startFrom       latestTime;     // a coupled run starts from the spun-up field
+startTime       0;
+stopAt          endTime;
+endTime         {t_end_plus * tau_e!r};   // standalone spin-up only (coupled: LAMMPS decides)
+deltaT          {dt!r};
+writeControl    adjustableRunTime;
+writeInterval   {write_plus * tau_e!r};   // t+ = {write_plus}
+purgeWrite      2;
+writeFormat     binary;
+writePrecision  12;
+writeCompression off;
+timeFormat      general;
+timePrecision   10;
+runTimeModifiable false;
+adjustTimeStep  no;
+"""
+    f["system/fvSchemes"] = foam_header("dictionary", "fvSchemes") + """ddtSchemes      { default backward; }
+gradSchemes     { default Gauss linear; }
+divSchemes
+{
+    default         none;
+    div(phi,U)      Gauss LUST grad(U);
+    div(alphaPhi,U) Gauss LUST grad(U);
+    div((nuEff*dev2(T(grad(U))))) Gauss linear;
+    div((alphaNuEff*dev2(T(grad(U))))) Gauss linear;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes   { default corrected; }
+"""
+    f["system/fvSolution"] = foam_header("dictionary", "fvSolution") + """solvers
+{
+    p      { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }
+    pFinal { $p; relTol 0; }
+    "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
+}
+PIMPLE
+{
+    momentumPredictor yes;
+    nOuterCorrectors 1;
+    nCorrectors     2;
+    nNonOrthogonalCorrectors 0;
+    pRefCell        0;
+    pRefValue       0;
+}
+"""
+    f["system/decomposeParDict"] = foam_header("dictionary", "decomposeParDict") + f"""numberOfSubdomains {ncfd};
+method          simple;         // Debian's v1912 scotch is a stub (DESIGN.md §2)
+coeffs          {{ n ({ncfd} 1 1); }}
+"""
+    f["constant/transportProperties"] = foam_header("dictionary", "transportProperties") + \
+        f"transportModel  Newtonian;\nnu              {p['nu_f']!r};\n"
+    f["constant/turbulenceProperties"] = foam_header("dictionary", "turbulenceProperties") + """simulationType  LES;
+LES
+{
+    LESModel        WALE;       // C_w = 0.325, the paper's (eq. 4)
+    turbulence      on;
+    printCoeffs     on;
+    delta           cubeRootVol;
+    cubeRootVolCoeffs { deltaCoeff 1; }
+}
+"""
+    f["constant/fvOptions"] = foam_header("dictionary", "fvOptions") + f"""// Mean-flow forcing beta (eq. 2): keeps the bulk velocity at U.
+momentumSource
+{{
+    type            meanVelocityForce;
+    selectionMode   all;
+    fields          (U);
+    Ubar            ({U!r} 0 0);
+}}
+"""
+    f["constant/demCouplingProperties"] = foam_header("dictionary", "demCouplingProperties") + \
+        "momentumCoupling implicit;   // the paper's (eq. 3)\nalphaMin         0.05;\n"
+    f["0/U"] = foam_header("volVectorField", "U") + f"""dimensions      [0 1 -1 0 0 0 0];
+internalField   uniform ({U!r} 0 0);
+boundaryField   {{ wall {{ type noSlip; }} "(inlet|outlet)" {{ type cyclic; }} }}
+"""
+    f["0/p"] = foam_header("volScalarField", "p") + """dimensions      [0 2 -2 0 0 0 0];
+internalField   uniform 0;
+boundaryField   { wall { type zeroGradient; } "(inlet|outlet)" { type cyclic; } }
+"""
+    f["0/nut"] = foam_header("volScalarField", "nut") + """dimensions      [0 2 -1 0 0 0 0];
+internalField   uniform 0;
+boundaryField   { wall { type zeroGradient; } "(inlet|outlet)" { type cyclic; } }
+"""
+    return f
+
+
+def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2018, lift=True,
+               title="custom", spinup_plus=40.0):
+    """Write the case folder `out` and return (physical values, summary text)."""
+    out = pathlib.Path(out)
+    p = physical(g, fluid, D)
+    if abs(mesh.length_over_d - g.length_over_d) > 1e-12:
+        mesh = dataclasses.replace(mesh, length_over_d=g.length_over_d)
+    re_tau = blasius_re_tau(g.Re)
+    R_wall = p["R"] * math.cos(math.pi / mesh.n_theta)
+    x = particles.random_in_pipe(p["n_p"], p["d_p"], R_wall, p["L"], seed=seed)
+    out.mkdir(parents=True, exist_ok=True)
+    hb = 1.02 * p["R"]
+    particles.write_data(out / "particles.data", x, p["d_p"], p["rho_p"], ((0.0, p["L"]), (-hb, hb), (-hb, hb)))
+    every = p["steps_per_exchange"]
+    steps_per_tplus = CFD_PER_D_OVER_U * DEM_PER_CFD
+    text = PIPE_IN.format(
+        title=title, groups=f"Re {g.Re:g}, eps {g.eps:g}, St_e {g.St_e:g}, lambda {g.lam:g}, Ad {g.Ad:g}, "
+                            f"e {g.e:g}, phi {g.phi:g}", ncfd=ncfd, tplus=tplus, U=p["U"], D=p["D"],
+        dt_dem=p["dt_dem"], every=every, skin=0.3 * p["d_p"], bin=2.6 * p["d_p"],
+        reduction="" if g.stiffness_reduction == 1 else f" stiffness_reduction {g.stiffness_reduction!r}",
+        E_p=p["E_p"], nu_p=p["nu_p"], e=p["e"], mu_s=p["mu_s"], gamma=p["gamma"],
+        hyst=f" hysteresis {p['hysteresis']!r}" if p["gamma"] > 0 else "", R_wall=R_wall, rho_f=p["rho_f"],
+        mu_f=p["mu_f"], lift="yes" if lift else "no", stats_every=steps_per_tplus // 10,
+        snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
+        d_p=p["d_p"])
+    (out / "pipe.in").write_text(text)
+    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, 10.0).items():
+        path = out / "cfd" / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(body)
+    text = summary(g, p, mesh, re_tau)
+    params = {"title": title, "groups": dataclasses.asdict(g), "physical": p, "reproduced": groups_of(p),
+              "mesh": dataclasses.asdict(mesh), "cells": mesh.cells, "R_wall": R_wall, "re_tau_blasius": re_tau,
+              "fluid": dataclasses.asdict(fluid), "seed": seed}
+    (out / "params.json").write_text(json.dumps(params, indent=1) + "\n")
+    (out / "summary.txt").write_text(text + "\n")
+    return p, text
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="jkrflow.pipe_case", description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__.split("\n\n", 1)[1])
+    ap.add_argument("-o", "--output", required=True, help="the case folder to write")
+    ap.add_argument("--row", type=int, help="a row of the paper's Table 2 (1-42): its groups and mesh")
+    d = Groups()
+    for name, flag in (("Re", "--Re"), ("eps", "--eps"), ("St_e", "--St-e"), ("lam", "--lambda"), ("Ad", "--Ad"),
+                       ("e", "--e"), ("phi", "--phi"), ("hysteresis", "--hysteresis"), ("mu_s", "--mu-s"),
+                       ("nu_p", "--nu-p"), ("length_over_d", "--length"),
+                       ("stiffness_reduction", "--stiffness-reduction")):
+        ap.add_argument(flag, dest=name, type=float, help=f"default {getattr(d, name)!r} (or the row's)")
+    ap.add_argument("--mesh", choices=sorted(pipe_mesh.PRESETS), help="mesh preset (default: the row's, else m60k)")
+    ap.add_argument("--cells", type=int, nargs=3, metavar=("N_THETA", "N_R", "N_X"), help="mesh cell counts")
+    ap.add_argument("--expansion", type=float, help="radial cell-to-cell ratio toward the wall")
+    ap.add_argument("--D", type=float, default=2.0e-3, help="pipe diameter (m, default 2e-3: d_p = 10 um at eps 0.005)")
+    ap.add_argument("--rho-f", type=float, default=Fluid.rho, help="fluid density (default air, 1.2 kg/m3)")
+    ap.add_argument("--mu-f", type=float, default=Fluid.mu, help="fluid viscosity (default air, 1.8e-5 Pa s)")
+    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (decomposePar simple along x)")
+    ap.add_argument("--tplus", type=float, default=10.0, help="particle run length in t+ = tU/D (pipe.in default)")
+    ap.add_argument("--seed", type=int, default=2018)
+    ap.add_argument("--no-lift", action="store_true", help="drag and torque only")
+    a = ap.parse_args(argv)
+    base, mesh_name, title = Groups(), "m60k", "custom"
+    if a.row is not None:
+        rows = table2()
+        if a.row not in rows:
+            ap.error(f"--row must be 1..{max(rows)} (got {a.row})")
+        base, mesh_name = rows[a.row]
+        title = f"Table 2, row {a.row}"
+    changes = {f.name: getattr(a, f.name) for f in dataclasses.fields(Groups) if getattr(a, f.name, None) is not None}
+    g = dataclasses.replace(base, **changes)
+    mesh = pipe_mesh.PRESETS[a.mesh or mesh_name]
+    if a.cells:
+        mesh = dataclasses.replace(mesh, n_theta=a.cells[0], n_r=a.cells[1], n_x=a.cells[2])
+    if a.expansion:
+        mesh = dataclasses.replace(mesh, expansion=a.expansion)
+    try:
+        _, text = write_case(a.output, g, mesh, Fluid(a.rho_f, a.mu_f), a.D, a.ncfd, a.tplus, a.seed,
+                             not a.no_lift, title)
+    except ValueError as err:
+        raise SystemExit(f"jkrflow.pipe_case: {err}")
+    print(f"{title} -> {a.output}\n{text}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,99 @@
+"""The pipe case generator (python/jkrflow/pipe_case.py, pipe_mesh.py, particles.py) against the
+paper's Table 2 and §3.3 (Hærvig et al. 2018) and OpenFOAM's checkMesh."""
+import dataclasses
+import json
+import math
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+from jkrflow import foam, particles, pipe_case, pipe_mesh
+
+
+@pytest.mark.parametrize("row", sorted(pipe_case.table2()))
+def test_every_row_of_table2_is_reproduced(row):
+    # The physical values reproduce the row's groups to 1e-12 relative (the issue's bound; the
+    # expected values are Table 2's), and the time steps D/(U dt_CFD) = 160, dt_CFD/dt_DEM = 500.
+    g, mesh = pipe_case.table2()[row]
+    x = (row - 1) % 7
+    expected = {"Re": 1e4, "eps": 0.005, "e": 0.3, "phi": 1e-3,
+                "St_e": 1.0 if 29 <= row <= 35 else 0.4 * 2**x,
+                "lam": 5000.0 if 22 <= row <= 28 else 500.0,
+                "Ad": (0.05 * 10 ** 0.4 if 22 <= row <= 28 else 0.001 * 2**x if 29 <= row <= 35
+                       else 0.0 if row >= 36 else 0.05)}
+    assert mesh == ("coarse" if row <= 7 else "fine" if 15 <= row <= 21 else "medium")
+    for fluid, D in ((pipe_case.Fluid(), 2e-3), (pipe_case.Fluid(998.0, 1.0e-3), 0.05)):
+        p = pipe_case.physical(g, fluid, D)
+        got = pipe_case.groups_of(p)
+        for name, value in expected.items():
+            assert got[name] == pytest.approx(value, rel=1e-12, abs=1e-15), f"row {row}: {name}"
+        assert got["St_e_direct"] == pytest.approx(expected["St_e"], rel=1e-12)   # tau_p/(D/U) itself
+        assert got["D_over_U_dt_cfd"] == pytest.approx(160, rel=1e-12)
+        assert got["dt_cfd_over_dt_dem"] == pytest.approx(500, rel=1e-12)
+
+
+def test_paper_volume_fraction_gives_48000_particles():
+    # phi = 1e-3, eps = 0.005, L = 4D: n_p = 1.5 phi (L/D) / eps^3 = 48 000 (the paper: "n_p ~ 50 000").
+    p = pipe_case.physical(pipe_case.Groups())
+    assert p["n_p"] == 48000
+
+
+def test_generated_particles_never_overlap_and_clear_the_wall():
+    # The 48 000 spheres of row 8 in the 4D pipe: every centre distance >= (1 + 0.05) d, periodic
+    # images along x included, every sphere inside the wall radius.
+    p = pipe_case.physical(pipe_case.table2()[8][0])
+    R = p["R"] * math.cos(math.pi / 32)
+    x = particles.random_in_pipe(p["n_p"], p["d_p"], R, p["L"], seed=7)
+    assert len(x) == 48000
+    assert particles.min_distance(x, p["L"]) >= 1.05 * p["d_p"] * (1 - 1e-12)
+    r = np.hypot(x[:, 1], x[:, 2])
+    assert r.max() <= R - 0.5 * p["d_p"]
+    assert x[:, 0].min() >= 0 and x[:, 0].max() < p["L"]
+    # and they fill the pipe: the mean of r^2 of a uniform disc is R'^2/2 (3 % for 48 000 samples)
+    assert np.mean(r**2) == pytest.approx((R - 0.525 * p["d_p"]) ** 2 / 2, rel=0.03)
+
+
+def test_too_many_particles_is_a_clear_error():
+    with pytest.raises(ValueError, match="too full"):
+        particles.random_in_pipe(2000, 0.2, 1.0, 1.0)
+
+
+@pytest.mark.parametrize("field,value", [("Re", -1.0), ("e", 1.5), ("phi", 0.5), ("Ad", -0.1),
+                                         ("stiffness_reduction", 2.0)])
+def test_bad_groups_name_the_parameter(field, value):
+    g = dataclasses.replace(pipe_case.Groups(), **{field: value})
+    with pytest.raises(ValueError, match=field):
+        pipe_case.physical(g)
+
+
+def test_mesh_presets_match_table1_resolution():
+    # Table 1's Delta theta+ max and Delta x+ max (12, 10, 8 and 15, 12.5, 10) at the paper's
+    # Re_tau (Blasius at Re = 10^4: 314), to the 2 digits the table gives.
+    re_tau = pipe_case.blasius_re_tau(1e4)
+    assert re_tau == pytest.approx(314, abs=1)
+    for name, dth, dx in (("coarse", 12, 15), ("medium", 10, 12.5), ("fine", 8, 10)):
+        r = pipe_mesh.PRESETS[name].resolution(1.0, re_tau)
+        assert r["dtheta+"] == pytest.approx(dth, rel=0.05), name
+        assert r["dx+"] == pytest.approx(dx, rel=0.05), name
+        assert r["dr_wall+"] < 1.5, name
+
+
+@pytest.mark.skipif(not os.path.exists(foam.BASHRC), reason="OpenFOAM not installed")
+def test_case_folder_meshes_and_passes_checkmesh(tmp_path):
+    # The whole case for a small mesh: blockMesh and checkMesh pass ("Mesh OK"), the mesh's
+    # volume is the faceted pipe's (N_theta-gon area x L, 1e-4), and params.json holds the groups.
+    mesh = pipe_mesh.PRESETS["m20k"]
+    p, text = pipe_case.write_case(tmp_path, pipe_case.table2()[29][0], mesh, tplus=0.01)
+    foam.run("blockMesh", tmp_path / "cfd")
+    out = foam.run("checkMesh", tmp_path / "cfd")
+    assert "Mesh OK." in out
+    vol = float(out.split("Total volume = ")[1].split(".  ")[0])
+    n = mesh.n_theta
+    assert vol == pytest.approx(0.5 * n * p["R"] ** 2 * math.sin(2 * math.pi / n) * p["L"], rel=1e-4)
+    params = json.loads((tmp_path / "params.json").read_text())
+    assert params["reproduced"]["Ad"] == pytest.approx(0.001, rel=1e-12)
+    assert "pair_style  jkr/rolling" in (tmp_path / "pipe.in").read_text()
+    data = (tmp_path / "particles.data").read_text()
+    assert f"{p['n_p']} atoms" in data
