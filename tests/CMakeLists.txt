@@ -105,3 +105,7 @@ endif()
 # --- python/
 add_test(NAME python.unit COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python.unit PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 300)
+if(TARGET lesDemFoam)   # the pipe case's meshing and single-phase run need OpenFOAM and the solver
+  set_tests_properties(python.unit PROPERTIES
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+endif()

@@ -60,6 +60,23 @@ def read_vector_field(path):
     raise ValueError(f"{path}: no vector internalField")
 
 
+_SCALAR_FIELD = re.compile(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", re.S)
+
+
+def read_scalar_field(path):
+    """internalField of an ASCII volScalarField file as an (n,) array (a uniform one: 1 value)."""
+    text = pathlib.Path(path).read_text()
+    m = _SCALAR_FIELD.search(text)
+    if m:
+        n = int(m.group(1))
+        body = text[m.end():]
+        return np.array(body[: body.find(")")].split()[:n], dtype=float)
+    m = re.search(r"internalField\s+uniform\s+([^;\s]+)\s*;", text)
+    if m:
+        return np.array([float(m.group(1))])
+    raise ValueError(f"{path}: no scalar internalField")
+
+
 def write_vector_internal_field(path, values):
     """Replace the internalField of an ASCII volVectorField file by a nonuniform list."""
     path = pathlib.Path(path)

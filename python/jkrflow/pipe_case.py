@@ -197,29 +197,55 @@ def foam_header(cls, obj):
     return f"FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
 
 
-def foam_files(p, mesh, ncfd, t_end_plus, write_plus):
+def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus):
     """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
-    correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step."""
+    correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step; a
+    standalone run (the spin-up) ends at t+ = spinup + average, and the field average of U and
+    the centreline probe (for rho(s), eq. 25) start at t+ = spinup."""
     D, U, dt = p["D"], p["U"], p["dt_cfd"]
     tau_e = D / U
+    total = spinup_plus + average_plus
+    if total > 0:   # the last field is written at the end (a coupled run starts from it)
+        write_plus = total / math.ceil(total / write_plus - 1e-9)
     f = {}
     f["system/blockMeshDict"] = pipe_mesh.block_mesh_dict(mesh, D)
     f["system/controlDict"] = foam_header("dictionary", "controlDict") + f"""application     lesDemFoam;
 startFrom       latestTime;     // a coupled run starts from the spun-up field
 startTime       0;
 stopAt          endTime;
-endTime         {t_end_plus * tau_e!r};   // standalone spin-up only (coupled: LAMMPS decides)
+endTime         {(spinup_plus + average_plus) * tau_e!r};   // standalone only (coupled: LAMMPS decides)
 deltaT          {dt!r};
 writeControl    adjustableRunTime;
 writeInterval   {write_plus * tau_e!r};   // t+ = {write_plus}
 purgeWrite      2;
-writeFormat     binary;
+writeFormat     ascii;
 writePrecision  12;
 writeCompression off;
 timeFormat      general;
 timePrecision   10;
 runTimeModifiable false;
 adjustTimeStep  no;
+functions
+{{
+    fieldAverage
+    {{
+        type            fieldAverage;
+        libs            (fieldFunctionObjects);
+        timeStart       {spinup_plus * tau_e!r};
+        writeControl    writeTime;
+        fields          ( U {{ mean on; prime2Mean on; base time; }} );
+    }}
+    centreline
+    {{
+        type            probes;
+        libs            (sampling);
+        timeStart       {spinup_plus * tau_e!r};
+        writeControl    timeStep;
+        writeInterval   1;
+        fields          (U);
+        probeLocations  ( ({p["L"] / 2!r} 0 0) );
+    }}
+}}
 """
     f["system/fvSchemes"] = foam_header("dictionary", "fvSchemes") + """ddtSchemes      { default backward; }
 gradSchemes     { default Gauss linear; }
@@ -294,7 +320,7 @@ boundaryField   { wall { type zeroGradient; } "(inlet|outlet)" { type cyclic; } 
 
 
 def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2018, lift=True,
-               title="custom", spinup_plus=40.0):
+               title="custom", spinup_plus=40.0, average_plus=0.0):
     """Write the case folder `out` and return (physical values, summary text)."""
     out = pathlib.Path(out)
     p = physical(g, fluid, D)
@@ -319,7 +345,7 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
         snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
         d_p=p["d_p"])
     (out / "pipe.in").write_text(text)
-    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, 10.0).items():
+    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0).items():
         path = out / "cfd" / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(body)
@@ -351,6 +377,9 @@ def main(argv=None):
     ap.add_argument("--mu-f", type=float, default=Fluid.mu, help="fluid viscosity (default air, 1.8e-5 Pa s)")
     ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (decomposePar simple along x)")
     ap.add_argument("--tplus", type=float, default=10.0, help="particle run length in t+ = tU/D (pipe.in default)")
+    ap.add_argument("--spinup", type=float, default=40.0, help="single-phase spin-up length in t+ (default 40)")
+    ap.add_argument("--average", type=float, default=0.0,
+                    help="then average U (fieldAverage, centreline probe) over this many t+ (default 0)")
     ap.add_argument("--seed", type=int, default=2018)
     ap.add_argument("--no-lift", action="store_true", help="drag and torque only")
     a = ap.parse_args(argv)
@@ -370,7 +399,7 @@ def main(argv=None):
         mesh = dataclasses.replace(mesh, expansion=a.expansion)
     try:
         _, text = write_case(a.output, g, mesh, Fluid(a.rho_f, a.mu_f), a.D, a.ncfd, a.tplus, a.seed,
-                             not a.no_lift, title)
+                             not a.no_lift, title, a.spinup, a.average)
     except ValueError as err:
         raise SystemExit(f"jkrflow.pipe_case: {err}")
     print(f"{title} -> {a.output}\n{text}")

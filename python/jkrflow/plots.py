@@ -88,3 +88,34 @@ def radial_runs(runs, which="C_agglomerates", time=None, labels=None):
         _bars(ax, run, which, rec, f"({chr(97 + n)}) {label}")
     fig.tight_layout()
     return fig, records
+
+
+def velocity_profile(stats, label="LES"):
+    """U+ against y+ with the viscous sub-layer and log law (Fig. 3); stats: pipe_stats' dict."""
+    from jkrflow import pipe_stats
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    y = np.asarray(stats["y_plus"])
+    ax.semilogx(y, stats["U_plus"], "-", color="C0", label=f"{label}, $Re_\\tau$ = {stats['re_tau']:.0f}")
+    yl = np.geomspace(1, max(y.max(), 30), 200)
+    ax.semilogx(yl, pipe_stats.law_of_the_wall(yl), ":", color="black",
+                label=f"$U^+ = y^+$; $\\ln(y^+)/{pipe_stats.KAPPA} + {pipe_stats.B}$")
+    ax.set_xlabel("$y^+$")
+    ax.set_ylabel("$U_x^+$")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def autocorrelation(stats, D, U):
+    """rho(s) of the centreline streamwise velocity against s U/D (Fig. 4), s0 and tau_L marked."""
+    fig, ax = plt.subplots(figsize=(4.5, 3.4))
+    s = np.asarray(stats["s"]) * U / D
+    ax.plot(s, stats["rho"], "-", color="C0")
+    ax.axhline(0, color="black", lw=0.8)
+    ax.axvline(stats["s0"] * U / D, color="gray", ls="--", lw=0.8,
+               label=f"$s_0$; $\\tau_L$ = {stats['tau_L_over_D_U']:.3f} $D/U$")
+    ax.set_xlabel("$sU/D$")
+    ax.set_ylabel("$\\rho(s)$")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig

@@ -97,3 +97,28 @@ def test_case_folder_meshes_and_passes_checkmesh(tmp_path):
     assert "pair_style  jkr/rolling" in (tmp_path / "pipe.in").read_text()
     data = (tmp_path / "particles.data").read_text()
     assert f"{p['n_p']} atoms" in data
+
+
+@pytest.mark.skipif(not (os.path.exists(foam.BASHRC) and os.access(os.environ.get("JKRFLOW_LESDEMFOAM", ""), os.X_OK)),
+                    reason="OpenFOAM or lesDemFoam not available")
+def test_single_phase_spinup_and_statistics(tmp_path):
+    # A short single-phase run of the generated case (m20k, 0.5 t+ spin-up from the initial field,
+    # then 1 t+ of averaging): the field average and the centreline probe are written, and the
+    # averaged field holds the bulk velocity that meanVelocityForce imposes (volume-weighted mean
+    # of UMean_x = U within 1e-4: the force corrects the bulk to ~1e-6 every step).
+    from jkrflow import pipe_flow, pipe_stats
+    pipe_case.write_case(tmp_path, pipe_case.table2()[29][0], pipe_mesh.PRESETS["m20k"], spinup_plus=0.5,
+                         average_plus=1.0)
+    pipe_flow.write_initial_field(tmp_path)
+    pipe_flow.spinup(tmp_path, os.environ["JKRFLOW_LESDEMFOAM"], timeout=600)
+    cfd = tmp_path / "cfd"
+    last = max((d for d in cfd.iterdir() if (d / "UMean").exists()), key=lambda d: float(d.name))
+    foam.run("postProcess", cfd, ["-func", "writeCellVolumes", "-time", last.name])
+    V = foam.read_scalar_field(last / "V")
+    um = foam.read_vector_field(last / "UMean")
+    p = json.loads((tmp_path / "params.json").read_text())["physical"]
+    assert float(np.sum(um[:, 0] * V) / np.sum(V)) == pytest.approx(p["U"], rel=1e-4)
+    pipe_stats.main([str(tmp_path)])
+    stats = json.loads((tmp_path / "flow_stats.json").read_text())
+    assert stats["re_tau"] > 0 and len(stats["y_plus"]) > 10 and stats["s0"] > 0
+    assert (tmp_path / "velocity_profile.png").exists() and (tmp_path / "autocorrelation.png").exists()

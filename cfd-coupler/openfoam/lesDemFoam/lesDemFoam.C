@@ -95,6 +95,9 @@ int main(int argc, char *argv[])
         runTime.setDeltaT(coupling.setup().steps_per_exchange*coupling.setup().dt_dem);
         runTime.setEndTime(GREAT);
         Info<< "\nStarting the coupled time loop\n" << endl;
+        // The loop does not go through Time::run(), which drives the function objects (field
+        // averages, probes): they are started, executed after each step and ended here.
+        runTime.functionObjects().start();
         double tSolve = 0.0;
         try
         {
@@ -124,6 +127,7 @@ int main(int argc, char *argv[])
                     #include "fluidStep.H"
                     if (coupling.setup().two_way) coupling.addPressureImpulse(alpha, p);
                     runTime.write();
+                    runTime.functionObjects().execute();
                     tSolve += MPI_Wtime() - t0;
                     runTime.printExecutionTime(Info);
                 }
@@ -135,6 +139,7 @@ int main(int argc, char *argv[])
         {
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
+        runTime.functionObjects().end();
         runTime.writeNow();
         coupling.writeTimings(tSolve);
         jkrflow::coupler::disconnect(inter);

@@ -1,0 +1,146 @@
+"""Flow statistics of the periodic pipe LES (the paper's §3.2-3.3, Figs. 3-4): the mean velocity
+profile U+(y+) from OpenFOAM's fieldAverage (averaged over the pipe's length and circumference
+here), Re_tau from the mean pressure gradient that meanVelocityForce applies, and the centreline
+autocorrelation rho(s) with its integral time scale tau_L = int_0^s0 rho ds (eq. 25, s0 the first
+zero crossing).
+
+    /usr/bin/python3 -m jkrflow.pipe_stats CASE [--time T] [-o DIR]
+"""
+import argparse
+import json
+import pathlib
+import re
+
+import numpy as np
+
+KAPPA, B = 0.41, 5.2          # DESIGN-physics §8 (the paper's figure: 2.5 ln y+ + 5.5)
+
+
+def law_of_the_wall(y_plus):
+    """U+ = y+ below the crossing of the two laws (y+ ~ 11), ln(y+)/kappa + B above."""
+    y = np.asarray(y_plus, dtype=float)
+    log = np.log(np.maximum(y, 1e-300)) / KAPPA + B
+    return np.where(y < log, y, log)
+
+
+def pressure_gradients(log_text):
+    """The kinematic mean pressure gradients meanVelocityForce applied, one per time step."""
+    return np.array([float(v) for v in re.findall(r"pressure gradient = ([-+0-9.eE]+)", log_text)])
+
+
+def friction_velocity(gradient, R):
+    """u_tau = sqrt(g R/2): the wall shear balances the driving gradient in a periodic pipe."""
+    return np.sqrt(np.asarray(gradient) * R / 2)
+
+
+def wall_profile(centres, u_mean, R, u_tau, nu, nbins=40):
+    """U+(y+) averaged over cells in bins of y = R - r (log-spaced in y+ from the wall cells to
+    the centre): returns (y+, U+, cells per bin) for the non-empty bins."""
+    r = np.hypot(centres[:, 1], centres[:, 2])
+    yp = (R - r) * u_tau / nu
+    edges = np.geomspace(max(yp.min(), 1e-3) * 0.999, yp.max() * 1.001, nbins + 1)
+    k = np.clip(np.searchsorted(edges, yp) - 1, 0, nbins - 1)
+    count = np.bincount(k, minlength=nbins)
+    ysum = np.bincount(k, weights=yp, minlength=nbins)
+    usum = np.bincount(k, weights=u_mean[:, 0] / u_tau, minlength=nbins)
+    keep = count > 0
+    return ysum[keep] / count[keep], usum[keep] / count[keep], count[keep]
+
+
+def autocorrelation(signal, dt, max_lag=None):
+    """rho(s) = <u'(t) u'(t+s)>/<u'^2> of a uniformly sampled signal (mean removed), s = 0, dt, ..."""
+    u = np.asarray(signal, dtype=float) - np.mean(signal)
+    n = len(u)
+    m = n // 2 if max_lag is None else min(max_lag, n - 1)
+    rho = np.array([np.dot(u[: n - k], u[k:]) / (n - k) for k in range(m + 1)]) / np.dot(u, u) * n
+    return np.arange(m + 1) * dt, rho
+
+
+def integral_time_scale(s, rho):
+    """tau_L = int_0^s0 rho ds (trapezoid), s0 the first zero crossing (interpolated)."""
+    neg = np.nonzero(rho <= 0)[0]
+    if len(neg) == 0:
+        return float(np.trapz(rho, s)), float("nan")
+    j = neg[0]
+    s0 = s[j - 1] + (s[j] - s[j - 1]) * rho[j - 1] / (rho[j - 1] - rho[j])
+    return float(np.trapz(np.append(rho[:j], 0.0), np.append(s[:j], s0))), float(s0)
+
+
+def read_probe(path):
+    """An OpenFOAM probes file of a vector field: (times, values (n, nprobes, 3))."""
+    t, v = [], []
+    for line in pathlib.Path(path).read_text().splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        w = line.replace("(", " ").replace(")", " ").split()
+        t.append(float(w[0]))
+        v.append([float(x) for x in w[1:]])
+    v = np.array(v)
+    return np.array(t), v.reshape(len(t), -1, 3)
+
+
+def write_figures(stats, p, dest):
+    """velocity_profile.png (Fig. 3) and, with the probe, autocorrelation.png (Fig. 4)."""
+    from jkrflow import plots
+    plots.velocity_profile(stats).savefig(dest / "velocity_profile.png", dpi=150)
+    if "rho" in stats:
+        plots.autocorrelation(stats, p["D"], p["U"]).savefig(dest / "autocorrelation.png", dpi=150)
+
+
+def write_h5(path, stats):
+    """The statistics as /flow of the run's HDF5 file (replaced if present)."""
+    import h5py
+    with h5py.File(path, "a") as f:
+        if "flow" in f:
+            del f["flow"]
+        g = f.create_group("flow")
+        for k, v in stats.items():
+            if isinstance(v, list):
+                g.create_dataset(k, data=np.asarray(v))
+            else:
+                g.attrs[k] = v
+
+
+def main(argv=None):
+    from jkrflow import foam
+    ap = argparse.ArgumentParser(prog="jkrflow.pipe_stats", description=__doc__.split("\n\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("--time", help="the time folder with UMean (default: the latest)")
+    ap.add_argument("-o", "--output", help="folder for flow_stats.json (default: the case)")
+    a = ap.parse_args(argv)
+    case = pathlib.Path(a.case)
+    cfd = case / "cfd"
+    p = json.loads((case / "params.json").read_text())["physical"]
+    times = sorted((d for d in cfd.iterdir() if d.is_dir() and (d / "UMean").exists()), key=lambda d: float(d.name))
+    if not times:
+        raise SystemExit(f"{cfd}: no time folder with UMean (fieldAverage has not written yet)")
+    tdir = cfd / a.time if a.time else times[-1]
+    if not (cfd / "0" / "C").exists() and not (tdir / "C").exists():
+        foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", tdir.name])
+    centres = foam.read_vector_field(tdir / "C")
+    u_mean = foam.read_vector_field(tdir / "UMean")
+    logs = "".join(f.read_text() for f in sorted(cfd.glob("log.*")))
+    g = pressure_gradients(logs)
+    g_avg = float(np.mean(g[len(g) // 2:])) if len(g) else float("nan")
+    u_tau = float(friction_velocity(g_avg, p["R"]))
+    yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"])
+    out = {"time": float(tdir.name), "gradient": g_avg, "u_tau": u_tau, "re_tau": u_tau * p["R"] / p["nu_f"],
+           "y_plus": yp.tolist(), "U_plus": up.tolist()}
+    probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
+    if probe:
+        t, v = read_probe(probe[-1])
+        s, rho = autocorrelation(v[:, 0, 0], t[1] - t[0])
+        tau, s0 = integral_time_scale(s, rho)
+        out.update(tau_L=tau, tau_L_over_D_U=tau * p["U"] / p["D"], s0=s0, s=s.tolist(), rho=rho.tolist())
+    dest = pathlib.Path(a.output or case)
+    dest.mkdir(parents=True, exist_ok=True)
+    (dest / "flow_stats.json").write_text(json.dumps(out) + "\n")
+    write_figures(out, p, dest)
+    if (case / "pipe.h5").exists():
+        write_h5(case / "pipe.h5", out)
+    print(f"Re_tau = {out['re_tau']:.1f} (u_tau = {u_tau:.4g} m/s)"
+          + (f", tau_L = {out['tau_L_over_D_U']:.3f} D/U" if probe else "") + f" -> {dest / 'flow_stats.json'}")
+
+
+if __name__ == "__main__":
+    main()

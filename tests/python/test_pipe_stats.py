@@ -1,0 +1,49 @@
+"""Flow statistics of the pipe (python/jkrflow/pipe_stats.py) on signals and fields whose answers
+are known in closed form."""
+import math
+
+import numpy as np
+import pytest
+
+from jkrflow import pipe_case, pipe_stats
+
+
+def test_integral_time_scale_of_a_cosine():
+    # u = cos(w t): rho(s) = cos(w s), first zero s0 = pi/(2w), tau_L = int_0^s0 cos(w s) ds = 1/w.
+    # Sampled at 400 points per period over 200 periods: 1e-3 (the finite record and trapezoid).
+    w, dt = 2 * math.pi, 1 / 400
+    t = np.arange(200 * 400) * dt
+    s, rho = pipe_stats.autocorrelation(np.cos(w * t) + 3.0, dt, max_lag=400)
+    tau, s0 = pipe_stats.integral_time_scale(s, rho)
+    assert rho[0] == pytest.approx(1.0, rel=1e-12)
+    assert s0 == pytest.approx(math.pi / (2 * w), rel=1e-3)
+    assert tau == pytest.approx(1 / w, rel=1e-3)
+
+
+def test_friction_velocity_of_the_blasius_gradient_gives_blasius_re_tau():
+    # g = f U^2/(2D) with f = 0.316 Re^-1/4: u_tau = sqrt(g R/2) = U sqrt(f/8), Re_tau = 314 at 10^4.
+    U, D, nu = 75.0, 2e-3, 1.5e-5
+    f = 0.316 * (U * D / nu) ** -0.25
+    u_tau = pipe_stats.friction_velocity(f * U**2 / (2 * D), D / 2)
+    assert u_tau * (D / 2) / nu == pytest.approx(pipe_case.blasius_re_tau(1e4), rel=1e-12)
+    log = "Pressure gradient source: uncorrected Ubar = 75.00001, pressure gradient = 44437.2\n" * 3
+    assert pipe_stats.pressure_gradients(log).tolist() == [44437.2] * 3
+
+
+def test_wall_profile_recovers_a_prescribed_law_of_the_wall():
+    # Cells whose mean velocity is exactly the law of the wall give it back, bin by bin (the bin
+    # average of a smooth profile: 1 % within bins 20 to the centre's width).
+    R, nu, u_tau = 1e-3, 1.5e-5, 4.7
+    rng = np.random.default_rng(3)
+    r = R * np.sqrt(rng.random(200000))
+    t = 2 * math.pi * rng.random(len(r))
+    x = np.stack([rng.random(len(r)), r * np.cos(t), r * np.sin(t)], axis=1)
+    yp = (R - r) * u_tau / nu
+    u = np.zeros_like(x)
+    u[:, 0] = pipe_stats.law_of_the_wall(yp) * u_tau
+    y, U, n = pipe_stats.wall_profile(x, u, R, u_tau, nu, nbins=60)
+    assert n.sum() == len(r)
+    ok = y > 1
+    np.testing.assert_allclose(U[ok], pipe_stats.law_of_the_wall(y[ok]), rtol=0.01)
+    assert pipe_stats.law_of_the_wall(5.0) == 5.0
+    assert pipe_stats.law_of_the_wall(100.0) == pytest.approx(math.log(100) / 0.41 + 5.2, rel=1e-12)
