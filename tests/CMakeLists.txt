@@ -96,6 +96,11 @@ if(JKRFLOW_BUILD_OPENFOAM)
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_coupling.py)
   set_tests_properties(lammps.lesdemfoam_coupling PROPERTIES TIMEOUT 900
     ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  # The main job shortened: the coupled turbulent pipe from the groups to the figures
+  add_test(NAME lammps.pipe_demo
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_demo.py)
+  set_tests_properties(lammps.pipe_demo PROPERTIES TIMEOUT 900
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
   add_test(NAME openfoam.lesDemFoam_tiny_channel
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
   set_tests_properties(openfoam.lesDemFoam_tiny_channel PROPERTIES TIMEOUT 600

@@ -154,6 +154,7 @@ variable plugin index jkrflow.so
 variable solver index lesDemFoam
 variable ncfd   index {ncfd}
 variable tplus  index {tplus}             # run length in t+ = t U/D
+variable vinit  index 0                   # rms of random start velocities per component (m/s); 0: at rest (§3.3)
 variable U      equal {U!r}
 variable D      equal {D!r}
 variable dt     equal {dt_dem!r}
@@ -166,6 +167,10 @@ atom_modify map array
 comm_modify vel yes
 boundary    p f f
 read_data   particles.data
+variable    vx atom v_vinit*normal(0.0,1.0,{seed})
+variable    vy atom v_vinit*normal(0.0,1.0,{seed1})
+variable    vz atom v_vinit*normal(0.0,1.0,{seed2})
+velocity    all set v_vx v_vy v_vz
 neighbor    {skin!r} bin
 neigh_modify delay 0 every 1 check yes binsize {bin!r}
 atom_modify sort 1000 {bin!r}
@@ -186,7 +191,7 @@ fix         out all jkrflow/hdf5 pipe.h5 stats agg {stats_every} snapshot {snap_
             attribute Ad {Ad!r} attribute e {e!r} attribute phi {phi!r} attribute U ${{U}} attribute D ${{D}} &
             attribute d_p {d_p!r} attribute gamma {gamma!r} attribute scene pipe
 variable    tp equal step*dt*v_U/v_D
-thermo_style custom step v_tp c_agg[1] c_agg[2] c_agg[4] cpuremain
+thermo_style custom step v_tp c_agg[1] c_agg[2] c_agg[3] c_agg[5] cpuremain
 thermo_modify flush yes
 thermo      {every}
 run         ${{nsteps}}
@@ -343,7 +348,7 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
         hyst=f" hysteresis {p['hysteresis']!r}" if p["gamma"] > 0 else "", R_wall=R_wall, rho_f=p["rho_f"],
         mu_f=p["mu_f"], lift="yes" if lift else "no", stats_every=steps_per_tplus // 10,
         snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
-        d_p=p["d_p"])
+        d_p=p["d_p"], seed=seed, seed1=seed + 1, seed2=seed + 2)
     (out / "pipe.in").write_text(text)
     for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0).items():
         path = out / "cfd" / rel

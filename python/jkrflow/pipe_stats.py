@@ -23,9 +23,16 @@ def law_of_the_wall(y_plus):
     return np.where(y < log, y, log)
 
 
-def pressure_gradients(log_text):
-    """The kinematic mean pressure gradients meanVelocityForce applied, one per time step."""
-    return np.array([float(v) for v in re.findall(r"pressure gradient = ([-+0-9.eE]+)", log_text)])
+def pressure_gradients(log_text, t_start=-np.inf):
+    """The kinematic mean pressure gradients meanVelocityForce applied (one per corrector) in the
+    time steps after t_start (the solver's "Time = t" lines)."""
+    out, t = [], -np.inf
+    for line in log_text.splitlines():
+        if line.startswith("Time = "):
+            t = float(line.split()[2])
+        elif t > t_start and "pressure gradient = " in line:
+            out.append(float(line.rsplit("=", 1)[1]))
+    return np.array(out)
 
 
 def friction_velocity(gradient, R):
@@ -119,9 +126,13 @@ def main(argv=None):
         foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", tdir.name])
     centres = foam.read_vector_field(tdir / "C")
     u_mean = foam.read_vector_field(tdir / "UMean")
-    logs = "".join(f.read_text() for f in sorted(cfd.glob("log.*")))
-    g = pressure_gradients(logs)
-    g_avg = float(np.mean(g[len(g) // 2:])) if len(g) else float("nan")
+    # The gradient over the averaging window of UMean (fieldAverage's timeStart), from the solver
+    # output: the coupled run's (LAMMPS's screen, log.run) or the standalone run's.
+    m = re.search(r"fieldAverage\s*\{[^}]*?timeStart\s+([-+0-9.eE]+)", (cfd / "system" / "controlDict").read_text())
+    t_start = float(m.group(1)) if m else -np.inf
+    logs = "".join(f.read_text() for f in [case / "log.run"] + sorted(cfd.glob("log.spinup*")) if f.exists())
+    g = pressure_gradients(logs, t_start)
+    g_avg = float(np.mean(g)) if len(g) else float("nan")
     u_tau = float(friction_velocity(g_avg, p["R"]))
     yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"])
     out = {"time": float(tdir.name), "gradient": g_avg, "u_tau": u_tau, "re_tau": u_tau * p["R"] / p["nu_f"],

@@ -26,8 +26,10 @@ def test_friction_velocity_of_the_blasius_gradient_gives_blasius_re_tau():
     f = 0.316 * (U * D / nu) ** -0.25
     u_tau = pipe_stats.friction_velocity(f * U**2 / (2 * D), D / 2)
     assert u_tau * (D / 2) / nu == pytest.approx(pipe_case.blasius_re_tau(1e4), rel=1e-12)
-    log = "Pressure gradient source: uncorrected Ubar = 75.00001, pressure gradient = 44437.2\n" * 3
-    assert pipe_stats.pressure_gradients(log).tolist() == [44437.2] * 3
+    line = "Pressure gradient source: uncorrected Ubar = 75.00001, pressure gradient = {}\n"
+    log = "".join(f"Time = {t}\n" + line.format(g) * 2 for t, g in ((1e-5, 1.0), (2e-5, 2.0), (3e-5, 3.0)))
+    assert pipe_stats.pressure_gradients(log).tolist() == [1.0, 1.0, 2.0, 2.0, 3.0, 3.0]
+    assert pipe_stats.pressure_gradients(log, 1.5e-5).tolist() == [2.0, 2.0, 3.0, 3.0]
 
 
 def test_wall_profile_recovers_a_prescribed_law_of_the_wall():

@@ -1,0 +1,32 @@
+"""The main job shortened (python/jkrflow/pipe_demo.py): the coupled turbulent pipe case from the
+groups to the figures, on a smaller mesh, 0.3 t+ of spin-up on 2 CFD ranks and 0.3 t+ coupled.
+The particles start with random velocities of 3 m/s rms (0.04 U, below the sticking velocity of
+4.1 m/s at Ad = 0.05) so that they collide within the short run (at rest, as in the paper and the
+full demo, the first collisions take about 1 t+)."""
+import json
+import os
+
+import h5py
+import numpy as np
+import pytest
+
+from jkrflow import pipe_demo, pipe_mesh
+
+LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
+pytestmark = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
+
+
+def test_short_coupled_pipe_case_forms_agglomerates_and_writes_the_figures(tmp_path):
+    mesh = pipe_mesh.PipeMesh(48, 8, 16, length_over_d=2.0)
+    rows = pipe_demo.run_demo(tmp_path, spinup=0.3, tplus=0.3, mesh=mesh, vinit=3.0)
+    assert rows[-1][1] == pytest.approx(0.3, rel=1e-9)             # t+ reached
+    assert rows[-1][2] >= 1                                         # agglomerates formed
+    with h5py.File(tmp_path / "pipe.h5", "r") as f:
+        assert np.max(f["stats"]["n_agglomerates"][()]) >= 1
+        assert np.max(f["stats"]["n_contacts"][()]) >= 1
+        assert "flow" in f and f["flow"].attrs["re_tau"] > 0
+    for png in ("velocity_profile.png",):
+        assert (tmp_path / png).exists()
+    assert list(tmp_path.glob("*.png")), "jkrflow.plot wrote no figure"
+    flow = json.loads((tmp_path / "flow_stats.json").read_text())
+    assert len(flow["y_plus"]) > 5
