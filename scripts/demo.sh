@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# The main job: sets up what is missing, then runs LAMMPS with the jkrflow plugin on a sweep of
-# head-on collisions of two adhesive 10 um spheres and compares the restitution coefficient with JKR
-# theory (the sticking velocity v_s and e = sqrt(1 - v_s^2/v0^2)). Writes the table and figure to
-# results/collision/. Then the dry agglomeration example (examples/agglomeration): its HDF5 run file
-# and the paper-style agglomerate figures in results/agglomeration/. (The coupled turbulent pipe
-# case takes this place once it exists.)
+# The main job: sets up what is missing (scripts/bootstrap.sh), then runs a small coupled turbulent
+# pipe case (python/jkrflow/pipe_demo.py): Re = 10 000 in a 2D-long periodic pipe of 67 584 cells,
+# 3 000 adhesive spheres (St_e = 1, Ad = 0.05, lambda = 500, e = 0.3, phi = 1e-3), a single-phase
+# spin-up to t+ = 8 on 2 CFD ranks, then t+ = 4 of LAMMPS + lesDemFoam with progress (t+, the
+# agglomerates, the time left). Writes the case and its figures (agglomerate fraction and size
+# against t+, C_r/C, the mean velocity profile) to results/pipe/. Arguments go to pipe_demo
+# (e.g. --tplus 10).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh build
-export JKRFLOW_LMP=$PWD/build/deps/lammps-build/lmp JKRFLOW_PLUGIN=$PWD/build/jkrflow.so
-PYTHONPATH=$PWD/python /usr/bin/python3 -m jkrflow.collision --out results/collision "$@"
-mkdir -p results/agglomeration
-(cd results/agglomeration && "$JKRFLOW_LMP" -in ../../examples/agglomeration/agglomeration.in -var plugin "$JKRFLOW_PLUGIN" \
-   -log log.lammps -screen none)
-PYTHONPATH=$PWD/python /usr/bin/python3 -m jkrflow.plot results/agglomeration
+export JKRFLOW_LMP=$PWD/build/deps/lammps-build/lmp JKRFLOW_PLUGIN=$PWD/build/jkrflow.so \
+       JKRFLOW_LESDEMFOAM=$PWD/build/bin/lesDemFoam
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+t0=$(date +%s)
+rm -rf results/pipe
+PYTHONPATH=$PWD/python /usr/bin/python3 -m jkrflow.pipe_demo results/pipe "$@"
+echo "demo.sh: the pipe case took $(( $(date +%s) - t0 )) s; figures in results/pipe/"
