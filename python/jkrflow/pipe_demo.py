@@ -49,9 +49,21 @@ def run_demo(out, spinup=8.0, tplus=4.0, groups=DEMO_GROUPS, mesh=DEMO_MESH, cfd
     decompose.write_text(decompose.read_text().replace("numberOfSubdomains 1;", f"numberOfSubdomains {cfd_ranks_spinup};")
                          .replace("n (1 1 1);", f"n ({cfd_ranks_spinup} 1 1);"))
     foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+    tau_e = pipe_case.physical(groups)["tau_e"]
     with open(cfd / "log.spinup", "w") as log:
-        subprocess.run(["mpiexec", "-n", str(cfd_ranks_spinup), solver, "-case", str(cfd), "-parallel"],
-                       stdout=log, stderr=subprocess.STDOUT, env=env, check=True)
+        proc = subprocess.Popen(["mpiexec", "-n", str(cfd_ranks_spinup), solver, "-case", str(cfd), "-parallel"],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True)
+        t1, shown = time.time(), 0
+        for line in proc.stdout:
+            log.write(line)
+            if line.startswith("Time = "):
+                tp = float(line.split()[2]) / tau_e
+                if int(tp + 1e-9) > shown or tp >= spinup - 1e-9:
+                    shown = int(tp + 1e-9)
+                    left = (time.time() - t1) * (spinup - tp) / max(tp, 1e-12)
+                    print(f"  spin-up t+ = {tp:5.2f}   time left {left:5.0f} s", flush=True)
+        if proc.wait() != 0:
+            raise SystemExit(f"jkrflow demo: the spin-up failed: see {cfd / 'log.spinup'}")
     foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
     stage(t0, f"coupled run: t+ = {tplus} (LAMMPS 1 rank + lesDemFoam 1 rank)")
     # (fieldAverage starts at t+ = spinup: the mean profile of the figure is the coupled run's.)
