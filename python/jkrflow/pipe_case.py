@@ -195,7 +195,7 @@ thermo_style custom step v_tp c_agg[1] c_agg[2] c_agg[3] c_agg[5] cpuremain
 thermo_modify flush yes
 thermo      {every}
 run         ${{nsteps}}
-print       "jkrflow coupling: $(f_cpl[1]) exchanges, $(f_cpl[2]) s in them, of which $(f_cpl[3]) s waiting for the CFD side and $(f_cpl[4]) s packing and routing"
+print       "jkrflow coupling: $(f_cpl[1]:%.0f) exchanges, $(f_cpl[2]:%.4g) s in them, of which $(f_cpl[3]:%.4g) s waiting for the CFD side and $(f_cpl[4]:%.4g) s packing and routing"
 """
 
 
