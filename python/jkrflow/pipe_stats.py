@@ -135,8 +135,12 @@ def main(argv=None):
     g_avg = float(np.mean(g)) if len(g) else float("nan")
     u_tau = float(friction_velocity(g_avg, p["R"]))
     yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"])
-    out = {"time": float(tdir.name), "gradient": g_avg, "u_tau": u_tau, "re_tau": u_tau * p["R"] / p["nu_f"],
-           "y_plus": yp.tolist(), "U_plus": up.tolist()}
+    re_tau = u_tau * p["R"] / p["nu_f"]
+    band = (yp > 30) & (yp < 0.3 * re_tau)   # the log region the issue checks U+ in
+    law_err = float(np.max(np.abs(up[band] / law_of_the_wall(yp[band]) - 1))) if band.any() else float("nan")
+    out = {"time": float(tdir.name), "gradient": g_avg, "u_tau": u_tau, "re_tau": re_tau,
+           "re_tau_blasius": float(np.sqrt(0.316 * (p["U"] * p["D"] / p["nu_f"]) ** -0.25 / 8) * p["U"] * p["R"] / p["nu_f"]),
+           "log_law_max_rel_error": law_err, "y_plus": yp.tolist(), "U_plus": up.tolist()}
     probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
     if probe:
         t, v = read_probe(probe[-1])
@@ -149,7 +153,8 @@ def main(argv=None):
     write_figures(out, p, dest)
     if (case / "pipe.h5").exists():
         write_h5(case / "pipe.h5", out)
-    print(f"Re_tau = {out['re_tau']:.1f} (u_tau = {u_tau:.4g} m/s)"
+    print(f"Re_tau = {out['re_tau']:.1f} (Blasius {out['re_tau_blasius']:.1f}; u_tau = {u_tau:.4g} m/s), "
+          f"U+ within {100 * law_err:.1f} % of the log law for 30 < y+ < 0.3 Re_tau"
           + (f", tau_L = {out['tau_L_over_D_U']:.3f} D/U" if probe else "") + f" -> {dest / 'flow_stats.json'}")
 
 
