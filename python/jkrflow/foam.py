@@ -42,39 +42,29 @@ def environment():
     return dict(_ENV)
 
 
-_VECTOR_FIELD = re.compile(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", re.S)
+def _internal_field(path, kind):
+    """The internalField of an ASCII vol<kind>Field file: a nonuniform list, or a uniform value."""
+    text = pathlib.Path(path).read_text()
+    m = re.search(rf"internalField\s+nonuniform\s+List<{kind}>\s*(\d+)\s*\(", text)
+    if m:
+        body = text[m.end():]
+        return int(m.group(1)), body[: body.find("\n)")]
+    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
+    if m:
+        return 1, m.group(1)
+    raise ValueError(f"{path}: no {kind} internalField")
 
 
 def read_vector_field(path):
-    """internalField of an ASCII volVectorField file as an (n, 3) array."""
-    text = pathlib.Path(path).read_text()
-    m = _VECTOR_FIELD.search(text)
-    if m:
-        n = int(m.group(1))
-        body = text[m.end():]
-        values = np.array(re.findall(r"\(([^()]*)\)", body[: body.find("\n)")])[:n], dtype=object)
-        return np.array([[float(w) for w in v.split()] for v in values])
-    m = re.search(r"internalField\s+uniform\s+\(([^)]*)\)", text)
-    if m:
-        return np.array([[float(w) for w in m.group(1).split()]])
-    raise ValueError(f"{path}: no vector internalField")
-
-
-_SCALAR_FIELD = re.compile(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", re.S)
+    """internalField of an ASCII volVectorField file as an (n, 3) array (a uniform one: 1 row)."""
+    n, body = _internal_field(path, "vector")
+    return np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float)[: 3 * n].reshape(n, 3)
 
 
 def read_scalar_field(path):
     """internalField of an ASCII volScalarField file as an (n,) array (a uniform one: 1 value)."""
-    text = pathlib.Path(path).read_text()
-    m = _SCALAR_FIELD.search(text)
-    if m:
-        n = int(m.group(1))
-        body = text[m.end():]
-        return np.array(body[: body.find(")")].split()[:n], dtype=float)
-    m = re.search(r"internalField\s+uniform\s+([^;\s]+)\s*;", text)
-    if m:
-        return np.array([float(m.group(1))])
-    raise ValueError(f"{path}: no scalar internalField")
+    n, body = _internal_field(path, "scalar")
+    return np.array(body.split(), dtype=float)[:n]
 
 
 def write_vector_internal_field(path, values):

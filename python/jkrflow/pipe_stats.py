@@ -109,7 +109,7 @@ def write_h5(path, stats):
 
 
 def main(argv=None):
-    from jkrflow import foam
+    from jkrflow import foam, pipe_case
     ap = argparse.ArgumentParser(prog="jkrflow.pipe_stats", description=__doc__.split("\n\n")[0])
     ap.add_argument("case")
     ap.add_argument("--time", help="the time folder with UMean (default: the latest)")
@@ -122,7 +122,7 @@ def main(argv=None):
     if not times:
         raise SystemExit(f"{cfd}: no time folder with UMean (fieldAverage has not written yet)")
     tdir = cfd / a.time if a.time else times[-1]
-    if not (cfd / "0" / "C").exists() and not (tdir / "C").exists():
+    if not (tdir / "C").exists():
         foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", tdir.name])
     centres = foam.read_vector_field(tdir / "C")
     u_mean = foam.read_vector_field(tdir / "UMean")
@@ -139,7 +139,7 @@ def main(argv=None):
     band = (yp > 30) & (yp < 0.3 * re_tau)   # the log region the issue checks U+ in
     law_err = float(np.max(np.abs(up[band] / law_of_the_wall(yp[band]) - 1))) if band.any() else float("nan")
     out = {"time": float(tdir.name), "gradient": g_avg, "u_tau": u_tau, "re_tau": re_tau,
-           "re_tau_blasius": float(np.sqrt(0.316 * (p["U"] * p["D"] / p["nu_f"]) ** -0.25 / 8) * p["U"] * p["R"] / p["nu_f"]),
+           "re_tau_blasius": pipe_case.blasius_re_tau(p["U"] * p["D"] / p["nu_f"]),
            "log_law_max_rel_error": law_err, "y_plus": yp.tolist(), "U_plus": up.tolist()}
     probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
     if probe:

@@ -25,8 +25,7 @@ def test_short_coupled_pipe_case_forms_agglomerates_and_writes_the_figures(tmp_p
         assert np.max(f["stats"]["n_agglomerates"][()]) >= 1
         assert np.max(f["stats"]["n_contacts"][()]) >= 1
         assert "flow" in f and f["flow"].attrs["re_tau"] > 0
-    for png in ("velocity_profile.png",):
-        assert (tmp_path / png).exists()
+    assert (tmp_path / "velocity_profile.png").exists()
     assert list(tmp_path.glob("*.png")), "jkrflow.plot wrote no figure"
     flow = json.loads((tmp_path / "flow_stats.json").read_text())
     assert len(flow["y_plus"]) > 5
