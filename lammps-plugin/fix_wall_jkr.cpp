@@ -126,7 +126,7 @@ void FixWallJKR::init()
       error->all(FLERR, "fix wall/jkr: type {} has no pair_coeff {} {} (its E and nu are needed)", t, t, t);
     // A rigid wall (E = inf) adds nothing to 1/E* and 1/G*.
     laws[t] = contact::make_law(pair->youngs_modulus(t), pair->poisson_ratio(t), E_wall, nu_wall, restitution, mu,
-                                gamma, hysteresis, pair->stiffness_reduction());
+                                gamma, hysteresis, pair->stiffness_reduction(), pair->damping_size());
     any_adhesive |= laws[t].gamma > 0.0;
     any_damped |= laws[t].beta != 0.0;
   }
@@ -206,7 +206,7 @@ template <bool ADHESIVE, bool DAMPED> void FixWallJKR::eval()
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask, *type = atom->type;
-  const double dt = update->dt;
+  const double dt = update->setupflag ? 0.0 : update->dt;   // setup: no slip advance (pair jkr/rolling)
   contact::Kinematics k;
   contact::Result res;
   double e = 0.0;

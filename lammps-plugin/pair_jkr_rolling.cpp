@@ -36,7 +36,8 @@ static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
 
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
     Pair(lmp), material(nullptr), ntypes1(0), maxrad(nullptr), minrad(nullptr), minmass(nullptr),
-    any_adhesive(false), any_damped(false), reduction(1.0), impact_velocity(0.0), min_steps(50.0),
+    any_adhesive(false), any_damped(false), reduction(1.0),
+    damping_size_(jkrflow::damping::Size::hertz), impact_velocity(0.0), min_steps(50.0),
     warned_dt(0.0), check_overlap(false), reported(false), fix_history(nullptr)
 {
   single_enable = 1;
@@ -83,12 +84,20 @@ void PairJKRRolling::allocate()
   minmass = new double[n];
 }
 
-/* pair_style jkr/rolling [stiffness_reduction f] [impact_velocity v] [min_steps n] */
+/* pair_style jkr/rolling [stiffness_reduction f] [damping hertz|contact] [impact_velocity v] [min_steps n] */
 
 void PairJKRRolling::settings(int narg, char **arg)
 {
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg) error->all(FLERR, "pair_style jkr/rolling: keyword {} has no value", arg[iarg]);
+    if (strcmp(arg[iarg], "damping") == 0) {
+      if (strcmp(arg[iarg + 1], "hertz") == 0) damping_size_ = jkrflow::damping::Size::hertz;
+      else if (strcmp(arg[iarg + 1], "contact") == 0) damping_size_ = jkrflow::damping::Size::contact;
+      else
+        error->all(FLERR, "pair_style jkr/rolling: damping {} is not one of hertz (the paper's S_n = 2E sqrt(R delta)) "
+                   "or contact (S_n = 2Ea)", arg[iarg + 1]);
+      continue;
+    }
     const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "stiffness_reduction") == 0) {
       if (!(v > 0.0 && v <= 1.0))
@@ -102,7 +111,7 @@ void PairJKRRolling::settings(int narg, char **arg)
       min_steps = v;
     } else {
       error->all(FLERR, "pair_style jkr/rolling: unknown keyword {} (expected stiffness_reduction, "
-                 "impact_velocity, min_steps)", arg[iarg]);
+                 "damping, impact_velocity, min_steps)", arg[iarg]);
     }
   }
 }
@@ -191,7 +200,7 @@ double PairJKRRolling::init_one(int i, int j)
     for (int k = Mat::RESTITUTION; k < Mat::N; k++) m[k] = mi[k];
   }
   law = contact::make_law(mi[Mat::E], mi[Mat::NU], mj[Mat::E], mj[Mat::NU], m[Mat::RESTITUTION], m[Mat::MU],
-                          m[Mat::GAMMA], m[Mat::HYSTERESIS], f);
+                          m[Mat::GAMMA], m[Mat::HYSTERESIS], f, damping_size_);
   laws[j * ntypes1 + i] = law;
 
   if (f != 1.0 && comm->me == 0 && !reported)
@@ -339,7 +348,9 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
-  const double dt = update->dt;
+  // Setup (run 0, each new run, a restart): contacts form and break, but their time-integrated
+  // displacements do not advance (contact::evaluate with dt = 0), as in LAMMPS's granular styles.
+  const double dt = update->setupflag ? 0.0 : update->dt;
   const bool want_energy = eflag_either;
   const contact::Law *lawrow;
 
@@ -485,18 +496,19 @@ void PairJKRRolling::read_restart(FILE *fp)
 
 void PairJKRRolling::write_restart_settings(FILE *fp)
 {
-  const double s[3] = {reduction, impact_velocity, min_steps};
-  fwrite(s, sizeof(double), 3, fp);
+  const double s[4] = {reduction, impact_velocity, min_steps, (double) damping_size_};
+  fwrite(s, sizeof(double), 4, fp);
 }
 
 void PairJKRRolling::read_restart_settings(FILE *fp)
 {
-  double s[3];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 3, fp, nullptr, error);
-  MPI_Bcast(s, 3, MPI_DOUBLE, 0, world);
+  double s[4];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 4, fp, nullptr, error);
+  MPI_Bcast(s, 4, MPI_DOUBLE, 0, world);
   reduction = s[0];
   impact_velocity = s[1];
   min_steps = s[2];
+  damping_size_ = static_cast<jkrflow::damping::Size>((int) s[3]);
 }
 
 double PairJKRRolling::memory_usage()

@@ -41,6 +41,7 @@ class PairJKRRolling : public Pair {
   double youngs_modulus(int type) const { return material[type][type][Mat::E]; }
   double poisson_ratio(int type) const { return material[type][type][Mat::NU]; }
   double stiffness_reduction() const { return reduction; }
+  jkrflow::damping::Size damping_size() const { return damping_size_; }
 
   // For compute agglomerate: calls f(i, j) for every live contact (touch flag set by the last
   // force computation: JKR contacts down to -deltaC in tension, Hertz ones while overlapping).
@@ -68,6 +69,7 @@ class PairJKRRolling : public Pair {
 
   // pair_style keywords
   double reduction;          // stiffness reduction factor E_mod/E (1: real stiffness)
+  jkrflow::damping::Size damping_size_;   // contact size of the damping stiffness (hertz: eq. 16)
   double impact_velocity;    // for the time-step check; <= 0: from the scene (see setup)
   double min_steps;          // steps per collision time below which setup() warns
   double warned_dt;          // last time step warned about (warn once per setting)

@@ -146,11 +146,25 @@ void DemSession::exchange(Command cmd, std::int64_t step, const double *records,
   times.exchanges++;
 }
 
+Ack DemSession::write(std::int64_t step)
+{
+  Ack a;
+  command(Command::write, step);
+  if (me == 0) recv_root(&a, sizeof(a), MPI_BYTE, tag_ack, inter, timeout, "the CFD side's written fields");
+  bcast(&a, sizeof(a), MPI_BYTE, local, timeout, "the CFD write");
+  return a;
+}
+
 void DemSession::stop(std::int64_t step)
 {
   if (stopped) return;
   stopped = true;
   command(Command::stop, step);
+  // The solver writes its last fields before it answers: a large case may take a while, and
+  // disconnecting earlier would end it mid-write.
+  Ack a;
+  if (me == 0) recv_root(&a, sizeof(a), MPI_BYTE, tag_ack, inter, timeout, "the CFD side's last write");
+  bcast(&a, sizeof(a), MPI_BYTE, local, timeout, "the CFD side's last write");
 }
 
 // --- CFD side
@@ -194,7 +208,7 @@ Command CfdSession::next(std::int64_t &step)
   bcast(&m, sizeof(m), MPI_BYTE, local, timeout, "a command");
   times.wait += MPI_Wtime() - t0;
   step = m.step;
-  if (m.cmd < 1 || m.cmd > 3) throw CouplingError("unknown command " + std::to_string(m.cmd) + " from the DEM side");
+  if (m.cmd < 1 || m.cmd > 4) throw CouplingError("unknown command " + std::to_string(m.cmd) + " from the DEM side");
   return static_cast<Command>(m.cmd);
 }
 
@@ -227,6 +241,12 @@ void CfdSession::send_samples(const std::vector<double> &samples)
   coupler::exchange(inter, samples, back, recv, rc, timeout, "returning the samples");
   times.wait += exchange_wait_seconds() - w0;
   times.exchanges++;
+}
+
+void CfdSession::send_ack(double time, std::int64_t step)
+{
+  const Ack a{time, step};
+  if (me == 0) send_root(&a, sizeof(a), MPI_BYTE, tag_ack, inter, timeout, "the acknowledgement of a write");
 }
 
 }  // namespace coupler

@@ -33,8 +33,10 @@ struct Law {
   double mu = 0.0;          // sliding friction coefficient
   double gamma = 0.0;       // surface energy (0: Hertz, no adhesion, no rolling resistance)
   double hysteresis = 0.0;  // adhesion hysteresis Delta gamma / gamma (sets xi_crit)
-  // Damping coefficients per sqrt(a m*): eta_n = damp_n sqrt(a m*) (S_n = 2Ea), eta_t = damp_t
-  // sqrt(a m*) (S_t = 8Ga); set by finish().
+  // Contact size of the damping stiffnesses (damping::Size: the paper's eq. 16 by default)
+  damping::Size damping_size = damping::Size::hertz;
+  // Damping coefficients per sqrt(a_d m*): eta_n = damp_n sqrt(a_d m*) (S_n = 2E a_d), eta_t =
+  // damp_t sqrt(a_d m*) (S_t = 8G a_d); set by finish().
   double damp_n = 0.0, damp_t = 0.0;
 
   /// Derive the precomputed members once E, G and beta are set.
@@ -50,9 +52,10 @@ struct Law {
 /// 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j; with a stiffness reduction factor f both moduli are scaled
 /// by f and gamma by f^(2/5) (the sticking velocity is kept).
 inline Law make_law(double Ei, double nui, double Ej, double nuj, double e, double mu, double gamma,
-                    double hysteresis, double f)
+                    double hysteresis, double f, damping::Size damping_size = damping::Size::hertz)
 {
   Law law;
+  law.damping_size = damping_size;
   law.E = jkr::effective_modulus(f * Ei, nui, f * Ej, nuj);
   law.G = friction::effective_shear_modulus(friction::shear_modulus(f * Ei, nui), nui,
                                             friction::shear_modulus(f * Ej, nuj), nuj);
@@ -130,6 +133,9 @@ inline void clear(double *h)
 
 /// Evaluate one contact. touch and h are the contact's state: advance = true moves them on by dt
 /// (the force computation of a step); advance = false only reads them (single(), diagnostics).
+/// The force computation of a run's setup passes dt = 0 with advance = true, as LAMMPS's granular
+/// styles do: contacts form and break with the geometry, but the time-integrated displacements
+/// (tangential, rolling) do not advance, so a run boundary does not add a step of slip.
 /// Returns false when the bodies are not in contact (nothing to apply). ADHESIVE = false and
 /// DAMPED = false compile the JKR and damping work out for scenes that have none.
 template <bool ADHESIVE, bool DAMPED>
@@ -191,7 +197,10 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
 
   const double vn = dot(k.v, n);                      // > 0: separating
   double fn = fne;
-  const double sqrt_am = DAMPED ? std::sqrt(a * k.meff) : 0.0;
+  // Damping (eqs. 14, 19) with S = 2E a_d, 8G a_d; the tangential spring itself keeps S_t = 8Ga,
+  // which holds an adhesive contact in tension as the Coulomb limit |F_ne + 2Fc| allows.
+  const double sqrt_am =
+      DAMPED ? std::sqrt(damping::damping_radius(law.damping_size, a, k.R, k.delta) * k.meff) : 0.0;
   if (DAMPED) fn -= law.damp_n * sqrt_am * vn;
 
   double f[3] = {fn * n[0], fn * n[1], fn * n[2]};

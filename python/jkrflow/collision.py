@@ -11,7 +11,7 @@ from . import lammps, theory
 
 INPUT = lammps.REPO / "examples" / "collision" / "collision.in"
 
-DEFAULTS = dict(d=1.0e-5, rho=2500.0, E=2.0e8, nu=0.0, e=1.0, gamma=0.01, mu=0.3, hyst=0.5, reduce=1.0)
+DEFAULTS = dict(d=1.0e-5, rho=2500.0, E=2.0e8, nu=0.0, e=1.0, gamma=0.01, mu=0.3, hyst=0.5, reduce=1.0, damping="hertz")
 
 
 def material_scales(d, rho, E, nu, gamma, reduce=1.0, **_):

@@ -175,7 +175,8 @@ neighbor    {skin!r} bin
 neigh_modify delay 0 every 1 check yes binsize {bin!r}
 atom_modify sort 1000 {bin!r}
 
-pair_style  jkr/rolling{reduction}
+# damping hertz: the paper's S_n = 2E sqrt(R delta_n) (eq. 16) and S_t = 8G sqrt(R delta_n) (eq. 17)
+pair_style  jkr/rolling{reduction} damping hertz
 pair_coeff  * * E {E_p!r} nu {nu_p!r} e {e!r} mu {mu_s!r} gamma {gamma!r}{hyst}
 # The wall: the particles' material. Its radius is the mesh's inscribed one, R cos(pi/N_theta),
 # so every particle centre stays inside the faceted CFD mesh.

@@ -73,7 +73,11 @@ int main(int argc, char **argv)
     std::int64_t step = 0;
     for (;;) {
       const cpl::Command cmd = session.next(step);
-      if (cmd == cpl::Command::stop) break;
+      if (cmd == cpl::Command::stop || cmd == cpl::Command::write) {   // nothing to write: acknowledge
+        session.send_ack(nstep * dt_cfd, step);
+        if (cmd == cpl::Command::stop) break;
+        continue;
+      }
       const std::vector<double> &p = session.receive_particles();
       const int n = int(p.size()) / cpl::particle_width;
       std::vector<char> own(n);

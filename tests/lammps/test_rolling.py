@@ -56,8 +56,10 @@ def test_rolling_torque_is_kr_xi_up_to_xi_crit(tmp_path):
             rows.append((int(p[0]), float(p[1]), float(p[2])))
     assert len(rows) > 30
     for step, t1, t2 in rows[1:]:
-        xi = min((step + 1) * 1e-9 * R * w, xi_crit)   # the step-0 computation adds the first increment
+        # The setup's force computation (step 0) does not advance the history, as in LAMMPS's
+        # granular styles: after step n the displacement is n R w dt.
+        xi = min(step * 1e-9 * R * w, xi_crit)
         assert -t1 == pytest.approx(kr * xi, rel=1e-6, abs=0), step   # opposes the spin (1e-6: a by bisection)
         assert t2 == pytest.approx(-t1, rel=1e-12, abs=0)             # and acts on the partner the other way
-    assert (rows[-1][0] + 1) * 1e-9 * R * w > 1.2 * xi_crit               # the run goes past xi_crit
+    assert rows[-1][0] * 1e-9 * R * w > 1.2 * xi_crit               # the run goes past xi_crit
     assert -rows[-1][1] == pytest.approx(kr * xi_crit, rel=1e-9, abs=0)   # rolling: the torque stays at M_crit

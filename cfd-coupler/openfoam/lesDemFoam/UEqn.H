@@ -3,9 +3,14 @@
 //     = -alpha grad p + S_U + S_p
 // alpha is the fluid volume fraction of two-way coupling and exactly 1 otherwise, which makes
 // every product below exact: the standalone solver stays bit-identical to pimpleFoam. The viscous
-// term is the turbulence model's divDevReff with alpha inside the divergence (conservative, so the
-// exchange conserves momentum). fvOptions supply S_U (meanVelocityForce in the periodic pipe);
-// the particles' source S_p = particleSource - particleK U (demCoupling::sources).
+// term is the turbulence model's divDevReff with alpha inside the divergence (conservative).
+// fvOptions supply S_U (meanVelocityForce in the periodic pipe); the particles' source is
+// S_p = particleSource - particleK U (demCoupling::sources).
+// In two-way coupling the continuity residual ddt(alpha) + div(alphaPhi) is taken off the operator,
+// as DPMFoam does: alphaPhi is the last step's flux while alpha is new, so the residual is not zero
+// where particles moved, and without this term a uniform U would not stay uniform. The operator is
+// then alpha DU/Dt, which conserves momentum up to sum(U (ddt(alpha) + div(alphaPhi)) V) per step:
+// U times the change of the particle volume since the flux was made (zero for a frozen bed).
 const volScalarField alphaNuEff("alphaNuEff", alpha*turbulence->nuEff());
 
 tmp<fvVectorMatrix> tUEqn
@@ -21,6 +26,10 @@ tmp<fvVectorMatrix> tUEqn
   - fvm::Sp(particleK, U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
+if (alphaVaries)
+{
+    UEqn -= fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U);
+}
 
 UEqn.relax();
 fvOptions.constrain(UEqn);

@@ -10,14 +10,16 @@ namespace jkrflow {
 namespace coupler {
 
 /// Bumped whenever a message changes; both sides must speak the same version.
-constexpr std::int32_t protocol_version = 3;
+constexpr std::int32_t protocol_version = 4;
 /// 'JKRF': tells a jkrflow peer from a program that happens to send an int array first.
 constexpr std::int32_t protocol_magic = 0x4A4B5246;
 
 enum class Role : std::int32_t { dem = 1, cfd = 2 };
 
 /// MPI tags of the protocol's messages.
-enum Tag : int { tag_hello = 7001, tag_setup = 7002, tag_domain = 7003, tag_command = 7004, tag_processes = 7005 };
+enum Tag : int {
+  tag_hello = 7001, tag_setup = 7002, tag_domain = 7003, tag_command = 7004, tag_processes = 7005, tag_ack = 7006
+};
 
 /// First message each side sends: who it is and how many ranks it runs on.
 struct Hello {

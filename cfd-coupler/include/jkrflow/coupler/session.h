@@ -4,7 +4,9 @@
 //            CFD rank's sub-domain bounding box), shared with every rank of each side.
 //   sample   (at the first step) and step (every N DEM steps): a Command from DEM root to CFD
 //            root, then the particles (routed, Router) and back one sample per particle copy.
-//   stop     a Command; the CFD side writes its last fields and both disconnect.
+//   write    a Command (the DEM side writes a restart file): the CFD side writes its fields now, with
+//            the DEM step, and answers an Ack (its time) once they are on disk.
+//   stop     a Command; the CFD side writes its last fields, answers an Ack, and both disconnect.
 // Every wait sleeps and has a timeout: a dead or silent peer is an error naming what was awaited.
 // Plain data only: no LAMMPS or OpenFOAM types. C++11 (the OpenFOAM side compiles with it).
 #pragma once
@@ -21,8 +23,12 @@
 namespace jkrflow {
 namespace coupler {
 
-/// What a particle record holds (DEM -> CFD), in doubles.
-enum ParticleField : int { p_id, p_x, p_y, p_z, p_vx, p_vy, p_vz, p_radius, p_fx, p_fy, p_fz, particle_width };
+/// What a particle record holds (DEM -> CFD), in doubles: the interval-averaged fluid force on the
+/// particle and its drag coefficient k (F_drag = k (u_f - v), interval-averaged), which the
+/// implicit momentum source takes per cell as K = sum(k)/(rho_f V).
+enum ParticleField : int {
+  p_id, p_x, p_y, p_z, p_vx, p_vy, p_vz, p_radius, p_fx, p_fy, p_fz, p_k, particle_width
+};
 /// What a sample holds (CFD -> DEM), in doubles: found (1: the position is in one of this rank's
 /// cells), the fluid velocity, its vorticity curl u (what fix fluid/force takes as omega_f) and
 /// the fluid volume fraction.
@@ -37,6 +43,17 @@ struct Setup {
   double rho_f = 0.0, mu_f = 0.0;        // as fix fluid/force has them (the CFD side checks)
   double margin = 0.0;                   // routing margin (>= the largest particle diameter)
   double idle_timeout_s = 3600.0;        // how long the CFD side waits for the next command
+  std::int64_t step = 0;                 // the DEM step at the setup
+  double time = 0.0;                     // the DEM time there
+  std::int32_t restarted = 0;            // 1: the DEM side continues a coupled run from its restart
+  std::int32_t pad = 0;
+  double cfd_time = -1.0;                // then: the CFD time written with that restart
+};
+
+/// The CFD side's answer to write and stop: the time (and its DEM step) now on disk.
+struct Ack {
+  double time = 0.0;
+  std::int64_t step = 0;
 };
 
 struct Domain {
@@ -45,7 +62,7 @@ struct Domain {
   std::vector<Box> boxes;                // one per CFD rank
 };
 
-enum class Command : std::int32_t { sample = 1, step = 2, stop = 3 };
+enum class Command : std::int32_t { sample = 1, step = 2, stop = 3, write = 4 };
 
 /// Per-phase wall times of one side, accumulated (seconds).
 struct Timings {
@@ -66,7 +83,12 @@ class DemSession {
   /// holds the particle). cmd is Command::sample (no fluid step) or Command::step.
   void exchange(Command cmd, std::int64_t step, const double *records, int n, std::vector<double> &samples);
 
-  /// Collective: tell the CFD side to finish. Safe to call more than once.
+  /// Collective: the CFD side writes its fields now (with this DEM step); returns its Ack once they
+  /// are on disk (the wait is the session's timeout).
+  Ack write(std::int64_t step);
+
+  /// Collective: tell the CFD side to finish and wait (up to the timeout) for its last write.
+  /// Safe to call more than once.
   void stop(std::int64_t step);
 
   const Timings &timings() const { return times; }
@@ -100,6 +122,8 @@ class CfdSession {
   /// shifted into this rank's box), and after the fluid work the samples for them, in order.
   const std::vector<double> &receive_particles();
   void send_samples(const std::vector<double> &samples);
+  /// After write or stop: the fields of `time` (written with the DEM step `step`) are on disk.
+  void send_ack(double time, std::int64_t step);
 
   const Timings &timings() const { return times; }
 
