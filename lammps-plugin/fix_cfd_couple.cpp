@@ -17,8 +17,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 
 #include <cstring>
@@ -46,9 +48,10 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
 
 FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
-    keyval(MPI_KEYVAL_INVALID), dt_started(0.0), t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0),
-    base_wait(0.0), base_pack(0.0)
+    any_unsampled(false), last_exchange(-1), restored(false), keyval(MPI_KEYVAL_INVALID), dt_started(0.0),
+    t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0), base_wait(0.0), base_pack(0.0)
 {
+  for (double &v : restored_state) v = -1.0;
   nevery = 0;
   int iarg = 3;
   while (iarg < narg) {
@@ -100,9 +103,13 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 4;
   extvector = 0;
+  create_attribute = 1;   // atoms created between exchanges: no fluid force until sampled
+  restart_global = 1;     // the coupled state a restart file belongs to
   FixCfdCouple::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  any_unsampled = false;   // those exist before the first exchange, which samples them all
+  std::fill(unsampled.begin(), unsampled.end(), 0);
 }
 
 FixCfdCouple::~FixCfdCouple()
@@ -122,6 +129,19 @@ void FixCfdCouple::init()
   if (!fluid) error->all(FLERR, "fix cfd/couple: fix '{}' is a {}, not a fluid/force (force keyword)", force_id,
                          modify->fix[i]->style);
   if (domain->triclinic) error->all(FLERR, "fix cfd/couple does not support triclinic boxes");
+  check_restart_intervals();
+}
+
+// Restart files must be written where the fluid's state is the particles' (a multiple of N):
+// a restart interval that is not a multiple is an error now rather than at the restart.
+void FixCfdCouple::check_restart_intervals()
+{
+  const int every[2] = {output->restart_flag_single ? output->restart_every_single : 0,
+                        output->restart_flag_double ? output->restart_every_double : 0};
+  for (int e : every)
+    if (e > 0 && e % nevery != 0)
+      error->all(FLERR, "fix cfd/couple: restart files every {} steps, which is not a multiple of every {}: the "
+                 "fluid's state matches the particles only at exchanges (use a multiple of {})", e, nevery, nevery);
 }
 
 void FixCfdCouple::coupling_error(const char *what)
@@ -147,6 +167,29 @@ void FixCfdCouple::start()
   req.start_timeout_s = timeout;
 
   cpl::Setup s;
+  s.step = update->ntimestep;
+  s.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  if (restored) {
+    // This run continues a coupled one from its restart file: the CFD side starts from the fields
+    // it wrote with that restart (lesDemFoam checks their DEM step), or this is an error.
+    const bigint n = bigint(restored_state[0]), wstep = bigint(restored_state[1]), fstep = bigint(restored_state[2]);
+    const double cfd_time = restored_state[3];
+    if (n != nevery)
+      error->all(FLERR, "fix cfd/couple: the restart file was written with every {}, this fix has every {}: keep N "
+                 "when continuing a coupled run", n, nevery);
+    if (restored_state[4] != update->dt)
+      error->all(FLERR, "fix cfd/couple: the restart file was written with timestep {:.6g}, this run has {:.6g}: keep "
+                 "the time step when continuing a coupled run", restored_state[4], update->dt);
+    if (cfd_time < 0.0)
+      error->all(FLERR, "fix cfd/couple: the restart file was written at step {}, which is not a multiple of every {}: "
+                 "the fluid's state is that of step {} (its last exchange), so the coupled run cannot continue from it "
+                 "(write restarts at multiples of {})", wstep, nevery, fstep, nevery);
+    if (wstep != update->ntimestep)
+      error->all(FLERR, "fix cfd/couple: the coupled state of the restart file is that of step {}, but the run is at "
+                 "step {} (reset_timestep after read_restart?)", wstep, update->ntimestep);
+    s.restarted = 1;
+    s.cfd_time = cfd_time;
+  }
   s.dt_dem = update->dt;
   s.steps_per_exchange = nevery;
   s.two_way = two_way ? 1 : 0;
@@ -184,6 +227,7 @@ void FixCfdCouple::shutdown()
   if (!live.count(this)) return;
   live.erase(this);
   try {
+    // stop() waits (up to the timeout) until the solver has written its last fields
     if (session) session->stop(update->ntimestep);
     cpl::disconnect(inter, 30.0);
   } catch (const cpl::CouplingError &e) {
@@ -208,6 +252,22 @@ void FixCfdCouple::shutdown()
 
 void FixCfdCouple::setup_pre_force(int)
 {
+  // Atoms that feel the fluid get their sample from this fix: every one must be in its group.
+  int outside = 0, all = 0;
+  tagint first = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & fluid->groupbit) && !(atom->mask[i] & groupbit)) {
+      if (!outside) first = atom->tag[i];
+      outside++;
+    }
+  MPI_Allreduce(&outside, &all, 1, MPI_INT, MPI_SUM, world);
+  if (all > 0) {
+    tagint id = 0;
+    MPI_Allreduce(&first, &id, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    error->all(FLERR, "fix cfd/couple: {} atoms of fix {}'s group {} (atom {}, ...) are not in this fix's group {}: "
+               "they would feel no fluid (give both fixes the same group)", all, fluid->id,
+               group->names[fluid->igroup], id, group->names[igroup]);
+  }
   if (!session) {
     start();
     dt_started = update->dt;
@@ -224,10 +284,60 @@ void FixCfdCouple::setup_pre_force(int)
   base_pack = session->timings().pack + session->timings().unpack;
 }
 
+// Atoms created since the last exchange have no sample yet: until they get one they see the fluid
+// moving with them (u_f = v, omega_f = 2 omega, alpha_f = 1), i.e. no fluid force or torque.
+void FixCfdCouple::pre_force(int)
+{
+  if (!any_unsampled) return;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!unsampled[i]) continue;
+    for (int c = 0; c < 3; c++) {
+      array_atom[i][SU + c] = atom->v[i][c];
+      array_atom[i][SW + c] = 2.0 * atom->omega[i][c];
+    }
+    array_atom[i][SALPHA] = 1.0;
+  }
+}
+
 void FixCfdCouple::end_of_step()
 {
   exchange(true);
   fluid->reset_average();
+}
+
+// The coupled state goes with each restart file: at a multiple of N the CFD side writes its fields
+// now (with this DEM step) and this waits until they are on disk; elsewhere the fluid's state is
+// not the particles' and a run from this file is refused (restart()).
+void FixCfdCouple::write_restart(FILE *fp)
+{
+  double state[5] = {double(nevery), double(update->ntimestep), double(last_exchange), -1.0, update->dt};
+  if (session && last_exchange == update->ntimestep && update->ntimestep % nevery == 0) {
+    try {
+      const cpl::Ack a = session->write(update->ntimestep);
+      state[3] = a.time;
+      if (comm->me == 0)
+        utils::logmesg(lmp, "fix cfd/couple: the solver wrote its fields at time {:.10g} with step {}\n", a.time,
+                       update->ntimestep);
+    } catch (const cpl::CouplingError &e) {
+      coupling_error(e.what());
+    }
+  } else if (session && comm->me == 0) {
+    error->warning(FLERR, "fix cfd/couple: restart file at step {}, not an exchange (every {}; the last was at step "
+                   "{}): a coupled run cannot continue from it", update->ntimestep, nevery, last_exchange);
+  }
+  if (comm->me == 0) {
+    const int n = 5 * sizeof(double);
+    fwrite(&n, sizeof(int), 1, fp);
+    fwrite(state, sizeof(double), 5, fp);
+  }
+}
+
+void FixCfdCouple::restart(char *buf)
+{
+  const double *state = reinterpret_cast<double *>(buf);
+  for (int k = 0; k < 5; k++) restored_state[k] = state[k];
+  // A restart written before the solver ever started holds no coupled state: a fresh start.
+  restored = state[2] >= 0.0 || state[3] >= 0.0;
 }
 
 void FixCfdCouple::exchange(bool advance)
@@ -248,7 +358,7 @@ void FixCfdCouple::exchange(bool advance)
     const double rec[W] = {double(atom->tag[i]), x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2],
                            atom->radius[i],
                            scale * favg[i][FixFluidForce::AVG], scale * favg[i][FixFluidForce::AVG + 1],
-                           scale * favg[i][FixFluidForce::AVG + 2]};
+                           scale * favg[i][FixFluidForce::AVG + 2], scale * favg[i][FixFluidForce::KAVG]};
     records.insert(records.end(), rec, rec + W);
   }
   try {
@@ -269,7 +379,11 @@ void FixCfdCouple::exchange(bool advance)
       array_atom[i][SW + c] = s[cpl::s_wx + c];
     }
     array_atom[i][SALPHA] = s[cpl::s_alpha];
+    unsampled[i] = 0;
   }
+  any_unsampled = false;
+  for (int i = 0; i < nlocal; i++) any_unsampled = any_unsampled || unsampled[i];
+  last_exchange = update->ntimestep;
   t_exchange += MPI_Wtime() - t0;
   nexchange++;
 }
@@ -284,26 +398,43 @@ double FixCfdCouple::compute_vector(int n)
   return t.pack + t.unpack - base_pack;
 }
 
-double FixCfdCouple::memory_usage() { return double(atom->nmax) * NS * sizeof(double); }
+double FixCfdCouple::memory_usage() { return double(atom->nmax) * (NS * sizeof(double) + 1); }
 
-void FixCfdCouple::grow_arrays(int nmax) { memory->grow(array_atom, nmax, NS, "cfd/couple:sample"); }
+void FixCfdCouple::grow_arrays(int nmax)
+{
+  memory->grow(array_atom, nmax, NS, "cfd/couple:sample");
+  unsampled.resize(nmax, 0);
+}
 
-void FixCfdCouple::copy_arrays(int i, int j, int) { std::memcpy(array_atom[j], array_atom[i], sizeof(double) * NS); }
+void FixCfdCouple::copy_arrays(int i, int j, int)
+{
+  std::memcpy(array_atom[j], array_atom[i], sizeof(double) * NS);
+  unsampled[j] = unsampled[i];
+}
 
 void FixCfdCouple::set_arrays(int i)
 {
   for (int m = 0; m < NS; m++) array_atom[i][m] = 0.0;
+  for (int c = 0; c < 3; c++) {
+    array_atom[i][SU + c] = atom->v[i][c];
+    array_atom[i][SW + c] = 2.0 * atom->omega[i][c];
+  }
   array_atom[i][SALPHA] = 1.0;
+  unsampled[i] = 1;
+  any_unsampled = true;
 }
 
 int FixCfdCouple::pack_exchange(int i, double *buf)
 {
   for (int m = 0; m < NS; m++) buf[m] = array_atom[i][m];
-  return NS;
+  buf[NS] = unsampled[i];
+  return NS + 1;
 }
 
 int FixCfdCouple::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NS; m++) array_atom[nlocal][m] = buf[m];
-  return NS;
+  unsampled[nlocal] = buf[NS] != 0.0;
+  any_unsampled = any_unsampled || unsampled[nlocal];
+  return NS + 1;
 }

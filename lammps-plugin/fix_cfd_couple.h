@@ -29,8 +29,10 @@ class FixCfdCouple : public Fix {
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
-  void pre_force(int) override {}
+  void pre_force(int) override;
   void end_of_step() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   double compute_vector(int) override;
   double memory_usage() override;
 
@@ -56,6 +58,14 @@ class FixCfdCouple : public Fix {
   MPI_Comm inter;
   std::unique_ptr<jkrflow::coupler::DemSession> session;
   std::vector<double> records, samples;
+  std::vector<char> unsampled;         // per atom: created since the last exchange (no sample yet)
+  bool any_unsampled;                  // this rank has such atoms
+  bigint last_exchange;                // the DEM step of the last exchange (-1: none)
+  // The coupled state of a restart file this run continues from (restart()): every N, the step
+  // the restart was written at, the step of the fluid's state then, the CFD time written with it
+  // (< 0: none), the time step
+  bool restored;
+  double restored_state[5];
   int keyval;                          // MPI_COMM_SELF attribute that calls shutdown()
   double dt_started;                   // the time step the solver was set up with
   double t_exchange;                   // wall time in exchange(), all of them
@@ -64,6 +74,7 @@ class FixCfdCouple : public Fix {
   double base_exchange, base_wait, base_pack;
 
   void start();
+  void check_restart_intervals();
   void exchange(bool advance);
   [[noreturn]] void coupling_error(const char *what);
 };

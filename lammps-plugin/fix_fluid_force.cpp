@@ -46,7 +46,8 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), in_setup(false), re_max_local(0.0)
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), in_setup(false),
+    re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -145,6 +146,8 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 1;
   create_attribute = 1;     // atoms created later start with empty sums (set_arrays)
+  restart_global = 1;       // the interval's step count
+  restart_peratom = 1;      // the last force, torque and k, and the interval sums
   total[0] = total[1] = total[2] = 0.0;
 
   array_atom = nullptr;
@@ -152,8 +155,9 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::GROW);
   for (int i = 0; i < atom->nlocal; i++)
     for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
+  atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; i++) {
-    fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+    for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
     bso_cache[i].phi = -1.0;
   }
 }
@@ -162,6 +166,7 @@ FixFluidForce::~FixFluidForce()
 {
   if (copymode) return;
   atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(array_atom);
   memory->destroy(fsum);
   memory->destroy(bso_cache);
@@ -235,6 +240,24 @@ void FixFluidForce::setup(int vflag)
 {
   check_time_step();
   first_step = true;
+  if (restored) {
+    // The first setup after read_restart: the force of the step the restart was written at (at the
+    // half-step velocity) kicks the first half step, as in the unsplit run; recomputing it at the
+    // full-step velocity would not. The interval sums are the stored ones.
+    restored = false;
+    double **f = atom->f, **torque = atom->torque;
+    double tot[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      for (int c = 0; c < 3; c++) {
+        f[i][c] += array_atom[i][FX + c];
+        torque[i][c] += array_atom[i][TQ + c];
+        tot[c] += array_atom[i][FX + c];
+      }
+    }
+    for (int c = 0; c < 3; c++) total[c] = tot[c];
+    return;
+  }
   in_setup = true;
   post_force(vflag);
   in_setup = false;
@@ -306,8 +329,9 @@ template <int DRAG> void FixFluidForce::eval()
       dmax = d;
     }
 
+    double k = 0.0;   // F_d = k (u - v)
     if (DRAG != NONE) {
-      double k = three_pi_mu * d;   // F_d = k (u - v)
+      k = three_pi_mu * d;
       if (DRAG == BSO) {
         const double wm = std::sqrt(w2);
         const double Re = rho_f * alpha * wm * d / (2.0 * mu);
@@ -364,6 +388,12 @@ template <int DRAG> void FixFluidForce::eval()
       out[AVG + c] = (fsum[i][c] - 0.5 * F[c]) * inv_n;
       tot[c] += F[c];
     }
+    // The drag coefficient is averaged with the same weights as the force.
+    if (open == 0) fsum[i][3] += 0.5 * (k - out[K]);
+    else if (open == 1) fsum[i][3] = 0.5 * k;
+    else fsum[i][3] += k;
+    out[K] = k;
+    out[KAVG] = (fsum[i][3] - 0.5 * k) * inv_n;
   }
   for (int c = 0; c < 3; c++) total[c] = tot[c];
   re_max_local = MAX(re_max_local, dmax * std::sqrt(w2max) / nu);
@@ -373,8 +403,10 @@ void FixFluidForce::reset_average()
 {
   nsum = 0;
   double **out = array_atom;
-  for (int i = 0; i < atom->nlocal; i++)   // the last force's second half kicks in the new interval
+  for (int i = 0; i < atom->nlocal; i++) {   // the last force's second half kicks in the new interval
     for (int c = 0; c < 3; c++) fsum[i][c] = 0.5 * out[i][FX + c];
+    fsum[i][3] = 0.5 * out[i][K];
+  }
 }
 
 // fix_modify ID reset_average: start a new averaging interval (what the coupler does in code).
@@ -394,26 +426,26 @@ double FixFluidForce::compute_vector(int n)
   return all;
 }
 
-double FixFluidForce::memory_usage() { return (double) atom->nmax * ((NCOLS + 3) * sizeof(double) + sizeof(drag::BSO)); }
+double FixFluidForce::memory_usage() { return (double) atom->nmax * ((NCOLS + NSUM) * sizeof(double) + sizeof(drag::BSO)); }
 
 void FixFluidForce::grow_arrays(int nmax)
 {
   memory->grow(array_atom, nmax, NCOLS, "fluid/force:array_atom");
-  memory->grow(fsum, nmax, 3, "fluid/force:fsum");
+  memory->grow(fsum, nmax, NSUM, "fluid/force:fsum");
   memory->grow(bso_cache, nmax, "fluid/force:bso_cache");
 }
 
 void FixFluidForce::copy_arrays(int i, int j, int)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[j][m] = array_atom[i][m];
-  for (int m = 0; m < 3; m++) fsum[j][m] = fsum[i][m];
+  for (int m = 0; m < NSUM; m++) fsum[j][m] = fsum[i][m];
   bso_cache[j] = bso_cache[i];
 }
 
 void FixFluidForce::set_arrays(int i)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
-  fsum[i][0] = fsum[i][1] = fsum[i][2] = 0.0;
+  for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
   bso_cache[i].phi = -1.0;
 }
 
@@ -421,14 +453,63 @@ void FixFluidForce::set_arrays(int i)
 int FixFluidForce::pack_exchange(int i, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) buf[m] = array_atom[i][m];
-  for (int m = 0; m < 3; m++) buf[NCOLS + m] = fsum[i][m];
-  return NCOLS + 3;
+  for (int m = 0; m < NSUM; m++) buf[NCOLS + m] = fsum[i][m];
+  return NCOLS + NSUM;
 }
 
 int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
-  for (int m = 0; m < 3; m++) fsum[nlocal][m] = buf[NCOLS + m];
+  for (int m = 0; m < NSUM; m++) fsum[nlocal][m] = buf[NCOLS + m];
   bso_cache[nlocal].phi = -1.0;   // recomputed on first use
-  return NCOLS + 3;
+  return NCOLS + NSUM;
 }
+
+// Restart: the interval's step count (global) and, per atom, the last force, torque and drag
+// coefficient and the interval sums, so that a run split by write_restart/read_restart hands the
+// particles and the fluid the same impulses as the unsplit run.
+void FixFluidForce::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const int n = 1;
+  const double v = nsum;
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(&v, sizeof(double), 1, fp);
+}
+
+void FixFluidForce::restart(char *buf)
+{
+  nsum = static_cast<int>(reinterpret_cast<double *>(buf)[0]);
+  restored = true;
+}
+
+int FixFluidForce::pack_restart(int i, double *buf)
+{
+  buf[0] = NRESTART + 1;   // the count of this fix's values (+1), the convention other fixes rely on
+  double *b = buf + 1;
+  for (int c = 0; c < 3; c++) {
+    b[c] = array_atom[i][FX + c];
+    b[3 + c] = array_atom[i][TQ + c];
+  }
+  b[6] = array_atom[i][K];
+  for (int m = 0; m < NSUM; m++) b[7 + m] = fsum[i][m];
+  return NRESTART + 1;
+}
+
+void FixFluidForce::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const double *b = &extra[nlocal][m + 1];
+  for (int c = 0; c < 3; c++) {
+    array_atom[nlocal][FX + c] = b[c];
+    array_atom[nlocal][TQ + c] = b[3 + c];
+  }
+  array_atom[nlocal][K] = b[6];
+  for (int k = 0; k < NSUM; k++) fsum[nlocal][k] = b[7 + k];
+}
+
+int FixFluidForce::size_restart(int) { return NRESTART + 1; }
+
+int FixFluidForce::maxsize_restart() { return NRESTART + 1; }

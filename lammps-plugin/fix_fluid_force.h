@@ -30,6 +30,12 @@ class FixFluidForce : public Fix {
   void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
 
   // The coupling interval's average (for fix cfd/couple): array_atom columns 4-6 hold the fluid
   // impulse on each atom since the last reset divided by average_steps() steps of dt (setup()
@@ -40,8 +46,9 @@ class FixFluidForce : public Fix {
   double fluid_viscosity() const { return mu; }
 
   // Per-atom output columns (array_atom, 1-based in the input): 1-3 fluid force, 4-6 its average
-  // over the coupling interval, 7-9 fluid torque.
-  enum { FX = 0, AVG = 3, TQ = 6, NCOLS = 9 };
+  // over the coupling interval, 7-9 fluid torque, 10 drag coefficient k (F_drag = k (u_f - v)),
+  // 11 its average over the coupling interval (the implicit momentum source's coefficient).
+  enum { FX = 0, AVG = 3, TQ = 6, K = 9, KAVG = 10, NCOLS = 11 };
   // Columns of a fluid-sample source fix's per-atom array: u_f (3), omega_f (3), alpha_f.
   enum { SRC_U = 0, SRC_W = 3, SRC_ALPHA = 6, SRC_COLS = 7 };
 
@@ -60,7 +67,10 @@ class FixFluidForce : public Fix {
   double gravity[3];
   jkrflow::drag::BSO bso_prescribed;
 
-  double **fsum;                   // per atom: sum of the fluid force since the last reset
+  double **fsum;                   // per atom: sums of the fluid force (3) and of k since the last reset
+  static constexpr int NSUM = 4;
+  static constexpr int NRESTART = 3 + 3 + 1 + NSUM;   // per atom in restart files: F, T, k, the sums
+  bool restored;                   // read from a restart file: the first setup reuses the stored force
   jkrflow::drag::BSO *bso_cache;   // per atom, source fix + BSO: the coefficients of its last phi
   int nsum;
   double total[3];                 // fluid force on the group this step (this rank)

@@ -289,8 +289,10 @@ def test_implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(t
 def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     # A CFD step of 2 tau at loading 1: the explicit exchange would amplify the slip by
     # |1 - (1 + loading) dt/tau| = 3 per step. The implicit one stays bounded: every fluid and
-    # particle velocity stays within [0, v0] (no overshoot, no NaN), though at this step it loses
-    # most of the momentum (the first-order error above: use a CFD step << tau for accuracy).
+    # particle velocity stays within [0, v0] (no overshoot, no NaN) and the slip dies out, though
+    # at this step it loses half the momentum (the first-order error above: use a CFD step << tau
+    # for accuracy). The particles may speed up again after the first step: over 2 tau they relax
+    # to the fluid velocity frozen at the exchange, below where the fluid then goes.
     spheres, tau = stokes_lattice()
     d = tmp_path / "run"
     _, fin, dat = run(d, spheres, dt=tau / 1000, every=2000, nsteps=8000, velocity="velocity all set 0.1 0 0",
@@ -301,7 +303,7 @@ def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     vp = np.array([p[s][0] / m_total for s in dat[:, 0].astype(int) if s in p])
     assert np.all(np.isfinite(fin[:, 4]))
     assert np.all((uf >= -1e-12) & (uf <= 0.1)) and np.all((vp >= 0) & (vp <= 0.1 + 1e-12))
-    assert np.all(np.diff(vp) <= 1e-15)
+    assert abs(vp[-1] - uf[-1]) < 1e-3 * 0.1
 
 
 def test_unstable_explicit_step_is_warned_about(tmp_path):

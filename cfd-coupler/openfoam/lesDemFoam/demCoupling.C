@@ -60,17 +60,19 @@ Foam::demCoupling::demCoupling
 (
     const fvMesh& mesh,
     const dimensionedScalar& nu,
-    MPI_Comm inter
+    jkrflow::coupler::CfdSession& session,
+    const jkrflow::coupler::Setup& setup,
+    std::string error
 )
 :
     mesh_(mesh),
-    session_(inter, MPI_COMM_WORLD, 300.0),
-    setup_(session_.receive_setup()),
+    session_(session),
+    setup_(setup),
     search_(mesh),
     planes_(mesh),
     alpha_
     (
-        IOobject("alphaf", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+        IOobject("alphaDem", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
         mesh,
         dimensionedScalar("one", dimless, 1.0),
         zeroGradientFvPatchScalarField::typeName
@@ -81,11 +83,11 @@ Foam::demCoupling::demCoupling
         mesh,
         dimensionedVector("zero", dimensionSet(1, -2, -2, 0, 0), Foam::vector::zero)
     ),
-    Up_
+    kParticles_
     (
-        IOobject("Up", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        IOobject("kParticles", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
         mesh,
-        dimensionedVector("zero", dimVelocity, Foam::vector::zero)
+        dimensionedScalar("zero", dimensionSet(1, -3, -1, 0, 0), 0.0)
     ),
     implicit_(true),
     alphaMin_(0.05)
@@ -105,9 +107,8 @@ Foam::demCoupling::demCoupling
 
     // The case must be the DEM side's: its viscosity, and a mesh that fills the DEM box along the
     // periodic directions (the cyclic patches are the box's periodic faces).
-    std::string error;
     const double nuDem = setup_.mu_f/setup_.rho_f;
-    if (std::abs(nu.value() - nuDem) > 1e-6*nuDem)
+    if (error.empty() && std::abs(nu.value() - nuDem) > 1e-6*nuDem)
     {
         error = "the kinematic viscosity nu = " + std::to_string(nu.value())
             + " of constant/transportProperties differs from mu/rho = " + std::to_string(nuDem)
@@ -156,7 +157,18 @@ void Foam::demCoupling::addPressureImpulse(const volScalarField& alpha, const vo
 }
 
 
-void Foam::demCoupling::log(std::int64_t step, const volVectorField& U) const
+Foam::vector Foam::demCoupling::sourceAt
+(
+    const volVectorField& U,
+    const volVectorField& S,
+    const volScalarField& K
+) const
+{
+    return setup_.rho_f*gSum((S.primitiveField() - K.primitiveField()*U.primitiveField())*mesh_.V().field());
+}
+
+
+void Foam::demCoupling::log(std::int64_t step, const volVectorField& U, const std::vector<double>& extra) const
 {
     const scalarField& V = mesh_.V().field();
     const Foam::vector P = setup_.rho_f*gSum(U.primitiveField()*V);
@@ -168,9 +180,11 @@ void Foam::demCoupling::log(std::int64_t step, const volVectorField& U) const
     if (FILE* f = std::fopen(path.c_str(), "a"))
     {
         const Foam::vector& I = pressureImpulse_;
-        std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+        std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g",
                      (long long) step, mesh_.time().value(), vp, P[0], P[1], P[2], Pa[0], Pa[1], Pa[2],
                      I[0], I[1], I[2], Ea);
+        for (const double x : extra) std::fprintf(f, " %.17g", x);
+        std::fprintf(f, "\n");
         std::fclose(f);
     }
 }
@@ -229,8 +243,8 @@ void Foam::demCoupling::receive()
     const label n = label(records_.size()/W);
     cells_.setSize(n);
 
-    scalarField Vp(mesh_.nCells(), 0.0);
-    vectorField Fp(mesh_.nCells(), Foam::vector::zero), Vv(mesh_.nCells(), Foam::vector::zero);
+    scalarField Vp(mesh_.nCells(), 0.0), Kp(mesh_.nCells(), 0.0);
+    vectorField Fp(mesh_.nCells(), Foam::vector::zero);
     std::vector<int> found(n, 0);
     std::vector<std::pair<Foam::vector, scalar>> near;
 
@@ -277,15 +291,16 @@ void Foam::demCoupling::receive()
         if (c0 >= 0) rememberCell(id, c0);
 
         const double vSub = 4.0/3.0*M_PI*rad*rad*rad/nSub;
+        // The force and the drag coefficient go with the sub-volumes, like the volume.
         const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
-        const Foam::vector vSubV = vSub*Foam::vector(r[cpl::p_vx], r[cpl::p_vy], r[cpl::p_vz]);
+        const double kSub = r[cpl::p_k]/nSub;
         if (c0 >= 0 && clearance > rad*(1.0 + 4e-9))   // (the located point is x0 + 1e-9 rad tieBreak)
         {
-            Vv[c0] += nSub*vSubV;
             // The whole sphere is in its centre's cell (the common case for cells larger than
             // the particles): no search for the sub-points.
             Vp[c0] += nSub*vSub;
             Fp[c0] += nSub*fSub;
+            Kp[c0] += r[cpl::p_k];
             found[k] = nSub;
             continue;
         }
@@ -304,7 +319,7 @@ void Foam::demCoupling::receive()
             if (c < 0) continue;
             Vp[c] += vSub;
             Fp[c] += fSub;
-            Vv[c] += vSubV;
+            Kp[c] += kSub;
             found[k]++;
         }
     }
@@ -342,8 +357,8 @@ void Foam::demCoupling::receive()
         const int missing = nSub - held[long(r[cpl::p_id])];
         const double rad = r[cpl::p_radius];
         Vp[cells_[k]] += missing*4.0/3.0*M_PI*rad*rad*rad/nSub;
-        Vv[cells_[k]] += missing*4.0/3.0*M_PI*rad*rad*rad/nSub*Foam::vector(r[cpl::p_vx], r[cpl::p_vy], r[cpl::p_vz]);
         Fp[cells_[k]] += missing*Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
+        Kp[cells_[k]] += missing*r[cpl::p_k]/nSub;
     }
 
     const scalarField& V = mesh_.V().field();
@@ -361,11 +376,8 @@ void Foam::demCoupling::receive()
     alpha_.correctBoundaryConditions();
     fParticles_.primitiveFieldRef() = Fp/V;
     fParticles_.correctBoundaryConditions();
-    vectorField& up = Up_.primitiveFieldRef();
-    forAll(up, c)
-    {
-        up[c] = Vp[c] > 0 ? Vv[c]/Vp[c] : Foam::vector::zero;
-    }
+    kParticles_.primitiveFieldRef() = Kp/V;
+    kParticles_.correctBoundaryConditions();
     tAlpha_ += MPI_Wtime() - t0;
     reduce(floored, sumOp<label>());
     if (floored)
@@ -391,24 +403,27 @@ void Foam::demCoupling::sources
         const scalar rho = setup_.rho_f;
         const scalar dt = setup_.steps_per_exchange*setup_.dt_dem;
         const vectorField& f = fParticles_.primitiveField();   // force on particles per volume
-        scalar worst = 0;   // explicit: the fluid's relaxation per CFD step, K dt (unstable near 2)
+        const scalarField& k = kParticles_.primitiveField();   // their drag coefficients per volume
+        // The fluid's drag relaxation rate K = sum(k)/(rho_f V): the physical one, bounded by the
+        // drag law (no division by a slip that may vanish).
         forAll(S, c)
         {
-            const Foam::vector slip = U[c] - Up_[c];
-            const scalar ms = mag(slip);
-            if (!implicit_ && ms > VSMALL) worst = max(worst, mag(f[c])/(rho*ms)*dt);
-            if (implicit_ && ms > 1e-12*(mag(U[c]) + mag(Up_[c])) && ms > VSMALL)
+            const scalar Kc = k[c]/rho;
+            if (implicit_)
             {
-                // -K (U - <v>) = -f at the current U; K implicit
-                K[c] = mag(f[c])/(rho*ms);
-                S[c] = K[c]*Up_[c];
+                // S - K U = -f/rho at the current U (U^n): the whole force, in its own direction;
+                // K U^n+1 relaxes the change over the step implicitly
+                K[c] = Kc;
+                S[c] = Kc*U[c] - f[c]/rho;
             }
             else
             {
                 S[c] = -f[c]/rho;
             }
         }
-        reduce(worst, maxOp<scalar>());
+        // Explicit: the fluid's relaxation per CFD step K dt (the exchange oscillates past 1 and
+        // diverges near 2)
+        const scalar worst = implicit_ ? 0 : gMax(k)/rho*dt;
         if (worst > 1 && !warnedExplicit_)
         {
             warnedExplicit_ = true;

@@ -36,8 +36,8 @@ namespace Foam
 class demCoupling
 {
     const fvMesh& mesh_;
-    jkrflow::coupler::CfdSession session_;
-    jkrflow::coupler::Setup setup_;
+    jkrflow::coupler::CfdSession& session_;
+    const jkrflow::coupler::Setup setup_;
     meshSearch search_;
     cellFacePlanes planes_;
 
@@ -53,17 +53,18 @@ class demCoupling
     std::vector<double> records_;
     labelList cells_;
 
-    //- Fluid volume fraction, and the particles' interval-averaged fluid force per unit volume
-    //  (the fluid's momentum source is minus it)
+    //- Fluid volume fraction of the particles' divided volumes, the particles' interval-averaged
+    //  fluid force per unit volume (the fluid's momentum source is minus it), and the sum of their
+    //  drag coefficients k (F_drag = k (u_f - v)) per unit volume
     volScalarField alpha_;
     volVectorField fParticles_;
-
-    //- The cell-averaged particle velocity <v> (sub-volume weighted), for the implicit source
-    volVectorField Up_;
+    volScalarField kParticles_;
 
     //- Momentum coupling (constant/demCouplingProperties, momentumCoupling): explicit, the fluid
-    //  takes exactly -sum(F); or implicit (the paper's), -K (U - <v>) with K = |sum F|/(V|U - <v>|)
-    //  taken implicitly in U: stable for any CFD step, momentum conserved to O(dU) per step
+    //  takes exactly -sum(F); or implicit, -sum(F) - K (U - U^n) with K = sum(k)/(rho_f V) taken
+    //  implicitly in U: the source is exactly -sum(F) at the current U^n, in F's own direction
+    //  (lift included), and the drag part relaxes U towards the particles as the drag law says,
+    //  stable for any CFD step; momentum is conserved to K (U^n+1 - U^n) dt per step
     bool implicit_;
     mutable bool warnedExplicit_ = false;
 
@@ -91,8 +92,16 @@ class demCoupling
 
 public:
 
-    //- Start the session: handshake, receive and check the setup against this case, answer
-    demCoupling(const fvMesh& mesh, const dimensionedScalar& nu, MPI_Comm inter);
+    //- Check the setup (received by the caller) against this case and answer it; `error`: a
+    //  reason found before (the start time), sent as the refusal
+    demCoupling
+    (
+        const fvMesh& mesh,
+        const dimensionedScalar& nu,
+        jkrflow::coupler::CfdSession& session,
+        const jkrflow::coupler::Setup& setup,
+        std::string error
+    );
 
     const jkrflow::coupler::Setup& setup() const { return setup_; }
     const volScalarField& alpha() const { return alpha_; }
@@ -120,11 +129,16 @@ public:
     //  the exchange (sum(grad(p) V) = 0 in a closed periodic box).
     void addPressureImpulse(const volScalarField& alpha, const volScalarField& p);
 
+    //- The particles' momentum source rho_f sum((S - K U) V) at the U given (the current one before
+    //  the fluid step: minus the particles' interval-averaged force, implicit or explicit)
+    Foam::vector sourceAt(const volVectorField& U, const volVectorField& S, const volScalarField& K) const;
+
     //- Append one line to <case>/jkrflow.dat (master): DEM step, time, the particle volume the
     //  mesh holds, the fluid momentum rho_f sum(U V) and rho_f sum(alpha_f U V), the pressure
-    //  impulse so far (addPressureImpulse), and the fluid's kinetic energy rho_f sum(alpha_f |U|^2 V)/2
-    //  (17 digits)
-    void log(std::int64_t step, const volVectorField& U) const;
+    //  impulse so far (addPressureImpulse), the fluid's kinetic energy rho_f sum(alpha_f |U|^2 V)/2,
+    //  then the caller's `extra` values (lesDemFoam.C: sum(ddt(alpha) V), p at the reference cell,
+    //  the particles' momentum source of the step) (17 digits)
+    void log(std::int64_t step, const volVectorField& U, const std::vector<double>& extra) const;
 
     //- Write <case>/jkrflow_timing.dat (master; the maximum over ranks of each phase): exchanges,
     //  waiting for the DEM side, locating, alpha_f + source, fluid solve, sampling, in seconds,

@@ -29,10 +29,12 @@ Description
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "demCoupling.H"
+#include "IFstream.H"
 
 #include "jkrflow/coupler/intercomm.h"
 
 #include <cstring>
+#include <memory>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -61,15 +63,21 @@ int main(int argc, char *argv[])
 
     #include "setRootCaseLists.H"
 
-    // Shake hands before reading the case: from then on the DEM side watches this process, so a
-    // case that fails to read (a missing field, a bad dictionary) ends the LAMMPS run at once.
+    // Shake hands and take the DEM side's setup before reading the case: from then on the DEM side
+    // watches this process, so a case that fails to read (a missing field, a bad dictionary) ends
+    // the LAMMPS run at once; and a DEM run that continues from a restart file names the time this
+    // solver must start from.
     MPI_Comm inter = MPI_COMM_NULL;
+    std::unique_ptr<jkrflow::coupler::CfdSession> session;
+    jkrflow::coupler::Setup setup;
     if (coupled)
     {
         try
         {
             inter = jkrflow::coupler::parent_intercomm();
             jkrflow::coupler::handshake(inter, MPI_COMM_WORLD, jkrflow::coupler::Role::cfd, 300.0);
+            session.reset(new jkrflow::coupler::CfdSession(inter, MPI_COMM_WORLD, 300.0));
+            setup = session->receive_setup();
         }
         catch (const std::exception& e)
         {
@@ -77,7 +85,7 @@ int main(int argc, char *argv[])
         }
     }
 
-    #include "createTime.H"
+    #include "createCoupledTime.H"
     #include "createMesh.H"
     #include "createPimpleControl.H"
     #include "createTimeControls.H"
@@ -90,10 +98,35 @@ int main(int argc, char *argv[])
 
     if (coupled)
     {
+        #include "couplingState.H"
         const dimensionedScalar nu("nu", dimViscosity, laminarTransport);
-        demCoupling coupling(mesh, nu, inter);
-        runTime.setDeltaT(coupling.setup().steps_per_exchange*coupling.setup().dt_dem);
+        demCoupling coupling(mesh, nu, *session, setup, startError);
+        const bool twoWay = setup.two_way;
+        alphaVaries = twoWay;
+        // alpha's stored levels are this run's only if the DEM side continues the run they were
+        // written with; otherwise (a fresh DEM start) they are set at the first exchange.
+        alphaHistory = alphaHistory && twoWay && setup.restarted;
+        if (!twoWay)
+        {
+            alpha = dimensionedScalar("one", dimless, 1.0);
+            alpha.oldTime() = alpha;
+            alpha.oldTime().oldTime() = alpha;
+            alpha.writeOpt() = IOobject::NO_WRITE;
+        }
+
+        // The fluid's clock is the DEM side's: the step is exactly N DEM steps. No adjustment to
+        // write times (adjustableRunTime would change it) and no Courant control (adjustTimeStep).
+        const scalar dtCfd = setup.steps_per_exchange*setup.dt_dem;
+        runTime.setDeltaT(dtCfd, false);
         runTime.setEndTime(GREAT);
+        if (adjustTimeStep)
+        {
+            Info<< "jkrflow coupling: adjustTimeStep is ignored: the CFD step is every N DEM steps" << nl;
+        }
+        const std::int64_t step0 = setup.step;
+        label steps = 0;
+        scalar CoWarned = 0;
+
         Info<< "\nStarting the coupled time loop\n" << endl;
         // The loop does not go through Time::run(), which drives the function objects (field
         // averages, probes): they are started, executed after each step and ended here.
@@ -106,42 +139,90 @@ int main(int argc, char *argv[])
                 std::int64_t step = 0;
                 const jkrflow::coupler::Command cmd = coupling.next(step);
                 if (cmd == jkrflow::coupler::Command::stop) break;
+                if (cmd == jkrflow::coupler::Command::write)
+                {
+                    // LAMMPS writes a restart file: the fields of this time go with it
+                    recordDemStep(step);
+                    runTime.writeNow();
+                    session->send_ack(runTime.value(), step);
+                    continue;
+                }
                 // A step advances the time first, so that alpha's old level is the previous
                 // exchange's (ddt(alpha) in the continuity equation).
                 const bool advance = cmd == jkrflow::coupler::Command::step;
                 if (advance)
                 {
                     ++runTime;
+                    ++steps;
+                    if (step != step0 + steps*setup.steps_per_exchange || runTime.deltaTValue() != dtCfd)
+                    {
+                        FatalErrorInFunction
+                            << "the fluid's clock left the DEM side's: CFD step " << steps << " (time "
+                            << runTime.value() << ", step " << runTime.deltaTValue() << ") at DEM step "
+                            << label(step) << ", expected DEM step " << label(step0 + steps*setup.steps_per_exchange)
+                            << " and a step of " << dtCfd << exit(FatalError);
+                    }
                     Info<< "Time = " << runTime.timeName() << "  (DEM step " << label(step) << ")" << nl << endl;
                 }
                 coupling.receive();
-                if (coupling.setup().two_way)
+                if (twoWay)
                 {
                     alpha.primitiveFieldRef() = coupling.alpha().primitiveField();
                     alpha.correctBoundaryConditions();
+                    if (!alphaHistory)
+                    {
+                        // The particles were there before this start: ddt(alpha) starts at zero
+                        // instead of taking them as created in one step (backward: 0.5 phi/dt).
+                        alpha.oldTime() = alpha;
+                        alpha.oldTime().oldTime() = alpha;
+                        alphaHistory = true;
+                    }
                 }
+                std::vector<double> extra(6, 0.0);   // jkrflow.dat: ddt(alpha) V, p at pRefCell, source
                 if (advance)
                 {
                     coupling.sources(U, particleSource, particleK);
+                    const Foam::vector src = coupling.sourceAt(U, particleSource, particleK);
                     const double t0 = MPI_Wtime();
                     #include "fluidStep.H"
-                    if (coupling.setup().two_way) coupling.addPressureImpulse(alpha, p);
+                    if (twoWay) coupling.addPressureImpulse(alpha, p);
+                    recordDemStep(step);
                     runTime.write();
                     runTime.functionObjects().execute();
                     tSolve += MPI_Wtime() - t0;
                     runTime.printExecutionTime(Info);
+
+                    #include "CourantNo.H"
+                    if (CoNum > maxCo && CoNum > 1.25*CoWarned)
+                    {
+                        CoWarned = CoNum;
+                        WarningInFunction
+                            << "Courant number " << CoNum << " at DEM step " << label(step) << " (time "
+                            << runTime.value() << ") exceeds maxCo " << maxCo << " of system/controlDict:"
+                            << " reduce fix cfd/couple's every or the DEM time step (warned again only above "
+                            << 1.25*CoNum << ")" << endl;
+                    }
+                    extra[0] = gSum(fvc::ddt(alpha)().primitiveField()*mesh.V());
+                    for (int d = 0; d < 3; d++) extra[2 + d] = src[d];
                 }
+                const label refCell = p.needReference() ? pRefCell : -1;
+                extra[1] = returnReduce(refCell >= 0 && refCell < mesh.nCells() ? p[refCell] : 0.0, sumOp<scalar>());
+                extra[5] = steps;
                 coupling.send(U);
-                coupling.log(step, U);
+                coupling.log(step, U, extra);
             }
+            runTime.functionObjects().end();
+            recordDemStep(step0 + steps*setup.steps_per_exchange);
+            runTime.writeNow();
+            coupling.writeTimings(tSolve);
+            // The fields are on disk: LAMMPS may disconnect now.
+            session->send_ack(runTime.value(), step0 + steps*setup.steps_per_exchange);
         }
         catch (const std::exception& e)
         {
             FatalErrorInFunction << e.what() << exit(FatalError);
         }
-        runTime.functionObjects().end();
-        runTime.writeNow();
-        coupling.writeTimings(tSolve);
+        session.reset();
         jkrflow::coupler::disconnect(inter);
         Info<< "End\n" << endl;
         if (ownMpi) MPI_Finalize();
