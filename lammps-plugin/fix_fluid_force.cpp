@@ -471,7 +471,7 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 void FixFluidForce::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const int n = 1;
+  const int n = sizeof(double);   // in bytes
   const double v = nsum;
   fwrite(&n, sizeof(int), 1, fp);
   fwrite(&v, sizeof(double), 1, fp);

@@ -96,6 +96,12 @@ if(JKRFLOW_BUILD_OPENFOAM)
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_coupling.py)
   set_tests_properties(lammps.lesdemfoam_coupling PROPERTIES TIMEOUT 900
     ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  # The same at the pipe case's settings (backward, latestTime, PISO, implicit): alpha's time
+  # levels, the implicit source, the clock, coupled restart, the final write
+  add_test(NAME lammps.lesdemfoam_settings
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_settings.py)
+  set_tests_properties(lammps.lesdemfoam_settings PROPERTIES TIMEOUT 900
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
   # The main job shortened: the coupled turbulent pipe from the groups to the figures
   add_test(NAME lammps.pipe_demo
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_demo.py)

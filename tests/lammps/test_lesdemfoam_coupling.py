@@ -91,7 +91,7 @@ boundaryField   { ".*" { type cyclic; } }
 """
 
 
-def make_case(d, U=(0, 0, 0), ncfd=1, coupling="explicit", channel=False, pimple=None, les=False, nut=True):
+def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple=None, les=False, nut=True):
     # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors)
     case = d / "case"
     shutil.copytree(CASE, case)
@@ -124,7 +124,7 @@ def atoms(spheres):
 
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
-        prescribed=False, coupling="explicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True):
+        prescribed=False, coupling="implicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
         make_case(d, U, ncfd, coupling, channel, pimple, les, nut)
@@ -219,7 +219,7 @@ def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
     # is the only momentum not conserved, and here it is 0.1 % of the total, so the check fails
     # if alpha_f were left out of any term.
     _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0",
-                    pimple=CONVERGED)
+                    pimple=CONVERGED, coupling="explicit")
     p = thermo(tmp_path)
     P0 = p[0]
     n = 0
@@ -333,7 +333,7 @@ def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
     d = spheres[0][3]
     dt, every, nsteps, v0 = tau / 1000, 5, 4000, 0.1
     _, fin, dat = run(tmp_path, spheres, dt=dt, every=every, nsteps=nsteps, velocity=f"velocity all set {v0} 0 0",
-                      rho_p=rho_p)
+                      rho_p=rho_p, coupling="explicit")
     p = thermo(tmp_path)
     m_total = rho_p * math.pi / 6 * d**3 * len(spheres)
     alpha = 1 - dat[:, 2] / L**3

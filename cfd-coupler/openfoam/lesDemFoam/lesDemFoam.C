@@ -178,7 +178,9 @@ int main(int argc, char *argv[])
                         alphaHistory = true;
                     }
                 }
-                std::vector<double> extra(6, 0.0);   // jkrflow.dat: ddt(alpha) V, p at pRefCell, source
+                // jkrflow.dat's columns after demCoupling::log's: sum(ddt(alpha) V), p at pRefCell,
+                // the particles' source at U^n (3), CFD steps of this start, max K dt
+                std::vector<double> extra(7, 0.0);
                 if (advance)
                 {
                     coupling.sources(U, particleSource, particleK);
@@ -204,6 +206,7 @@ int main(int argc, char *argv[])
                     }
                     extra[0] = gSum(fvc::ddt(alpha)().primitiveField()*mesh.V());
                     for (int d = 0; d < 3; d++) extra[2 + d] = src[d];
+                    extra[6] = gMax(particleK.primitiveField())*runTime.deltaTValue();
                 }
                 const label refCell = p.needReference() ? pRefCell : -1;
                 extra[1] = returnReduce(refCell >= 0 && refCell < mesh.nCells() ? p[refCell] : 0.0, sumOp<scalar>());

@@ -1,0 +1,326 @@
+"""LAMMPS + lesDemFoam at the pipe case's own settings: backward in time, startFrom latestTime,
+PISO with 2 correctors, implicit momentum exchange (tests/openfoam/periodic_box, a 1 mm periodic
+cube of 8^3 cells). What these check is what convenient settings (Euler, startTime, explicit) hid:
+the fluid volume fraction's time levels at a start and a restart, a continuity-consistent
+predictor, an implicit source that is exactly minus the particles' force, the fluid's clock, a
+coupled restart that equals the unsplit run, and a final write that is never cut short.
+
+Columns of <case>/jkrflow.dat (lesDemFoam, one line per exchange): 0 DEM step, 1 time, 2 particle
+volume on the mesh, 3-5 rho_f sum(U V), 6-8 rho_f sum(alpha_f U V), 9-11 pressure impulse,
+12 kinetic energy, 13 sum(ddt(alpha) V), 14 p at the reference cell, 15-17 the particles' momentum
+source rho_f sum((S - K U^n) V) of the step, 18 CFD steps of this start, 19 max K dt."""
+import math
+import re
+
+import numpy as np
+import pytest
+
+from jkrflow import foam, lammps
+from test_lesdemfoam_coupling import CASE, LESDEMFOAM, L, RHO_P, STRADDLING, atoms, make_case, thermo
+
+pytestmark = pytest.mark.skipif(not LESDEMFOAM, reason="lesDemFoam not built")
+
+FRESH = """
+plugin load ${plugin}
+units       si
+atom_style  sphere
+atom_modify map array
+comm_modify vel yes
+processors  ${px} 1 1
+boundary    p p p
+region      box block 0 1e-3 0 1e-3 0 1e-3
+create_box  1 box
+${atoms}
+set         type 1 density ${rho_p}
+pair_style  jkr/rolling
+pair_coeff  * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.0
+"""
+RESTARTED = """
+plugin load ${plugin}
+read_restart ${restart}
+comm_modify vel yes
+"""
+BODY = """
+neighbor    1e-6 bin
+neigh_modify binsize 2.5e-4
+atom_modify sort 0 0
+fix         cpl ${cplgroup} cfd/couple every ${every} solver ${solver} nprocs ${ncfd} case case force ff timeout 120
+fix         ff all fluid/force rho 1.2 mu 1.8e-5 field fix cpl ${forces}
+${integrate}
+timestep    ${dt}
+variable    pmx atom mass*vx
+variable    pmy atom mass*vy
+variable    pmz atom mass*vz
+compute     p all reduce sum v_pmx v_pmy v_pmz
+thermo_style custom step c_p[1] c_p[2] c_p[3]
+thermo_modify format float %.17g
+thermo      ${every}
+${run}
+write_dump  all custom final.dump id x y z vx vy vz modify sort id format float %.17g
+"""
+STOKES = "drag stokes lift_shear no lift_rotation no torque no"
+
+
+def lmp(d, text, spheres=(), velocity="", ncfd=1, nprocs=1, every=10, dt=1e-5, forces=STOKES,
+        integrate="fix integrate all nve/sphere", run="run 200", restart=None, group="all"):
+    """Run LAMMPS in d (the case in d/case must exist); return (output, final dump, jkrflow.dat)."""
+    text = (text + BODY).replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
+        "${forces}", forces).replace("${integrate}", integrate).replace("${run}", run).replace(
+        "${cplgroup}", group)
+    v = dict(px=nprocs, dt=dt, every=every, solver=LESDEMFOAM, ncfd=ncfd, rho_p=RHO_P)
+    if restart:
+        v["restart"] = restart
+    out = lammps.run(text, d, v, nprocs=nprocs, env=foam.environment(), timeout=600, with_stderr=True)
+    fin = np.atleast_2d(np.loadtxt(d / "final.dump", skiprows=9))
+    return out, fin, np.atleast_2d(np.loadtxt(d / "case" / "jkrflow.dat"))
+
+
+def case(d, coupling="implicit", U=(0, 0, 0), control=None, **kw):
+    d.mkdir(parents=True, exist_ok=True)
+    c = make_case(d, U, coupling=coupling, **kw)
+    if control:
+        cd = c / "system" / "controlDict"
+        t = cd.read_text()
+        for key, value in control.items():
+            t, n = re.subn(rf"^{key}\s+[^;]*;", f"{key} {value};", t, flags=re.M)
+            if not n:
+                t += f"{key} {value};\n"
+        cd.write_text(t)
+    return c
+
+
+def particle_volume(spheres):
+    return sum(math.pi / 6 * s[3] ** 3 for s in spheres)
+
+
+# --- the fluid volume fraction's time levels ----------------------------------------------------
+
+def test_volume_balance_is_exact_at_every_step_from_the_first(tmp_path):
+    # Spheres crossing cells, cyclics and each other's cells: the particle volume the mesh holds
+    # does not change, so sum(ddt(alpha) V) dt = 0 at every CFD step, the first included (to 1e-12
+    # of the particle volume). With alpha's old levels left at 1 the first backward step would
+    # see 0.5 V_p of created particle volume. The pressure at the reference cell stays what the
+    # pressure equation's reference sets (0): an incompatible source would be dumped there.
+    case(tmp_path)
+    _, _, dat = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0.2 0.1")
+    vp, dt = particle_volume(STRADDLING), 10 * 1e-5
+    steps = dat[dat[:, 18] > 0]
+    assert len(steps) == 20 and steps[0, 18] == 1
+    assert np.all(np.abs(steps[:, 13]) * dt <= 1e-12 * vp), np.abs(steps[:, 13]).max() * dt / vp
+    # p at the reference cell: 0 up to the p solver's tolerance (1e-12 on residuals of order 1)
+    assert np.all(np.abs(dat[:, 14]) < 1e-9), np.abs(dat[:, 14]).max()
+
+
+def test_uniform_flow_through_a_frozen_bed_stays_uniform(tmp_path):
+    # Rows of cells alternately empty and holding a sphere of 0.3 of the cell's volume (alpha
+    # jumps of 0.3 between neighbouring cells along y), particles frozen (no integrator) and
+    # without fluid forces; the flow (1, 0, 0.5) m/s runs along the rows. That uniform flow
+    # solves the coupled equations exactly, and after 20 CFD steps every cell still has it to
+    # 1e-10 (a start that took the bed as created in one step would not).
+    h = L / 8
+    d = (6 * 0.3 / math.pi) ** (1 / 3) * h
+    bed = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h, d) for i in range(8) for j in range(0, 8, 2) for k in range(8)]
+    case(tmp_path, U=(1, 0, 0.5))
+    _, _, dat = lmp(tmp_path, FRESH, bed, forces="drag none lift_shear no lift_rotation no torque no",
+                    integrate="", run="run 200")
+    assert np.allclose(dat[:, 2], particle_volume(bed), rtol=1e-12, atol=0)
+    last = sorted((p for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name) and p.name != "0"),
+                  key=lambda p: float(p.name))[-1]
+    U = foam.read_vector_field(last / "U")
+    alpha = foam.read_scalar_field(last / "alphaf")
+    assert alpha.min() == pytest.approx(0.7, rel=1e-12, abs=0) and alpha.max() == 1.0
+    assert np.abs(U - np.array([1.0, 0.0, 0.5])).max() < 1e-10
+
+
+# --- the implicit momentum source ---------------------------------------------------------------
+
+def test_implicit_source_is_minus_the_particles_force_at_the_current_velocity(tmp_path):
+    # Particles decelerated by drag only: the impulse the fluid gets each CFD step, evaluated at
+    # the velocity it starts from, equals minus the particles' momentum change over that
+    # interval (velocity Verlet: m dv = N dt F_avg exactly), to 1e-12 of it.
+    case(tmp_path)
+    _, _, dat = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0.2 0.1")
+    p = thermo3(tmp_path)
+    n = 0
+    for r in dat[dat[:, 18] > 0]:
+        s = int(r[0])
+        dP = np.array(p[s]) - np.array(p[s - 10])
+        src = r[15:18] * 10 * 1e-5
+        np.testing.assert_allclose(src, -dP, rtol=0, atol=1e-12 * np.abs(dP).max())
+        n += 1
+    assert n == 20
+
+
+def test_lift_reaches_the_fluid_in_its_own_direction(tmp_path):
+    # A sphere at rest in the stream U = (1, 0, 0) spinning about z, with rotational lift only (no
+    # drag): its force is along -y (Omega_rel x w), and the fluid's source is minus that force
+    # (1e-12), along +y: its x part is only what the y-velocity the fluid of its cell gets (a few
+    # mm/s per step) turns into lift (< 1e-2). A source built as -K (U - <v>) would point along
+    # the slip, x.
+    case(tmp_path, U=(1, 0, 0))
+    s = [(5e-4, 5e-4, 5e-4, 5e-5)]
+    _, _, dat = lmp(tmp_path, FRESH, s, velocity="set atom 1 omega 0 0 2000",
+                    forces="drag none lift_shear no lift_rotation yes torque no", run="run 100")
+    p = thermo3(tmp_path)
+    for r in dat[dat[:, 18] > 0]:
+        src = r[15:18]
+        assert src[1] > 0
+        assert abs(src[0]) <= 1e-2 * src[1] and abs(src[2]) <= 1e-2 * src[1]
+        dP = np.array(p[int(r[0])]) - np.array(p[int(r[0]) - 10])
+        np.testing.assert_allclose(src * 1e-4, -dP, rtol=0, atol=1e-12 * abs(dP[1]))
+
+
+def test_implicit_coefficient_is_the_drag_rate_where_the_cell_slip_vanishes(tmp_path):
+    # Two spheres in one cell whose volume-weighted mean velocity is the fluid's (zero cell slip)
+    # while their drags do not cancel: the implicit coefficient is sum(3 pi mu d)/(rho_f V_cell),
+    # the drag rate of the cell (1e-12), not |sum F|/|slip| (unbounded here), and the fluid stays
+    # finite and bounded by the velocities present.
+    # The spheres move slowly (U = 0.01 m/s) so that they stay in their cell.
+    h = L / 8
+    d1, d2, U, a1 = 4e-5, 2e-5, 0.01, 0.001
+    a2 = a1 * (d1 / d2) ** 3
+    s = [(0.3 * h, 0.3 * h, 0.3 * h, d1), (0.7 * h, 0.7 * h, 0.7 * h, d2)]
+    case(tmp_path, U=(U, 0, 0))
+    _, fin, dat = lmp(tmp_path, FRESH, s, velocity=f"set atom 1 vx {U - a1!r}\nset atom 2 vx {U + a2!r}",
+                      run="run 100")
+    K = 3 * math.pi * 1.8e-5 * (d1 + d2) / (1.2 * h**3)
+    np.testing.assert_allclose(dat[dat[:, 18] > 0, 19], K * 10 * 1e-5, rtol=1e-12, atol=0)
+    ux = dat[:, 3] / (1.2 * L**3)
+    assert np.all(np.isfinite(dat[:, 3:6])) and np.all((ux > U - a1) & (ux < U + a2))
+
+
+# --- the fluid's clock --------------------------------------------------------------------------
+
+def test_write_times_do_not_change_the_cfd_step(tmp_path):
+    # writeControl adjustableRunTime with a write interval of 2.5 CFD steps: OpenFOAM would shorten
+    # steps to land on the write times; the coupled solver keeps dt_CFD = N dt_DEM exactly, so
+    # the CFD time of each exchange is its DEM time (1e-12 relative).
+    case(tmp_path, control=dict(writeControl="adjustableRunTime", writeInterval="2.5e-4"))
+    _, _, dat = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0.2 0.1")
+    np.testing.assert_allclose(dat[:, 1], dat[:, 0] * 1e-5, rtol=1e-12, atol=0)
+    written = [p.name for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name)]
+    assert len(written) > 5
+
+
+def test_courant_number_above_the_limit_is_a_warning_naming_the_step(tmp_path):
+    # U = 2 m/s through 0.125 mm cells with dt_CFD = 1e-4 s: Co = 1.6 > maxCo = 0.5.
+    case(tmp_path, U=(2, 0, 0), control=dict(maxCo="0.5"))
+    out, _, _ = lmp(tmp_path, FRESH, [(5e-4, 5e-4, 5e-4, 2e-5)], run="run 30")
+    m = re.search(r"Courant number ([0-9.eE+-]+) at DEM step 10 \(time [0-9.eE+-]+\) exceeds maxCo 0.5", out)
+    assert m and float(m.group(1)) == pytest.approx(1.6, rel=0.01)   # (the sphere perturbs the stream)
+
+
+# --- coupled restart ----------------------------------------------------------------------------
+
+def split_and_unsplit(tmp_path, coupling, steps=100, split=50, after=20):
+    """The same coupled run, unsplit and split by write_restart/read_restart at step `split`; the
+    first part runs `after` steps past the restart, so that the case's latestTime is later than
+    the restart and the solver must start from the restart's own time."""
+    vel = "velocity all set 0.5 0.2 0.1"
+    case(tmp_path / "one", coupling=coupling)
+    _, one, dat1 = lmp(tmp_path / "one", FRESH, STRADDLING, velocity=vel, run=f"run {steps}")
+    case(tmp_path / "two", coupling=coupling)
+    lmp(tmp_path / "two", FRESH, STRADDLING, velocity=vel,
+        run=f"run {split}\nwrite_restart restart.{split}\nrun {after}")
+    out, two, dat2 = lmp(tmp_path / "two", RESTARTED, run=f"run {steps - split}", restart=f"restart.{split}")
+    return one, two, dat1, dat2, out
+
+
+def test_coupled_restart_equals_the_unsplit_run(tmp_path):
+    # Explicit exchange: positions and velocities after 5 exchanges past the restart within 1e-8
+    # relative of the unsplit run's (measured: identical to round-off), and the volume balance of
+    # the first step after the restart is exact.
+    one, two, dat1, dat2, out = split_and_unsplit(tmp_path, "explicit")
+    assert "starting from time" in out
+    np.testing.assert_allclose(two[:, 1:4], one[:, 1:4], rtol=1e-8, atol=0)
+    np.testing.assert_allclose(two[:, 4:7], one[:, 4:7], rtol=1e-8, atol=1e-12)
+    # the lines of the restarted solver: after its first exchange (a sample at step 50)
+    begin = np.nonzero((dat2[:, 0] == 50) & (dat2[:, 18] == 0))[0][-1]
+    restarted = dat2[begin + 1:]
+    assert restarted[0, 18] == 1 and int(restarted[0, 0]) == 60 and len(restarted) == 5
+    assert np.all(np.abs(restarted[:, 13]) * 1e-4 <= 1e-12 * particle_volume(STRADDLING))
+
+
+def test_coupled_restart_implicit(tmp_path):
+    # The same with the implicit exchange (its state is the same fields): within 1e-8.
+    one, two, _, _, _ = split_and_unsplit(tmp_path, "implicit")
+    np.testing.assert_allclose(two[:, 1:4], one[:, 1:4], rtol=1e-8, atol=0)
+    np.testing.assert_allclose(two[:, 4:7], one[:, 4:7], rtol=1e-8, atol=1e-12)
+
+
+def test_restart_not_at_an_exchange_is_a_named_error(tmp_path):
+    case(tmp_path)
+    out, _, _ = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0 0", run="run 55\nwrite_restart r.55")
+    assert "restart file at step 55, not an exchange" in out
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, RESTARTED, run="run 20", restart="r.55")
+    assert "written at step 55, which is not a multiple of every 10" in str(err.value)
+
+
+def test_restart_interval_not_a_multiple_of_every_is_a_named_error(tmp_path):
+    case(tmp_path)
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, FRESH, STRADDLING, run="restart 15 r.*\nrun 30")
+    assert "restart files every 15 steps, which is not a multiple of every 10" in str(err.value)
+
+
+def test_restart_whose_fluid_fields_are_missing_or_of_another_step_is_a_named_error(tmp_path):
+    case(tmp_path)
+    out, _, _ = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0 0", run="run 50\nwrite_restart r.50")
+    m = re.search(r"the solver wrote its fields at time ([0-9.eE+-]+) with step 50", out)
+    assert m
+    folder = [p for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name)
+              and p.name != "0" and abs(float(p.name) - float(m.group(1))) < 1e-12][0]
+    state = folder / "uniform" / "jkrflowCoupling"
+    state.write_text(state.read_text().replace('"50"', '"40"'))
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
+    assert "were written at DEM step 40, but LAMMPS continues from its restart file at DEM step 50" in str(err.value)
+    import shutil
+    shutil.rmtree(folder)
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
+    assert "(DEM step 50, CFD time" in str(err.value) and "are not in the case" in str(err.value)
+
+
+# --- atoms and groups ---------------------------------------------------------------------------
+
+def test_atoms_created_between_exchanges_feel_no_fluid_until_sampled(tmp_path):
+    # fix pour inserts spheres at a step that is not an exchange: until the next exchange their
+    # fluid force is exactly zero (they see the fluid moving with them), from it on it is drag.
+    case(tmp_path, U=(1, 0, 0))
+    integrate = ("fix integrate all nve/sphere\nfix g all gravity 1e-3 vector 0 0 -1\n"
+                 "region slab block 1e-4 9e-4 1e-4 9e-4 6e-4 9e-4\n"
+                 "fix ins all pour 3 1 4767548 region slab diam one 2e-5 dens 2500 2500 vel 0 0 0 0 -0.1\n"
+                 "dump f all custom 1 f.dump id f_ff[1]\ndump_modify f sort id")
+    lmp(tmp_path, FRESH, [(5e-4, 5e-4, 2e-4, 2e-5)], integrate=integrate, run="run 25")
+    frames = {}
+    for block in (tmp_path / "f.dump").read_text().split("ITEM: TIMESTEP\n")[1:]:
+        lines = block.splitlines()
+        frames[int(lines[0])] = {int(l.split()[0]): float(l.split()[1]) for l in lines[8:]}
+    new = [s for s in frames if len(frames[s]) > 1]
+    first = min(new)
+    assert first % 10 != 0
+    ids = [i for i in frames[first] if i != 1]
+    for s in range(first, (first // 10 + 1) * 10 + 1):
+        assert all(frames[s][i] == 0.0 for i in ids), s
+    after = (first // 10 + 1) * 10 + 1
+    assert all(frames[after][i] > 0 for i in ids)
+
+
+def test_fluid_force_atoms_outside_the_coupling_group_are_a_named_error(tmp_path):
+    # fix fluid/force on all atoms, fix cfd/couple on atom 1 only: the others would get no sample.
+    case(tmp_path)
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, FRESH + "group one id 1\n", STRADDLING, run="run 10", group="one")
+    assert "4 atoms of fix ff's group all (atom" in str(err.value)
+    assert "are not in this fix's group one" in str(err.value)
+
+
+def thermo3(d):
+    rows = {}
+    for line in (d / "log.lammps").read_text().split("Loop time")[0].splitlines():
+        w = line.split()
+        if len(w) == 4 and w[0].isdigit():
+            rows[int(w[0])] = tuple(float(x) for x in w[1:])
+    return rows
