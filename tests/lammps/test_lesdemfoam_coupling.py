@@ -91,10 +91,14 @@ boundaryField   { ".*" { type cyclic; } }
 """
 
 
-def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple=None, les=False, nut=True):
-    # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors)
+def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple=None, les=False, nut=True,
+              ddt="backward"):
+    # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors); ddt: the time
+    # scheme (the case's, the pipe's, is backward)
     case = d / "case"
     shutil.copytree(CASE, case)
+    fv = case / "system" / "fvSchemes"
+    fv.write_text(fv.read_text().replace("default backward;", f"default {ddt};"))
     if channel:
         to_channel(case)
     if pimple:
@@ -124,10 +128,11 @@ def atoms(spheres):
 
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
-        prescribed=False, coupling="implicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True):
+        prescribed=False, coupling="implicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True,
+        ddt="backward"):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling, channel, pimple, les, nut)
+        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
     if channel:
@@ -217,9 +222,10 @@ def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
     # particles received. Model A (the paper's eqs. 1-2 and 7) gives -alpha_f grad p to the fluid
     # and no pressure force to the particles: that impulse, dt rho_f sum((1 - alpha_f) grad p V),
     # is the only momentum not conserved, and here it is 0.1 % of the total, so the check fails
-    # if alpha_f were left out of any term.
+    # if alpha_f were left out of any term. Euler in time: backward conserves
+    # 1.5 P^n+1 - 2 P^n + 0.5 P^n-1, not the momentum P of one time level.
     _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0",
-                    pimple=CONVERGED, coupling="explicit")
+                    pimple=CONVERGED, coupling="explicit", ddt="Euler")
     p = thermo(tmp_path)
     P0 = p[0]
     n = 0
@@ -272,11 +278,12 @@ def test_implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(t
     # Implicit coupling hands the fluid -K (U^{n+1} - <v>) = -F_avg - K (U^{n+1} - U^n): per CFD
     # step K dt_cfd dU less than the particles received. Summed over the run that is
     # K dt_cfd rho_f V dU_f = (loading dt_cfd / tau) x the momentum exchanged (K = loading/tau
-    # here): the bound is 1.1 x that. (Explicit coupling is exact: the test above.)
+    # here): the bound is 1.1 x that. (Explicit coupling is exact: the test above.) Euler in time,
+    # as there: the momentum of one time level is what Euler conserves.
     spheres, tau = stokes_lattice()
     d = tmp_path / "run"
     _, fin, dat = run(d, spheres, dt=tau / 1000, every=every, nsteps=4000, velocity="velocity all set 0.1 0 0",
-                      coupling="implicit")
+                      coupling="implicit", ddt="Euler")
     p = thermo(d)
     P0, last = p[0][0], int(dat[-1, 0])
     exchanged = P0 - p[last][0]
