@@ -242,6 +242,35 @@ functions
         writeControl    writeTime;
         fields          ( U {{ mean on; prime2Mean on; base time; }} );
     }}
+    // u_tau from the wall: the wall shear stress (kinematic), its area average over the wall
+    // every 5 steps of the averaging window (postProcessing/wallShear: jkrflow.pipe_stats)
+    wallShearStress
+    {{
+        type            wallShearStress;
+        libs            (fieldFunctionObjects);
+        patches         (wall);
+        timeStart       {spinup_plus * tau_e!r};
+        executeControl  timeStep;
+        executeInterval 5;
+        writeControl    none;
+        log             false;
+    }}
+    wallShear
+    {{
+        type            surfaceFieldValue;
+        libs            (fieldFunctionObjects);
+        regionType      patch;
+        name            wall;
+        operation       areaAverage;
+        fields          (wallShearStress);
+        writeFields     false;
+        timeStart       {spinup_plus * tau_e!r};
+        executeControl  timeStep;
+        executeInterval 5;
+        writeControl    timeStep;
+        writeInterval   5;
+        log             false;
+    }}
     centreline
     {{
         type            probes;

@@ -1,8 +1,9 @@
 """Flow statistics of the periodic pipe LES (the paper's §3.2-3.3, Figs. 3-4): the mean velocity
 profile U+(y+) from OpenFOAM's fieldAverage (averaged over the pipe's length and circumference
-here), Re_tau from the mean pressure gradient that meanVelocityForce applies, and the centreline
-autocorrelation rho(s) with its integral time scale tau_L = int_0^s0 rho ds (eq. 25, s0 the first
-zero crossing).
+here), u_tau and Re_tau from the wall shear stress averaged over the same window (the case's
+wallShear function object; the mean pressure gradient of meanVelocityForce is reported beside it),
+and the centreline autocorrelation rho(s) with its integral time scale tau_L = int_0^s0 rho ds
+(eq. 25, s0 the first zero crossing).
 
     /usr/bin/python3 -m jkrflow.pipe_stats CASE [--time T] [-o DIR]
 """
@@ -38,6 +39,41 @@ def pressure_gradients(log_text, t_start=-np.inf):
 def friction_velocity(gradient, R):
     """u_tau = sqrt(g R/2): the wall shear balances the driving gradient in a periodic pipe."""
     return np.sqrt(np.asarray(gradient) * R / 2)
+
+
+def read_wall_shear(folder):
+    """The area-averaged wall shear stress series of a surfaceFieldValue function object
+    (postProcessing/<name>/<start time>/surfaceFieldValue.dat, one folder per start of the solver):
+    (times, stress (n, 3)), sorted by time; where starts overlap (a restart) the later start's
+    values are kept."""
+    rows = {}
+    for f in sorted(pathlib.Path(folder).glob("*/surfaceFieldValue.dat"), key=lambda f: float(f.parent.name)):
+        for line in f.read_text().splitlines():
+            if not line.strip() or line.startswith("#"):
+                continue
+            w = line.replace("(", " ").replace(")", " ").split()
+            rows[float(w[0])] = [float(x) for x in w[1:4]]
+    t = np.array(sorted(rows))
+    return t, np.array([rows[k] for k in t]).reshape(len(t), 3)
+
+
+def wall_friction_velocity(times, stress, t0=-np.inf, t1=np.inf, batches=10):
+    """u_tau = sqrt(<|tau_w,x|>) over t0 <= t <= t1 (tau_w kinematic, the x component: the flow's
+    direction) and its standard error from batch means (the window in `batches` equal parts; each
+    batch mean is taken as independent, so batches should be longer than the wall's correlation
+    time). Returns (u_tau, its standard error, samples in the window)."""
+    t = np.asarray(times)
+    tau = np.abs(np.asarray(stress)[:, 0])
+    sel = (t >= t0) & (t <= t1)
+    n = int(sel.sum())
+    if n == 0:
+        return float("nan"), float("nan"), 0
+    mean = float(np.mean(tau[sel]))
+    u = np.sqrt(mean)
+    nb = min(batches, n)
+    means = [np.mean(b) for b in np.array_split(tau[sel], nb)]
+    err = float(np.std(means, ddof=1) / np.sqrt(nb)) if nb > 1 else float("nan")
+    return float(u), err / (2 * u), n   # d sqrt(x) = dx / (2 sqrt(x))
 
 
 def wall_profile(centres, u_mean, R, u_tau, nu, nbins=40):
@@ -133,14 +169,30 @@ def main(argv=None):
     logs = "".join(f.read_text() for f in [case / "log.run"] + sorted(cfd.glob("log.spinup*")) if f.exists())
     g = pressure_gradients(logs, t_start)
     g_avg = float(np.mean(g)) if len(g) else float("nan")
-    u_tau = float(friction_velocity(g_avg, p["R"]))
+    u_tau_gradient = float(friction_velocity(g_avg, p["R"]))
+    t_end = float(tdir.name)
+    shear = cfd / "postProcessing" / "wallShear"
+    if shear.exists():
+        t, tau = read_wall_shear(shear)
+        u_tau, u_tau_err, n_wall = wall_friction_velocity(t, tau, t_start, t_end)
+        source = "the wall shear stress"
+    else:
+        u_tau, u_tau_err, n_wall = u_tau_gradient, float("nan"), 0
+        source = "the mean pressure gradient (the case has no wallShear series)"
     yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"])
     re_tau = u_tau * p["R"] / p["nu_f"]
     band = (yp > 30) & (yp < 0.3 * re_tau)   # the log region the issue checks U+ in
     law_err = float(np.max(np.abs(up[band] / law_of_the_wall(yp[band]) - 1))) if band.any() else float("nan")
-    out = {"time": float(tdir.name), "gradient": g_avg, "u_tau": u_tau, "re_tau": re_tau,
+    sub = yp < 5                              # the viscous sublayer: U+ = y+
+    sublayer_err = float(np.max(np.abs(up[sub] / yp[sub] - 1))) if sub.any() else float("nan")
+    tau_e = p["D"] / p["U"]
+    window = [max(t_start, 0.0) / tau_e, t_end / tau_e]
+    out = {"time": t_end, "gradient": g_avg, "u_tau": u_tau, "u_tau_stderr": u_tau_err, "u_tau_source": source,
+           "u_tau_gradient": u_tau_gradient, "wall_samples": n_wall, "window_t_plus": window, "re_tau": re_tau,
+           "re_tau_stderr": u_tau_err * p["R"] / p["nu_f"],
            "re_tau_blasius": pipe_case.blasius_re_tau(p["U"] * p["D"] / p["nu_f"]),
-           "log_law_max_rel_error": law_err, "y_plus": yp.tolist(), "U_plus": up.tolist()}
+           "log_law_max_rel_error": law_err, "sublayer_max_rel_error": sublayer_err,
+           "y_plus": yp.tolist(), "U_plus": up.tolist()}
     probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
     if probe:
         t, v = read_probe(probe[-1])
@@ -153,9 +205,12 @@ def main(argv=None):
     write_figures(out, p, dest)
     if (case / "pipe.h5").exists():
         write_h5(case / "pipe.h5", out)
-    print(f"Re_tau = {out['re_tau']:.1f} (Blasius {out['re_tau_blasius']:.1f}; u_tau = {u_tau:.4g} m/s), "
-          f"U+ within {100 * law_err:.1f} % of the log law for 30 < y+ < 0.3 Re_tau"
-          + (f", tau_L = {out['tau_L_over_D_U']:.3f} D/U" if probe else "") + f" -> {dest / 'flow_stats.json'}")
+    print(f"Re_tau = {out['re_tau']:.1f} +- {out['re_tau_stderr']:.1f} (Blasius {out['re_tau_blasius']:.1f}; "
+          f"u_tau = {u_tau:.4g} m/s from {source}, averaged over t+ = {window[0]:.2f} .. {window[1]:.2f}, "
+          f"{n_wall} samples; from the mean pressure gradient: Re_tau = {u_tau_gradient * p['R'] / p['nu_f']:.1f}), "
+          f"U+ within {100 * sublayer_err:.1f} % of U+ = y+ for y+ < 5 and {100 * law_err:.1f} % of the log law "
+          f"for 30 < y+ < 0.3 Re_tau" + (f", tau_L = {out['tau_L_over_D_U']:.3f} D/U" if probe else "")
+          + f" -> {dest / 'flow_stats.json'}")
 
 
 if __name__ == "__main__":

@@ -38,6 +38,56 @@ def hertz_collision_time(R, E, meff, v0):
     return 2.868 * (meff**2 / (R * E**2 * v0)) ** 0.2
 
 
+def damped_collision(R, E, gamma, meff, e, damping, v0):
+    """A damped head-on JKR collision by direct integration of the paper's eqs. 10-16 (scipy's RK45
+    on the relative coordinate; not the plugin's law): delta(a) = a^2/R - 2 sqrt(pi gamma a/E)
+    solved for the stable root, F_ne = 4Ea^3/(3R) - 4 sqrt(pi gamma E) a^1.5, damping
+    F_d = -2 sqrt(5/6) beta sqrt(S_n m*) v_n with S_n = 2E sqrt(R max(delta, 0)) ("hertz", eq. 16)
+    or 2Ea ("contact"); the contact forms at delta = 0 and breaks at delta = -deltaC. Returns the
+    restitution coefficient (0: stuck within 40 collision times)."""
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import brentq
+    _, _, dC = jkr_scales(R, E, gamma)
+    beta = math.log(e) / math.sqrt(math.log(e) ** 2 + math.pi ** 2)
+    a_break = (math.pi * gamma * R * R / (4 * E)) ** (1.0 / 3.0)    # d delta/da = 0: delta = -deltaC
+
+    def radius(delta):
+        delta = max(delta, -dC)    # (RK stages may step just past the break)
+        f = lambda a: a * a / R - 2.0 * math.sqrt(math.pi * gamma * a / E) - delta
+        if f(a_break) >= 0:
+            return a_break
+        hi = a_break * 2
+        while f(hi) < 0:
+            hi *= 2
+        return brentq(f, a_break, hi, xtol=1e-18, rtol=1e-14)
+
+    def rhs(t, y):       # y = (delta, d delta/dt): d delta/dt > 0 approaching
+        delta, w = y
+        a = radius(delta)
+        fne = 4 * E * a ** 3 / (3 * R) - 4 * math.sqrt(math.pi * gamma * E) * a ** 1.5
+        size = math.sqrt(R * max(delta, 0.0)) if damping == "hertz" else a
+        eta = -2 * math.sqrt(5.0 / 6.0) * beta * math.sqrt(2 * E * size * meff)
+        return [w, (-fne - eta * w) / meff]
+
+    def breaks(t, y):
+        return y[0] + dC
+    breaks.terminal = True
+    tc = hertz_collision_time(R, E, meff, v0)
+    sol = solve_ivp(rhs, (0.0, 40 * tc), [0.0, v0], events=breaks, rtol=1e-10, atol=[1e-9 * dC, 1e-9 * v0])
+    if sol.status != 1:
+        return 0.0
+    return -sol.y_events[0][0][1] / v0
+
+
+def damped_sticking_velocity(R, E, gamma, meff, e, damping, rtol=1e-4):
+    """The impact velocity below which the damped collision of damped_collision sticks (bisection)."""
+    lo, hi = sticking_velocity(R, E, gamma, meff), 100 * sticking_velocity(R, E, gamma, meff)
+    while hi - lo > rtol * lo:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if damped_collision(R, E, gamma, meff, e, damping, mid) == 0.0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
 def sphere_mass(d, rho):
     return rho * math.pi * d**3 / 6.0
 

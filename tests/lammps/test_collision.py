@@ -84,62 +84,15 @@ def test_too_large_time_step_is_warned_about(tmp_path):
 
 # --- damping convention (pair_style jkr/rolling damping hertz|contact) -----------------------------
 
-def _damped_sticking_velocity(damping, e=0.3, **material):
-    """Sticking velocity of a damped head-on JKR collision by an independent integration of the
-    paper's eqs. 10-16 (scipy's RK45 on the relative coordinate, bisection on v0), written here and
-    not taken from the plugin: delta(a) = a^2/R - 2 sqrt(pi gamma a/E) solved for the stable root,
-    F_ne = 4Ea^3/(3R) - 4 sqrt(pi gamma E) a^1.5, F_d = -2 sqrt(5/6) beta sqrt(S_n m*) v_n with
-    S_n = 2E sqrt(R max(delta, 0)) (hertz, eq. 16) or 2Ea (contact); the contact forms at delta = 0
-    and breaks at delta = -deltaC."""
-    import math
-    from scipy.integrate import solve_ivp
-    from scipy.optimize import brentq
-    p = dict(collision.DEFAULTS, **material)
-    R, E, meff, _ = collision.material_scales(**p)
-    gamma = p["gamma"]
-    Fc, a0, dC = theory.jkr_scales(R, E, gamma)
-    beta = math.log(e) / math.sqrt(math.log(e) ** 2 + math.pi ** 2)
-    a_break = (math.pi * gamma * R * R / (4 * E)) ** (1.0 / 3.0)    # d delta/da = 0: delta = -deltaC
-
-    def radius(delta):
-        delta = max(delta, -dC)    # (RK stages may step just past the break)
-        f = lambda a: a * a / R - 2.0 * math.sqrt(math.pi * gamma * a / E) - delta
-        if f(a_break) >= 0:
-            return a_break
-        hi = a_break * 2
-        while f(hi) < 0:
-            hi *= 2
-        return brentq(f, a_break, hi, xtol=1e-18, rtol=1e-14)
-
-    def rhs(t, y):       # y = (delta, d delta/dt): d delta/dt > 0 approaching
-        delta, w = y
-        a = radius(delta)
-        fne = 4 * E * a ** 3 / (3 * R) - 4 * math.sqrt(math.pi * gamma * E) * a ** 1.5
-        size = math.sqrt(R * max(delta, 0.0)) if damping == "hertz" else a
-        eta = -2 * math.sqrt(5.0 / 6.0) * beta * math.sqrt(2 * E * size * meff)
-        return [w, (-fne - eta * w) / meff]
-
-    def breaks(t, y):
-        return y[0] + dC
-    breaks.terminal = True
-    tc = theory.hertz_collision_time(R, E, meff, 0.1)
-
-    def sticks(v0):
-        sol = solve_ivp(rhs, (0.0, 40 * tc), [0.0, v0], events=breaks, rtol=1e-10, atol=[1e-9 * dC, 1e-9 * v0])
-        return sol.status != 1
-    lo, hi = 0.05, 2.0
-    while hi - lo > 1e-4 * lo:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if sticks(mid) else (lo, mid)
-    return 0.5 * (lo + hi)
-
-
 @pytest.mark.parametrize("damping, expected", [("hertz", 0.406), ("contact", 0.676)])
 def test_damped_sticking_velocity_matches_an_independent_integration(tmp_path, damping, expected):
-    # e = 0.3, E* = 1e8 Pa, gamma = 0.01 J/m^2, d = 10 um, rho = 2500: the reference v_s is the
-    # integration above (0.406 m/s with the paper's eq. 16, 0.676 m/s with S_n = 2Ea; undamped
-    # 0.0709). LAMMPS must stick at 0.99 v_s and rebound at 1.01 v_s: its v_s lies within 1 %.
-    v_ref = _damped_sticking_velocity(damping)
+    # e = 0.3, E* = 1e8 Pa, gamma = 0.01 J/m^2, d = 10 um, rho = 2500: the reference v_s is an
+    # independent integration of the paper's eqs. 10-16 (jkrflow.theory.damped_collision: scipy's
+    # RK45 on the relative coordinate, not the plugin's law; 0.406 m/s with eq. 16, 0.676 m/s with
+    # S_n = 2Ea; undamped 0.0709). LAMMPS must stick at 0.99 v_s and rebound at 1.01 v_s: its v_s
+    # lies within 1 %.
+    R, E, meff, _ = collision.material_scales(**collision.DEFAULTS)
+    v_ref = theory.damped_sticking_velocity(R, E, collision.DEFAULTS["gamma"], meff, 0.3, damping)
     assert v_ref == pytest.approx(expected, rel=0.005, abs=0)
     kw = dict(e=0.3, damping=damping, tend=2e-5)
     assert collision.run_collision(0.99 * v_ref, tmp_path / "below", **kw)["stuck"]

@@ -324,3 +324,32 @@ def thermo3(d):
         if len(w) == 4 and w[0].isdigit():
             rows[int(w[0])] = tuple(float(x) for x in w[1:])
     return rows
+
+
+# --- shutdown -----------------------------------------------------------------------------------
+
+def test_a_large_final_write_is_never_cut_short(tmp_path):
+    # 100^3 = 1M cells written in ASCII at 17 digits after LAMMPS's last step (U, U_0, p, phi,
+    # phi_0, alphaf, alphaf_0: about 0.4 GB). LAMMPS waits for the solver's acknowledgement of
+    # that write (up to the fix's timeout) before it disconnects, instead of giving it a fixed
+    # 30 s: every field file is complete and the solver reaches its end.
+    import shutil
+    import time
+    c = tmp_path / "case"
+    shutil.copytree(CASE, c)
+    bm = c / "system" / "blockMeshDict"
+    bm.write_text(bm.read_text().replace("(8 8 8) simpleGrading", "(100 100 100) simpleGrading"))
+    fs = c / "system" / "fvSolution"
+    fs.write_text(fs.read_text().replace("tolerance 1e-12;", "tolerance 1e-6;"))
+    foam.run("blockMesh", c)
+    t0 = time.time()
+    out, _, dat = lmp(tmp_path, FRESH, [(5e-4, 5e-4, 5e-4, 2e-5)], velocity="velocity all set 0.5 0 0", run="run 20")
+    wall = time.time() - t0
+    assert "End" in out.split("Loop time")[-1] or "End\n" in out
+    last = c / "0.0002"
+    for name in ("U", "U_0", "p", "phi", "alphaf", "alphaf_0"):
+        text = (last / name).read_text()
+        assert text.rstrip().endswith("// ************************************************************************* //"), name
+        assert f"internalField   nonuniform List<{'vector' if name.startswith('U') else 'scalar'}>" in text \
+            or "internalField   uniform" in text, name
+    print(f"1M-cell coupled run with final write: {wall:.1f} s")

@@ -49,3 +49,27 @@ def test_wall_profile_recovers_a_prescribed_law_of_the_wall():
     np.testing.assert_allclose(U[ok], pipe_stats.law_of_the_wall(y[ok]), rtol=0.01)
     assert pipe_stats.law_of_the_wall(5.0) == 5.0
     assert pipe_stats.law_of_the_wall(100.0) == pytest.approx(math.log(100) / 0.41 + 5.2, rel=1e-12)
+
+
+def test_wall_shear_series_is_read_across_restarts_and_averaged_over_the_window(tmp_path):
+    # Two starts of the solver (the second from t = 2e-4, overlapping the first): the series is
+    # the first start's up to 2e-4 and the second's after; tau_w,x = -(u_tau^2 + a sin), so over
+    # whole periods u_tau comes back exactly (1e-12) and the batch-mean error of a pure
+    # oscillation over whole periods per batch is ~0.
+    u_tau, a = 4.7, 3.0
+    for start, t in (("0", np.arange(1, 31) * 1e-5), ("0.0002", np.arange(21, 61) * 1e-5)):
+        d = tmp_path / start
+        d.mkdir()
+        lines = ["# Region type : patch wall", "# Time          \tareaAverage(wallShearStress)"]
+        for ti in t:
+            tau = -(u_tau**2 + a * math.sin(2 * math.pi * ti / 1e-5 / 4)) * (1.0 if start == "0.0002" else 2.0)
+            lines.append(f"{ti!r}\t({tau!r} 1e-3 -2e-3)")
+        (d / "surfaceFieldValue.dat").write_text("\n".join(lines) + "\n")
+    t, tau = pipe_stats.read_wall_shear(tmp_path)
+    assert len(t) == 60 and np.all(np.diff(t) > 0)
+    assert tau[19, 0] == pytest.approx(-2 * (u_tau**2 + a * math.sin(2 * math.pi * 20 / 4)), rel=1e-12)  # first start
+    assert tau[20, 0] == pytest.approx(-(u_tau**2 + a * math.sin(2 * math.pi * 21 / 4)), rel=1e-12)       # second's
+    u, err, n = pipe_stats.wall_friction_velocity(t, tau, 20.5e-5, 60.5e-5, batches=10)
+    assert n == 40
+    assert u == pytest.approx(u_tau, rel=1e-12)
+    assert err < 1e-12
