@@ -352,4 +352,6 @@ def test_a_large_final_write_is_never_cut_short(tmp_path):
         assert text.rstrip().endswith("// ************************************************************************* //"), name
         assert f"internalField   nonuniform List<{'vector' if name.startswith('U') else 'scalar'}>" in text \
             or "internalField   uniform" in text, name
-    print(f"1M-cell coupled run with final write: {wall:.1f} s")
+    m = re.search(r"the last fields \(time 0.0002\) written in ([0-9.eE+-]+) s", out)
+    assert m
+    print(f"1M-cell coupled run: {wall:.1f} s, of which the final write {float(m.group(1)):.1f} s")

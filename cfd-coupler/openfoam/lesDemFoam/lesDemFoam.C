@@ -216,7 +216,10 @@ int main(int argc, char *argv[])
             }
             runTime.functionObjects().end();
             recordDemStep(step0 + steps*setup.steps_per_exchange);
+            const double tw = MPI_Wtime();
             runTime.writeNow();
+            Info<< "jkrflow coupling: the last fields (time " << runTime.timeName() << ") written in "
+                << MPI_Wtime() - tw << " s" << endl;
             coupling.writeTimings(tSolve);
             // The fields are on disk: LAMMPS may disconnect now.
             session->send_ack(runTime.value(), step0 + steps*setup.steps_per_exchange);
