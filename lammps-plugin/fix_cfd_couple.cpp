@@ -104,6 +104,7 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 4;
   extvector = 0;
   create_attribute = 1;   // atoms created between exchanges: no fluid force until sampled
+  maxexchange = NS + 1;   // per-atom values in pack_exchange
   restart_global = 1;     // the coupled state a restart file belongs to
   FixCfdCouple::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -190,6 +191,10 @@ void FixCfdCouple::start()
     s.restarted = 1;
     s.cfd_time = cfd_time;
   }
+  if (update->ntimestep % nevery != 0)
+    error->all(FLERR, "fix cfd/couple: the coupled run starts at step {}, which is not a multiple of every {}: the "
+               "fluid steps N DEM steps at a time from an exchange (use reset_timestep to a multiple of {} before "
+               "the first coupled run)", update->ntimestep, nevery, nevery);
   s.dt_dem = update->dt;
   s.steps_per_exchange = nevery;
   s.two_way = two_way ? 1 : 0;
@@ -268,6 +273,9 @@ void FixCfdCouple::setup_pre_force(int)
                "they would feel no fluid (give both fixes the same group)", all, fluid->id,
                group->names[fluid->igroup], id, group->names[igroup]);
   }
+  if (session && last_exchange >= 0 && update->ntimestep < last_exchange)
+    error->all(FLERR, "fix cfd/couple: the step went back from {} (the last exchange) to {} while coupled "
+               "(reset_timestep?): the fluid's steps follow the DEM steps", last_exchange, update->ntimestep);
   if (!session) {
     start();
     dt_started = update->dt;
@@ -362,8 +370,12 @@ void FixCfdCouple::exchange(bool advance)
     records.insert(records.end(), rec, rec + W);
   }
   try {
+    // The fluid's fields are written after the last step of a run (the next exchange would be
+    // past its end) and after a step with a restart file, with the function objects of that step.
+    const bool write_after = advance && (update->ntimestep + nevery > update->laststep ||
+                                         (output->restart_flag && output->next_restart == update->ntimestep));
     session->exchange(advance ? cpl::Command::step : cpl::Command::sample, update->ntimestep, records.data(),
-                      int(local.size()), samples);
+                      int(local.size()), samples, write_after);
   } catch (const cpl::CouplingError &e) {
     coupling_error(e.what());
   }

@@ -46,7 +46,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), in_setup(false),
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), in_setup(false),
     re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -148,6 +148,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;     // atoms created later start with empty sums (set_arrays)
   restart_global = 1;       // the interval's step count
   restart_peratom = 1;      // the last force, torque and k, and the interval sums
+  maxexchange = NCOLS + NSUM;
   total[0] = total[1] = total[2] = 0.0;
 
   array_atom = nullptr;
@@ -265,6 +266,7 @@ void FixFluidForce::setup(int vflag)
 
 void FixFluidForce::post_force(int)
 {
+  computed = true;
   switch (drag_law) {
     case NONE: eval<NONE>(); break;
     case STOKES: eval<STOKES>(); break;
@@ -471,16 +473,17 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 void FixFluidForce::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const int n = sizeof(double);   // in bytes
-  const double v = nsum;
+  const int n = 2 * sizeof(double);   // in bytes
+  const double v[2] = {double(nsum), computed ? 1.0 : 0.0};
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(&v, sizeof(double), 1, fp);
+  fwrite(v, sizeof(double), 2, fp);
 }
 
 void FixFluidForce::restart(char *buf)
 {
-  nsum = static_cast<int>(reinterpret_cast<double *>(buf)[0]);
-  restored = true;
+  const double *v = reinterpret_cast<double *>(buf);
+  nsum = static_cast<int>(v[0]);
+  restored = v[1] != 0.0;   // a file written before any force was computed holds none: compute it
 }
 
 int FixFluidForce::pack_restart(int i, double *buf)

@@ -71,6 +71,7 @@ class FixFluidForce : public Fix {
   static constexpr int NSUM = 4;
   static constexpr int NRESTART = 3 + 3 + 1 + NSUM;   // per atom in restart files: F, T, k, the sums
   bool restored;                   // read from a restart file: the first setup reuses the stored force
+  bool computed;                   // a force has been computed (what a restart file stores is valid)
   jkrflow::drag::BSO *bso_cache;   // per atom, source fix + BSO: the coefficients of its last phi
   int nsum;
   double total[3];                 // fluid force on the group this step (this rank)

@@ -494,21 +494,34 @@ void PairJKRRolling::read_restart(FILE *fp)
     }
 }
 
+// Settings: a negative version tag, then the values. Files written before the damping keyword
+// start with the (positive) stiffness reduction and hold three values: their damping was 2Ea.
+static constexpr double SETTINGS_VERSION = -2.0;
+
 void PairJKRRolling::write_restart_settings(FILE *fp)
 {
-  const double s[4] = {reduction, impact_velocity, min_steps, (double) damping_size_};
-  fwrite(s, sizeof(double), 4, fp);
+  const double s[5] = {SETTINGS_VERSION, reduction, impact_velocity, min_steps, (double) damping_size_};
+  fwrite(s, sizeof(double), 5, fp);
 }
 
 void PairJKRRolling::read_restart_settings(FILE *fp)
 {
-  double s[4];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 4, fp, nullptr, error);
-  MPI_Bcast(s, 4, MPI_DOUBLE, 0, world);
-  reduction = s[0];
-  impact_velocity = s[1];
-  min_steps = s[2];
-  damping_size_ = static_cast<jkrflow::damping::Size>((int) s[3]);
+  double s[5] = {0.0, 0.0, 0.0, 0.0, (double) jkrflow::damping::Size::contact};
+  if (comm->me == 0) {
+    utils::sfread(FLERR, s, sizeof(double), 1, fp, nullptr, error);
+    if (s[0] == SETTINGS_VERSION)
+      utils::sfread(FLERR, s + 1, sizeof(double), 4, fp, nullptr, error);
+    else if (s[0] > 0.0) {
+      s[1] = s[0];
+      utils::sfread(FLERR, s + 2, sizeof(double), 2, fp, nullptr, error);
+    } else
+      error->one(FLERR, "pair jkr/rolling: restart file settings of an unknown version {} (a newer jkrflow?)", s[0]);
+  }
+  MPI_Bcast(s, 5, MPI_DOUBLE, 0, world);
+  reduction = s[1];
+  impact_velocity = s[2];
+  min_steps = s[3];
+  damping_size_ = static_cast<jkrflow::damping::Size>((int) s[4]);
 }
 
 double PairJKRRolling::memory_usage()

@@ -49,7 +49,7 @@ void bcast_string(std::string &s, MPI_Comm local, double timeout)
 
 struct CommandMsg {
   std::int32_t cmd;
-  std::int32_t pad;
+  std::int32_t flags;   // bit 0: write the fields after this step
   std::int64_t step;
 };
 
@@ -103,17 +103,18 @@ const Domain &DemSession::setup(const Setup &s)
   return domain;
 }
 
-void DemSession::command(Command cmd, std::int64_t step)
+void DemSession::command(Command cmd, std::int64_t step, std::int32_t flags)
 {
   if (me != 0) return;
-  const CommandMsg m = {static_cast<std::int32_t>(cmd), 0, step};
+  const CommandMsg m = {static_cast<std::int32_t>(cmd), flags, step};
   send_root(&m, sizeof(m), MPI_BYTE, tag_command, inter, timeout, "a command");
 }
 
-void DemSession::exchange(Command cmd, std::int64_t step, const double *records, int n, std::vector<double> &samples)
+void DemSession::exchange(Command cmd, std::int64_t step, const double *records, int n, std::vector<double> &samples,
+                          bool write_after)
 {
   double t0 = MPI_Wtime();
-  command(cmd, step);
+  command(cmd, step, write_after ? 1 : 0);
   plan.build(router, records + p_x, n, particle_width);
   const int ncfd = router.ncfd();
   std::vector<double> send(std::size_t(plan.total()) * particle_width);
@@ -208,6 +209,7 @@ Command CfdSession::next(std::int64_t &step)
   bcast(&m, sizeof(m), MPI_BYTE, local, timeout, "a command");
   times.wait += MPI_Wtime() - t0;
   step = m.step;
+  flags = m.flags;
   if (m.cmd < 1 || m.cmd > 4) throw CouplingError("unknown command " + std::to_string(m.cmd) + " from the DEM side");
   return static_cast<Command>(m.cmd);
 }

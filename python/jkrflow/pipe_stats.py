@@ -43,32 +43,35 @@ def friction_velocity(gradient, R):
 
 def read_wall_shear(folder):
     """The area-averaged wall shear stress series of a surfaceFieldValue function object
-    (postProcessing/<name>/<start time>/surfaceFieldValue.dat, one folder per start of the solver):
-    (times, stress (n, 3)), sorted by time; where starts overlap (a restart) the later start's
-    values are kept."""
+    (postProcessing/<name>/<start time>/surfaceFieldValue*.dat, one folder per start of the
+    solver): (times, stress (n, 3)), sorted by time. A later start (a restart from an earlier
+    time) replaces every row of the earlier ones from its start time on."""
     rows = {}
-    for f in sorted(pathlib.Path(folder).glob("*/surfaceFieldValue.dat"), key=lambda f: float(f.parent.name)):
-        for line in f.read_text().splitlines():
-            if not line.strip() or line.startswith("#"):
-                continue
-            w = line.replace("(", " ").replace(")", " ").split()
-            rows[float(w[0])] = [float(x) for x in w[1:4]]
+    for d in sorted((d for d in pathlib.Path(folder).iterdir() if d.is_dir()), key=lambda d: float(d.name)):
+        start = float(d.name)
+        rows = {t: v for t, v in rows.items() if t < start}
+        for f in sorted(d.glob("surfaceFieldValue*.dat")):
+            for line in f.read_text().splitlines():
+                if not line.strip() or line.startswith("#"):
+                    continue
+                w = line.replace("(", " ").replace(")", " ").split()
+                rows[float(w[0])] = [float(x) for x in w[1:4]]
     t = np.array(sorted(rows))
     return t, np.array([rows[k] for k in t]).reshape(len(t), 3)
 
 
 def wall_friction_velocity(times, stress, t0=-np.inf, t1=np.inf, batches=10):
-    """u_tau = sqrt(<|tau_w,x|>) over t0 <= t <= t1 (tau_w kinematic, the x component: the flow's
-    direction) and its standard error from batch means (the window in `batches` equal parts; each
-    batch mean is taken as independent, so batches should be longer than the wall's correlation
-    time). Returns (u_tau, its standard error, samples in the window)."""
+    """u_tau = sqrt(|<tau_w,x>|) over t0 <= t <= t1 (tau_w kinematic, the x component: the flow's
+    direction; OpenFOAM's points against the flow) and its standard error from batch means (the
+    window in `batches` equal parts; each batch mean is taken as independent, so batches should be
+    longer than the wall's correlation time). Returns (u_tau, its standard error, samples)."""
     t = np.asarray(times)
-    tau = np.abs(np.asarray(stress)[:, 0])
+    tau = np.asarray(stress)[:, 0]
     sel = (t >= t0) & (t <= t1)
     n = int(sel.sum())
     if n == 0:
         return float("nan"), float("nan"), 0
-    mean = float(np.mean(tau[sel]))
+    mean = abs(float(np.mean(tau[sel])))
     u = np.sqrt(mean)
     nb = min(batches, n)
     means = [np.mean(b) for b in np.array_split(tau[sel], nb)]

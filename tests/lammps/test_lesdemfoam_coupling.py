@@ -92,7 +92,7 @@ boundaryField   { ".*" { type cyclic; } }
 
 
 def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple=None, les=False, nut=True,
-              ddt="backward"):
+              ddt="backward", props=""):
     # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors); ddt: the time
     # scheme (the case's, the pipe's, is backward)
     case = d / "case"
@@ -111,7 +111,7 @@ def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple
             (case / "0" / "nut").write_text(NUT)
     (case / "constant" / "demCouplingProperties").write_text(
         'FoamFile { version 2.0; format ascii; class dictionary; object demCouplingProperties; }\n'
-        f"momentumCoupling {coupling};\n")
+        f"momentumCoupling {coupling};\n{props}")
     u = (case / "0" / "U").read_text().replace("uniform (1 0 0)", f"uniform ({U[0]} {U[1]} {U[2]})")
     (case / "0" / "U").write_text(u)
     foam.run("blockMesh", case)
@@ -129,12 +129,14 @@ def atoms(spheres):
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
         prescribed=False, coupling="implicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True,
-        ddt="backward"):
+        ddt="backward", props="", forces=None):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt)
+        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt, props)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
+    if forces:
+        text = text.replace("drag stokes lift_shear no lift_rotation no torque no", forces)
     if channel:
         text = text.replace("boundary    p p p", "boundary    p f p")
     v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way,

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from jkrflow import foam, lammps
-from test_lesdemfoam_coupling import CASE, LESDEMFOAM, L, RHO_P, STRADDLING, atoms, make_case, thermo
+from test_lesdemfoam_coupling import CASE, CONVERGED, LESDEMFOAM, L, RHO_P, STRADDLING, atoms, make_case, thermo
 
 pytestmark = pytest.mark.skipif(not LESDEMFOAM, reason="lesDemFoam not built")
 
@@ -75,9 +75,16 @@ def lmp(d, text, spheres=(), velocity="", ncfd=1, nprocs=1, every=10, dt=1e-5, f
     return out, fin, np.atleast_2d(np.loadtxt(d / "case" / "jkrflow.dat"))
 
 
-def case(d, coupling="implicit", U=(0, 0, 0), control=None, **kw):
+FORCING = """FoamFile { version 2.0; format ascii; class dictionary; object fvOptions; }
+momentumSource { type meanVelocityForce; selectionMode all; fields (U); Ubar (0.2 0 0); }
+"""
+
+
+def case(d, coupling="implicit", U=(0, 0, 0), control=None, forcing=False, **kw):
     d.mkdir(parents=True, exist_ok=True)
     c = make_case(d, U, coupling=coupling, **kw)
+    if forcing:   # the pipe's driving: meanVelocityForce, whose gradient is state written with the fields
+        (c / "constant" / "fvOptions").write_text(FORCING)
     if control:
         cd = c / "system" / "controlDict"
         t = cd.read_text()
@@ -108,6 +115,22 @@ def test_volume_balance_is_exact_at_every_step_from_the_first(tmp_path):
     assert len(steps) == 20 and steps[0, 18] == 1
     assert np.all(np.abs(steps[:, 13]) * dt <= 1e-12 * vp), np.abs(steps[:, 13]).max() * dt / vp
     # p at the reference cell: 0 up to the p solver's tolerance (1e-12 on residuals of order 1)
+    assert np.all(np.abs(dat[:, 14]) < 1e-9), np.abs(dat[:, 14]).max()
+
+
+def test_floored_volume_is_spread_not_dumped_at_the_reference_cell(tmp_path):
+    # A sphere larger than its cell (d = 1.1 h) moving across cells with alphaMin = 0.5: alpha is
+    # floored where it holds more than half a cell, by amounts that change as it moves, so the
+    # volume the mesh holds changes: sum(ddt(alpha) V) is not zero (column 13). The pressure
+    # equation of the closed box then spreads that net rate over the volume, and p at the
+    # reference cell stays at its reference (an incompatible source would be dumped there).
+    h = L / 8
+    s = [(0.5 * h, 0.5 * h, 0.5 * h, 1.1 * h)]
+    case(tmp_path, props="alphaMin 0.5;\n")
+    out, _, dat = lmp(tmp_path, FRESH, s, velocity="velocity all set 0.4 0.1 0")
+    assert "floored to it" in out
+    steps = dat[dat[:, 18] > 0]
+    assert np.abs(steps[:, 13]).max() * 1e-4 > 1e-6 * particle_volume(s)
     assert np.all(np.abs(dat[:, 14]) < 1e-9), np.abs(dat[:, 14]).max()
 
 
@@ -149,6 +172,24 @@ def test_implicit_source_is_minus_the_particles_force_at_the_current_velocity(tm
         np.testing.assert_allclose(src, -dP, rtol=0, atol=1e-12 * np.abs(dP).max())
         n += 1
     assert n == 20
+
+
+def test_momentum_equation_takes_the_implicit_source(tmp_path):
+    # Euler and PIMPLE converged in each step, so that the fluid momentum of one time level is
+    # what the equations balance: rho_f sum(alpha U V) changes in each step by the pressure
+    # impulse on the particles' volume plus dt times the source at the step's end velocity,
+    # rho_f sum((S - K U^n+1) V) (1e-9 of the change). That end source differs from the start's
+    # (-sum F) by the implicit part K dt (U^n+1 - U^n): the first-order deficit, visible here.
+    case(tmp_path, ddt="Euler", pimple=CONVERGED)
+    _, _, dat = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0.2 0.1", run="run 100")
+    rows = dat[dat[:, 18] > 0]
+    assert len(rows) == 10
+    prev = dat[0]
+    for r in rows:
+        dPa, dI = r[6:9] - prev[6:9], r[9:12] - prev[9:12]
+        np.testing.assert_allclose(dPa - dI, 1e-4 * r[20:23], rtol=0, atol=1e-9 * np.abs(dPa).max())
+        assert np.abs(r[15:18] - r[20:23]).max() > 1e-4 * np.abs(r[15:18]).max()
+        prev = r
 
 
 def test_lift_reaches_the_fluid_in_its_own_direction(tmp_path):
@@ -212,17 +253,18 @@ def test_courant_number_above_the_limit_is_a_warning_naming_the_step(tmp_path):
 
 # --- coupled restart ----------------------------------------------------------------------------
 
-def split_and_unsplit(tmp_path, coupling, steps=100, split=50, after=20):
+def split_and_unsplit(tmp_path, coupling, steps=100, split=50, after=20, dt=1e-5, ncfd=1, forcing=False):
     """The same coupled run, unsplit and split by write_restart/read_restart at step `split`; the
     first part runs `after` steps past the restart, so that the case's latestTime is later than
     the restart and the solver must start from the restart's own time."""
     vel = "velocity all set 0.5 0.2 0.1"
-    case(tmp_path / "one", coupling=coupling)
-    _, one, dat1 = lmp(tmp_path / "one", FRESH, STRADDLING, velocity=vel, run=f"run {steps}")
-    case(tmp_path / "two", coupling=coupling)
+    kw = dict(dt=dt, ncfd=ncfd)
+    case(tmp_path / "one", coupling=coupling, ncfd=ncfd, forcing=forcing)
+    _, one, dat1 = lmp(tmp_path / "one", FRESH, STRADDLING, velocity=vel, run=f"run {steps}", **kw)
+    case(tmp_path / "two", coupling=coupling, ncfd=ncfd, forcing=forcing)
     lmp(tmp_path / "two", FRESH, STRADDLING, velocity=vel,
-        run=f"run {split}\nwrite_restart restart.{split}\nrun {after}")
-    out, two, dat2 = lmp(tmp_path / "two", RESTARTED, run=f"run {steps - split}", restart=f"restart.{split}")
+        run=f"run {split}\nwrite_restart restart.{split}\nrun {after}", **kw)
+    out, two, dat2 = lmp(tmp_path / "two", RESTARTED, run=f"run {steps - split}", restart=f"restart.{split}", **kw)
     return one, two, dat1, dat2, out
 
 
@@ -241,9 +283,14 @@ def test_coupled_restart_equals_the_unsplit_run(tmp_path):
     assert np.all(np.abs(restarted[:, 13]) * 1e-4 <= 1e-12 * particle_volume(STRADDLING))
 
 
-def test_coupled_restart_implicit(tmp_path):
-    # The same with the implicit exchange (its state is the same fields): within 1e-8.
-    one, two, _, _, _ = split_and_unsplit(tmp_path, "implicit")
+@pytest.mark.parametrize("coupling", ["explicit", "implicit"])
+def test_coupled_restart_of_a_driven_flow_on_two_cfd_ranks(tmp_path, coupling):
+    # The pipe's conditions for a restart: the flow driven by meanVelocityForce (its gradient is
+    # state written only at write times), 2 CFD ranks (decomposed case: the master picks the
+    # time folder for both), a CFD step of 1e-5/3 x 10 s whose time names (timePrecision 8) do
+    # not read back to the time exactly, and implicit exchange too: within 1e-8 as well.
+    one, two, _, _, out = split_and_unsplit(tmp_path, coupling, dt=1e-5 / 3, ncfd=2, forcing=True)
+    assert "starting from time" in out
     np.testing.assert_allclose(two[:, 1:4], one[:, 1:4], rtol=1e-8, atol=0)
     np.testing.assert_allclose(two[:, 4:7], one[:, 4:7], rtol=1e-8, atol=1e-12)
 
@@ -265,6 +312,9 @@ def test_restart_interval_not_a_multiple_of_every_is_a_named_error(tmp_path):
 
 
 def test_restart_whose_fluid_fields_are_missing_or_of_another_step_is_a_named_error(tmp_path):
+    # The solver looks for the time folder that records the restart's DEM step. One that records
+    # another step is not it (as if purged): a refused setup naming the step and time; the right
+    # step in a folder of another time: named too.
     case(tmp_path)
     out, _, _ = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0 0", run="run 50\nwrite_restart r.50")
     m = re.search(r"the solver wrote its fields at time ([0-9.eE+-]+) with step 50", out)
@@ -272,15 +322,25 @@ def test_restart_whose_fluid_fields_are_missing_or_of_another_step_is_a_named_er
     folder = [p for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name)
               and p.name != "0" and abs(float(p.name) - float(m.group(1))) < 1e-12][0]
     state = folder / "uniform" / "jkrflowCoupling"
-    state.write_text(state.read_text().replace('"50"', '"40"'))
+    text = state.read_text()
+    state.write_text(text.replace('"50"', '"40"'))
     with pytest.raises(RuntimeError) as err:
         lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
-    assert "were written at DEM step 40, but LAMMPS continues from its restart file at DEM step 50" in str(err.value)
-    import shutil
-    shutil.rmtree(folder)
+    assert "the fields written with the LAMMPS restart file (DEM step 50, CFD time 0.00050000000000000001) " \
+           "are not in the case" in str(err.value)
+    state.write_text(text)
+    folder.rename(folder.parent / "0.0007")
     with pytest.raises(RuntimeError) as err:
         lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
-    assert "(DEM step 50, CFD time" in str(err.value) and "are not in the case" in str(err.value)
+    assert "the time folder 0.0007 holds the fields of DEM step 50 but the LAMMPS restart file names CFD time " \
+           "0.00050000000000000001" in str(err.value)
+
+
+def test_coupled_run_starting_off_an_exchange_step_is_a_named_error(tmp_path):
+    case(tmp_path)
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, FRESH + "reset_timestep 55\n", STRADDLING, run="run 20")
+    assert "the coupled run starts at step 55, which is not a multiple of every 10" in str(err.value)
 
 
 # --- atoms and groups ---------------------------------------------------------------------------
@@ -329,10 +389,10 @@ def thermo3(d):
 # --- shutdown -----------------------------------------------------------------------------------
 
 def test_a_large_final_write_is_never_cut_short(tmp_path):
-    # 100^3 = 1M cells written in ASCII at 17 digits after LAMMPS's last step (U, U_0, p, phi,
-    # phi_0, alphaf, alphaf_0: about 0.4 GB). LAMMPS waits for the solver's acknowledgement of
-    # that write (up to the fix's timeout) before it disconnects, instead of giving it a fixed
-    # 30 s: every field file is complete and the solver reaches its end.
+    # 100^3 = 1M cells written in ASCII at 17 digits at LAMMPS's last step (U, U_0, p, phi,
+    # phi_0, alphaf, alphaf_0: about 0.3 GB). LAMMPS waits for that step's samples, and at the
+    # end for the solver's acknowledgement (up to the fix's timeout) before it disconnects,
+    # instead of giving it a fixed 30 s: every field file is complete and the solver ends.
     import shutil
     import time
     c = tmp_path / "case"
@@ -352,6 +412,6 @@ def test_a_large_final_write_is_never_cut_short(tmp_path):
         assert text.rstrip().endswith("// ************************************************************************* //"), name
         assert f"internalField   nonuniform List<{'vector' if name.startswith('U') else 'scalar'}>" in text \
             or "internalField   uniform" in text, name
-    m = re.search(r"the last fields \(time 0.0002\) written in ([0-9.eE+-]+) s", out)
+    m = re.search(r"the fields of time 0.0002 written \([^)]*\) in ([0-9.eE+-]+) s", out)
     assert m
     print(f"1M-cell coupled run: {wall:.1f} s, of which the final write {float(m.group(1)):.1f} s")

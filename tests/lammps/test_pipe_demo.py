@@ -29,3 +29,6 @@ def test_short_coupled_pipe_case_forms_agglomerates_and_writes_the_figures(tmp_p
     assert list(tmp_path.glob("*.png")), "jkrflow.plot wrote no figure"
     flow = json.loads((tmp_path / "flow_stats.json").read_text())
     assert len(flow["y_plus"]) > 5
+    # u_tau (and the printed Re_tau) from the wall shear stress of the coupled run's window
+    assert flow["u_tau_source"] == "the wall shear stress" and flow["wall_samples"] > 5
+    assert flow["window_t_plus"][1] == pytest.approx(0.6, rel=1e-6)   # the coupled run's end (UMean there)

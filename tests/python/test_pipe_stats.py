@@ -52,12 +52,13 @@ def test_wall_profile_recovers_a_prescribed_law_of_the_wall():
 
 
 def test_wall_shear_series_is_read_across_restarts_and_averaged_over_the_window(tmp_path):
-    # Two starts of the solver (the second from t = 2e-4, overlapping the first): the series is
-    # the first start's up to 2e-4 and the second's after; tau_w,x = -(u_tau^2 + a sin), so over
+    # Two starts of the solver (the second a restart from t = 2e-4 while the first ran to 3e-4,
+    # its times computed differently so that they are not bit-identical): the series is the
+    # first start's before 2e-4 and the second's from it; tau_w,x = -(u_tau^2 + a sin), so over
     # whole periods u_tau comes back exactly (1e-12) and the batch-mean error of a pure
     # oscillation over whole periods per batch is ~0.
     u_tau, a = 4.7, 3.0
-    for start, t in (("0", np.arange(1, 31) * 1e-5), ("0.0002", np.arange(21, 61) * 1e-5)):
+    for start, t in (("0", np.arange(1, 31) * 1e-5 * (1 + 1e-13)), ("0.0002", np.arange(20, 61) * 1e-5)):
         d = tmp_path / start
         d.mkdir()
         lines = ["# Region type : patch wall", "# Time          \tareaAverage(wallShearStress)"]
@@ -66,9 +67,10 @@ def test_wall_shear_series_is_read_across_restarts_and_averaged_over_the_window(
             lines.append(f"{ti!r}\t({tau!r} 1e-3 -2e-3)")
         (d / "surfaceFieldValue.dat").write_text("\n".join(lines) + "\n")
     t, tau = pipe_stats.read_wall_shear(tmp_path)
-    assert len(t) == 60 and np.all(np.diff(t) > 0)
-    assert tau[19, 0] == pytest.approx(-2 * (u_tau**2 + a * math.sin(2 * math.pi * 20 / 4)), rel=1e-12)  # first start
-    assert tau[20, 0] == pytest.approx(-(u_tau**2 + a * math.sin(2 * math.pi * 21 / 4)), rel=1e-12)       # second's
+    assert len(t) == 60 and np.all(np.diff(t) > 0)   # 19 of the first start, 41 of the second
+    assert tau[18, 0] == pytest.approx(-2 * (u_tau**2 + a * math.sin(2 * math.pi * 19 / 4 * (1 + 1e-13))),
+                                       rel=1e-12)                                        # the first start's
+    assert tau[19, 0] == pytest.approx(-(u_tau**2 + a * math.sin(2 * math.pi * 20 / 4)), rel=1e-12)  # second's
     u, err, n = pipe_stats.wall_friction_velocity(t, tau, 20.5e-5, 60.5e-5, batches=10)
     assert n == 40
     assert u == pytest.approx(u_tau, rel=1e-12)

@@ -11,6 +11,8 @@
 // where particles moved, and without this term a uniform U would not stay uniform. The operator is
 // then alpha DU/Dt, which conserves momentum up to sum(U (ddt(alpha) + div(alphaPhi)) V) per step:
 // U times the change of the particle volume since the flux was made (zero for a frozen bed).
+// constant/demCouplingProperties continuityCorrection no leaves it out (bench/momentum_budget.py
+// compares the two).
 const volScalarField alphaNuEff("alphaNuEff", alpha*turbulence->nuEff());
 
 tmp<fvVectorMatrix> tUEqn
@@ -26,7 +28,7 @@ tmp<fvVectorMatrix> tUEqn
   - fvm::Sp(particleK, U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
-if (alphaVaries)
+if (continuityCorrection)
 {
     UEqn -= fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U);
 }

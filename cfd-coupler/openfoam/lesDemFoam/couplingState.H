@@ -32,4 +32,6 @@ auto recordDemStep = [&couplingState](std::int64_t demStep)
             << ": the flow and alpha_f start from the earlier particles' (start from a single-phase time"
             << " for a new run)" << endl;
     }
+    // One verdict for all CFD ranks: the first reason any of them found.
+    startError = jkrflowFirstError(startError);
 }

@@ -1,44 +1,65 @@
-// The Time of the run. Standalone it is the case's own. Coupled, it is built from the case's
-// controlDict with two changes:
-//   deltaT = N dt_DEM, the coupled step, so that the "previous step" the backward scheme takes at
-//     the first step (OpenFOAM's saved deltaT) is the coupled one and not the controlDict's;
-//   when LAMMPS continues a coupled run from a restart file, startFrom startTime at the time this
-//     solver wrote with that restart file (setup.cfd_time): latestTime may be later (the run went
-//     on after the restart was written) and would not match the particles. A missing time
-//     (purged, removed) is the reason the setup is refused (startError).
+// The Time of the run: the case's own (controlDict startFrom, typically latestTime), except when
+// LAMMPS continues a coupled run from a restart file. Then the run starts from the time folder
+// this solver wrote with that restart file: the one whose uniform/jkrflowCoupling records the
+// restart's DEM step (latestTime may be later: the run went on after the restart was written),
+// and the Time is built from the case's controlDict with startFrom startTime there and
+// deltaT = N dt_DEM, so that backward's first "previous step" is the coupled step. The master
+// picks the folder for every rank; a missing one (removed, or purged: purgeWrite) is the reason
+// the setup is refused (startError, the first of any rank's).
 std::string startError;
 autoPtr<Foam::Time> runTimePtr;
-if (coupled)
+if (coupled && setup.restarted)
 {
-    dictionary control(IFstream(args.rootPath()/args.globalCaseName()/"system"/Foam::Time::controlDictName)());
-    control.set("deltaT", setup.steps_per_exchange*setup.dt_dem);
-    if (setup.restarted)
+    word found;
+    if (Pstream::master())
     {
         const instantList times = Foam::Time::findTimes(args.path());
-        const scalar tol = 1e-9*setup.steps_per_exchange*setup.dt_dem;
-        word found;
+        scalar best = GREAT;
         forAll(times, i)
         {
-            if (mag(times[i].value() - setup.cfd_time) <= tol) found = times[i].name();
+            const fileName state = args.path()/times[i].name()/"uniform"/"jkrflowCoupling";
+            if (!isFile(state)) continue;
+            IFstream is(state);
+            const dictionary d(is);
+            Foam::string written;
+            if (!d.readIfPresent("demStep", written) || std::stoll(written) != setup.step) continue;
+            const scalar off = mag(times[i].value() - setup.cfd_time);
+            if (off < best)
+            {
+                best = off;
+                found = times[i].name();
+            }
         }
-        if (found.empty())
+        if (!found.empty() && best > 0.5*setup.steps_per_exchange*setup.dt_dem)
         {
-            startError = "the fields written with the LAMMPS restart file (DEM step " + std::to_string(setup.step)
-                + ", CFD time " + std::to_string(setup.cfd_time) + ") are not in the case " + args.path()
-                + " (removed, or purged: purgeWrite in system/controlDict)";
-        }
-        else
-        {
-            Info<< "jkrflow coupling: LAMMPS continues from its restart file at DEM step " << label(setup.step)
-                << ": starting from time " << found << " (not the case's startFrom)" << nl << endl;
-            control.set("startFrom", word("startTime"));
-            control.set("startTime", readScalar(IStringStream(found)()));
+            startError = "the time folder " + found + " holds the fields of DEM step " + std::to_string(setup.step)
+                + " but the LAMMPS restart file names CFD time " + jkrflowNumber(setup.cfd_time);
         }
     }
-    Info<< "Create time\n" << endl;
-    runTimePtr.reset(new Foam::Time(control, args.rootPath(), args.caseName()));
+    Pstream::scatter(found);
+    if (found.empty())
+    {
+        startError = "the fields written with the LAMMPS restart file (DEM step " + std::to_string(setup.step)
+            + ", CFD time " + jkrflowNumber(setup.cfd_time) + ") are not in the case " + args.path()
+            + " (removed, or purged: purgeWrite in system/controlDict)";
+    }
+    else
+    {
+        Info<< "jkrflow coupling: LAMMPS continues from its restart file at DEM step " << label(setup.step)
+            << ": starting from time " << found << " (not the case's startFrom)" << nl << endl;
+        dictionary control(IFstream(args.rootPath()/args.globalCaseName()/"system"/Foam::Time::controlDictName)());
+        control.set("startFrom", word("startTime"));
+        control.set("startTime", readScalar(IStringStream(found)()));
+        control.set("deltaT", setup.steps_per_exchange*setup.dt_dem);
+        Info<< "Create time\n" << endl;
+        runTimePtr.reset(new Foam::Time(control, args.rootPath(), args.caseName()));
+        // The folder's own name (OpenFOAM formats the start time before it reads timePrecision and
+        // may miss a folder whose name has fewer digits than the value), and the exact time the
+        // solver had when it wrote it (the name may have fewer digits than that).
+        runTimePtr->setTime(instant(setup.cfd_time, found), runTimePtr->timeIndex());
+    }
 }
-else
+if (!runTimePtr.valid())
 {
     Info<< "Create time\n" << endl;
     runTimePtr.reset(new Foam::Time(Foam::Time::controlDictName, args));

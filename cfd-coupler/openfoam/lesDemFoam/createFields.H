@@ -34,8 +34,10 @@ volScalarField alpha
 // alpha's time levels hold particles (read from the start time, or set at the first exchange)
 bool alphaHistory = alpha.nOldTimes() > 0;
 alpha.oldTime().oldTime();
-// alpha changes in time and space (two-way coupling: set once the setup is known)
+// alpha changes in time and space (two-way coupling: set once the setup is known), and the
+// momentum predictor takes the continuity residual off its operator (UEqn.H)
 bool alphaVaries = false;
+bool continuityCorrection = false;
 
 // The fluid's volume flux alpha_f phi (phi is the flux of U)
 surfaceScalarField alphaPhi

@@ -56,6 +56,31 @@ const std::vector<Foam::vector> offsets = subPointOffsets();
 } // namespace
 
 
+std::string Foam::jkrflowFirstError(const std::string& mine)
+{
+    int n = int(mine.size()), nprocs = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    std::vector<int> sizes(nprocs), displs(nprocs, 0);
+    MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + sizes[p - 1];
+    std::string all(std::size_t(displs[nprocs - 1] + sizes[nprocs - 1]), ' ');
+    MPI_Allgatherv(mine.data(), n, MPI_CHAR, &all[0], sizes.data(), displs.data(), MPI_CHAR, MPI_COMM_WORLD);
+    for (int p = 0; p < nprocs; p++)
+    {
+        if (sizes[p] > 0) return all.substr(std::size_t(displs[p]), std::size_t(sizes[p]));
+    }
+    return std::string();
+}
+
+
+std::string Foam::jkrflowNumber(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return buf;
+}
+
+
 Foam::demCoupling::demCoupling
 (
     const fvMesh& mesh,
@@ -90,6 +115,7 @@ Foam::demCoupling::demCoupling
         dimensionedScalar("zero", dimensionSet(1, -3, -1, 0, 0), 0.0)
     ),
     implicit_(true),
+    continuityCorrection_(true),
     alphaMin_(0.05)
 {
     IOdictionary props
@@ -104,6 +130,9 @@ Foam::demCoupling::demCoupling
     }
     implicit_ = coupling == "implicit";
     alphaMin_ = props.lookupOrDefault<scalar>("alphaMin", 0.05);
+    continuityCorrection_ = props.lookupOrDefault<Switch>("continuityCorrection", true);
+    Info<< "demCouplingProperties: momentumCoupling " << coupling << "; alphaMin " << alphaMin_
+        << "; continuityCorrection " << Switch(continuityCorrection_) << nl << endl;
 
     // The case must be the DEM side's: its viscosity, and a mesh that fills the DEM box along the
     // periodic directions (the cyclic patches are the box's periodic faces).

@@ -33,6 +33,12 @@ SourceFiles
 namespace Foam
 {
 
+//- The first non-empty of the messages of all ranks of MPI_COMM_WORLD (collective)
+std::string jkrflowFirstError(const std::string& mine);
+
+//- A number with all its digits (17 significant)
+std::string jkrflowNumber(double x);
+
 class demCoupling
 {
     const fvMesh& mesh_;
@@ -67,6 +73,9 @@ class demCoupling
     //  stable for any CFD step; momentum is conserved to K (U^n+1 - U^n) dt per step
     bool implicit_;
     mutable bool warnedExplicit_ = false;
+
+    //- Take the continuity residual off the momentum predictor (continuityCorrection, UEqn.H)
+    bool continuityCorrection_;
 
     //- The pressure impulse on the particles' volume so far (addPressureImpulse)
     Foam::vector pressureImpulse_ = Foam::vector::zero;
@@ -104,6 +113,7 @@ public:
     );
 
     const jkrflow::coupler::Setup& setup() const { return setup_; }
+    bool continuityCorrection() const { return continuityCorrection_; }
     const volScalarField& alpha() const { return alpha_; }
     scalar rhoF() const { return setup_.rho_f; }
 

@@ -103,6 +103,7 @@ int main(int argc, char *argv[])
         demCoupling coupling(mesh, nu, *session, setup, startError);
         const bool twoWay = setup.two_way;
         alphaVaries = twoWay;
+        continuityCorrection = twoWay && coupling.continuityCorrection();
         // alpha's stored levels are this run's only if the DEM side continues the run they were
         // written with; otherwise (a fresh DEM start) they are set at the first exchange.
         alphaHistory = alphaHistory && twoWay && setup.restarted;
@@ -126,6 +127,7 @@ int main(int argc, char *argv[])
         const std::int64_t step0 = setup.step;
         label steps = 0;
         scalar CoWarned = 0;
+        label lastWritten = -1;   // the time index last written
 
         Info<< "\nStarting the coupled time loop\n" << endl;
         // The loop does not go through Time::run(), which drives the function objects (field
@@ -141,9 +143,15 @@ int main(int argc, char *argv[])
                 if (cmd == jkrflow::coupler::Command::stop) break;
                 if (cmd == jkrflow::coupler::Command::write)
                 {
-                    // LAMMPS writes a restart file: the fields of this time go with it
-                    recordDemStep(step);
-                    runTime.writeNow();
+                    // LAMMPS writes a restart file: the fields of this time go with it (written
+                    // already if LAMMPS asked for that with the step)
+                    if (lastWritten != runTime.timeIndex())
+                    {
+                        recordDemStep(step);
+                        runTime.writeNow();
+                        lastWritten = runTime.timeIndex();
+                    }
+                    MPI_Barrier(MPI_COMM_WORLD);   // every CFD rank has written
                     session->send_ack(runTime.value(), step);
                     continue;
                 }
@@ -152,12 +160,17 @@ int main(int argc, char *argv[])
                 const bool advance = cmd == jkrflow::coupler::Command::step;
                 if (advance)
                 {
+                    // LAMMPS asks for the fields after this step (its run ends, or a restart file
+                    // is written): the step becomes a write time, so that everything written only
+                    // at write times is written with it (meanVelocityForce's gradient, the
+                    // function objects' averages).
+                    if (session->write_requested()) runTime.writeOnce();
                     ++runTime;
                     ++steps;
                     if (step != step0 + steps*setup.steps_per_exchange || runTime.deltaTValue() != dtCfd)
                     {
                         FatalErrorInFunction
-                            << "the fluid's clock left the DEM side's: CFD step " << steps << " (time "
+                            << "the fluid's steps left the DEM side's: CFD step " << steps << " (time "
                             << runTime.value() << ", step " << runTime.deltaTValue() << ") at DEM step "
                             << label(step) << ", expected DEM step " << label(step0 + steps*setup.steps_per_exchange)
                             << " and a step of " << dtCfd << exit(FatalError);
@@ -172,24 +185,40 @@ int main(int argc, char *argv[])
                     if (!alphaHistory)
                     {
                         // The particles were there before this start: ddt(alpha) starts at zero
-                        // instead of taking them as created in one step (backward: 0.5 phi/dt).
+                        // instead of taking them as created in one step (backward: 0.5 phi/dt),
+                        // and the fluid's flux carries them.
                         alpha.oldTime() = alpha;
                         alpha.oldTime().oldTime() = alpha;
+                        alphaPhi = fvc::interpolate(alpha)*phi;
                         alphaHistory = true;
                     }
                 }
                 // jkrflow.dat's columns after demCoupling::log's: sum(ddt(alpha) V), p at pRefCell,
-                // the particles' source at U^n (3), CFD steps of this start, max K dt
-                std::vector<double> extra(7, 0.0);
+                // the particles' source at U^n (3), CFD steps of this start, max K dt, the source
+                // at U^n+1 (3: what the momentum equation took)
+                std::vector<double> extra(10, 0.0);
                 if (advance)
                 {
                     coupling.sources(U, particleSource, particleK);
                     const Foam::vector src = coupling.sourceAt(U, particleSource, particleK);
                     const double t0 = MPI_Wtime();
                     #include "fluidStep.H"
+                    const Foam::vector srcEnd = coupling.sourceAt(U, particleSource, particleK);
+                    for (int d = 0; d < 3; d++) extra[7 + d] = srcEnd[d];
                     if (twoWay) coupling.addPressureImpulse(alpha, p);
                     recordDemStep(step);
+                    // Written when LAMMPS asks (the last step of its run, a restart file) or at the
+                    // controlDict's write times; the function objects then write their output of
+                    // this step too (field averages at the end of a run).
+                    const double tw = MPI_Wtime();
                     runTime.write();
+                    if (runTime.writeTime())
+                    {
+                        lastWritten = runTime.timeIndex();
+                        Info<< "jkrflow coupling: the fields of time " << runTime.timeName() << " written"
+                            << (session->write_requested() ? " (LAMMPS's run end or restart file)" : "")
+                            << " in " << MPI_Wtime() - tw << " s" << endl;
+                    }
                     runTime.functionObjects().execute();
                     tSolve += MPI_Wtime() - t0;
                     runTime.printExecutionTime(Info);
@@ -215,13 +244,17 @@ int main(int argc, char *argv[])
                 coupling.log(step, U, extra);
             }
             runTime.functionObjects().end();
-            recordDemStep(step0 + steps*setup.steps_per_exchange);
-            const double tw = MPI_Wtime();
-            runTime.writeNow();
-            Info<< "jkrflow coupling: the last fields (time " << runTime.timeName() << ") written in "
-                << MPI_Wtime() - tw << " s" << endl;
+            if (lastWritten != runTime.timeIndex())
+            {
+                recordDemStep(step0 + steps*setup.steps_per_exchange);
+                const double tw = MPI_Wtime();
+                runTime.writeNow();
+                Info<< "jkrflow coupling: the fields of time " << runTime.timeName()
+                    << " written (the end) in " << MPI_Wtime() - tw << " s" << endl;
+            }
             coupling.writeTimings(tSolve);
-            // The fields are on disk: LAMMPS may disconnect now.
+            // The fields are on disk on every CFD rank: LAMMPS may disconnect now.
+            MPI_Barrier(MPI_COMM_WORLD);
             session->send_ack(runTime.value(), step0 + steps*setup.steps_per_exchange);
         }
         catch (const std::exception& e)

@@ -3,7 +3,10 @@
 //            has them); CFD root -> DEM root: Domain (its verdict, its fluid properties and every
 //            CFD rank's sub-domain bounding box), shared with every rank of each side.
 //   sample   (at the first step) and step (every N DEM steps): a Command from DEM root to CFD
-//            root, then the particles (routed, Router) and back one sample per particle copy.
+//            root, then the particles (routed, Router) and back one sample per particle copy. A
+//            step may ask the CFD side to write its fields after it (the last step of a LAMMPS
+//            run, a step with a restart file), so that they are written with the function
+//            objects' output of that step.
 //   write    a Command (the DEM side writes a restart file): the CFD side writes its fields now, with
 //            the DEM step, and answers an Ack (its time) once they are on disk.
 //   stop     a Command; the CFD side writes its last fields, answers an Ack, and both disconnect.
@@ -80,8 +83,10 @@ class DemSession {
 
   /// Collective: one exchange. `records` holds n particle records (particle_width each, no
   /// shift applied); `samples` receives n samples (sample_width each; s_found 0 when no CFD rank
-  /// holds the particle). cmd is Command::sample (no fluid step) or Command::step.
-  void exchange(Command cmd, std::int64_t step, const double *records, int n, std::vector<double> &samples);
+  /// holds the particle). cmd is Command::sample (no fluid step) or Command::step; write_after: the
+  /// CFD side writes its fields after this step.
+  void exchange(Command cmd, std::int64_t step, const double *records, int n, std::vector<double> &samples,
+                bool write_after = false);
 
   /// Collective: the CFD side writes its fields now (with this DEM step); returns its Ack once they
   /// are on disk (the wait is the session's timeout).
@@ -103,7 +108,7 @@ class DemSession {
   SendPlan plan;
   Timings times;
   bool stopped = false;
-  void command(Command cmd, std::int64_t step);
+  void command(Command cmd, std::int64_t step, std::int32_t flags = 0);
 };
 
 class CfdSession {
@@ -118,6 +123,8 @@ class CfdSession {
 
   /// Collective: wait for the next command (and its step number).
   Command next(std::int64_t &step);
+  /// The last step command asked for the fields to be written after it.
+  bool write_requested() const { return (flags & 1) != 0; }
   /// Collective: the particle records sent to this rank (particle_width each; positions already
   /// shifted into this rank's box), and after the fluid work the samples for them, in order.
   const std::vector<double> &receive_particles();
@@ -134,6 +141,7 @@ class CfdSession {
   std::vector<double> records;
   std::vector<int> counts;   // doubles received from each DEM rank
   Timings times;
+  std::int32_t flags = 0;    // of the last command
 };
 
 }  // namespace coupler
