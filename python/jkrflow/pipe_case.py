@@ -224,7 +224,7 @@ endTime         {(spinup_plus + average_plus) * tau_e!r};   // standalone only (
 deltaT          {dt!r};
 writeControl    adjustableRunTime;
 writeInterval   {write_plus * tau_e!r};   // t+ = {write_plus}
-purgeWrite      2;              // keeps the last 2 writes: a LAMMPS restart file needs the fields written with it
+purgeWrite      0;              // keep every write: a LAMMPS restart file needs the fields written with it (N > 0 keeps the last N)
 writeFormat     ascii;
 writePrecision  12;
 writeCompression off;

@@ -9,6 +9,7 @@ and the centreline autocorrelation rho(s) with its integral time scale tau_L = i
 """
 import argparse
 import json
+import math
 import pathlib
 import re
 
@@ -79,11 +80,25 @@ def wall_friction_velocity(times, stress, t0=-np.inf, t1=np.inf, batches=10):
     return float(u), err / (2 * u), n   # d sqrt(x) = dx / (2 sqrt(x))
 
 
-def wall_profile(centres, u_mean, R, u_tau, nu, nbins=40):
-    """U+(y+) averaged over cells in bins of y = R - r (log-spaced in y+ from the wall cells to
-    the centre): returns (y+, U+, cells per bin) for the non-empty bins."""
+def wall_distance(centres, R, n_theta=None, theta0=math.pi / 4):
+    """Distance of points from the pipe wall: R - r for a round wall, or, for the O-grid's faceted
+    wall (n_theta planar faces between wall points at theta0 + 2 pi j/n_theta, jkrflow.pipe_mesh),
+    the distance to the plane of the facet the point faces: R cos(pi/n) - r cos(theta - theta_c).
+    The facets lie up to R (pi/n)^2/2 inside the circle, a tenth of the first cell's height at
+    wall resolution."""
     r = np.hypot(centres[:, 1], centres[:, 2])
-    yp = (R - r) * u_tau / nu
+    if not n_theta:
+        return R - r
+    theta = np.arctan2(centres[:, 2], centres[:, 1])
+    step = 2 * math.pi / n_theta
+    centre = theta0 + (np.floor((theta - theta0) / step) + 0.5) * step
+    return R * math.cos(math.pi / n_theta) - r * np.cos(theta - centre)
+
+
+def wall_profile(centres, u_mean, R, u_tau, nu, nbins=40, n_theta=None):
+    """U+(y+) averaged over cells in bins of y, the wall distance (wall_distance; log-spaced in y+
+    from the wall cells to the centre): returns (y+, U+, cells per bin) for the non-empty bins."""
+    yp = wall_distance(centres, R, n_theta) * u_tau / nu
     edges = np.geomspace(max(yp.min(), 1e-3) * 0.999, yp.max() * 1.001, nbins + 1)
     k = np.clip(np.searchsorted(edges, yp) - 1, 0, nbins - 1)
     count = np.bincount(k, minlength=nbins)
@@ -182,7 +197,8 @@ def main(argv=None):
     else:
         u_tau, u_tau_err, n_wall = u_tau_gradient, float("nan"), 0
         source = "the mean pressure gradient (the case has no wallShear series)"
-    yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"])
+    n_theta = json.loads((case / "params.json").read_text()).get("mesh", {}).get("n_theta")
+    yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"], n_theta=n_theta)
     re_tau = u_tau * p["R"] / p["nu_f"]
     band = (yp > 30) & (yp < 0.3 * re_tau)   # the log region the issue checks U+ in
     law_err = float(np.max(np.abs(up[band] / law_of_the_wall(yp[band]) - 1))) if band.any() else float("nan")

@@ -75,3 +75,19 @@ def test_wall_shear_series_is_read_across_restarts_and_averaged_over_the_window(
     assert n == 40
     assert u == pytest.approx(u_tau, rel=1e-12)
     assert err < 1e-12
+
+
+def test_wall_distance_to_the_faceted_wall_of_the_o_grid():
+    # A point d inside the middle of a facet is d from its plane (the plane is R cos(pi/n) from
+    # the axis); a wall point (a facet's end, on the circle) is at 0; without n_theta it is R - r.
+    R, n = 1e-3, 96
+    step = 2 * math.pi / n
+    tc = math.pi / 4 + 7.5 * step            # the middle of facet 7
+    d = 3e-6
+    rm = R * math.cos(math.pi / n) - d
+    pts = np.array([[0.0, rm * math.cos(tc), rm * math.sin(tc)],
+                    [0.0, R * math.cos(math.pi / 4 + 3 * step), R * math.sin(math.pi / 4 + 3 * step)]])
+    y = pipe_stats.wall_distance(pts, R, n)
+    assert y[0] == pytest.approx(d, rel=1e-9)
+    assert abs(y[1]) < 1e-15
+    assert pipe_stats.wall_distance(pts, R)[0] == pytest.approx(R - rm, rel=1e-12)
