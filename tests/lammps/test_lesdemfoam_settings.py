@@ -80,11 +80,23 @@ momentumSource { type meanVelocityForce; selectionMode all; fields (U); Ubar (0.
 """
 
 
-def case(d, coupling="implicit", U=(0, 0, 0), control=None, forcing=False, **kw):
+def case(d, coupling="implicit", U=(0, 0, 0), control=None, forcing=False, spinup=False, **kw):
+    """The periodic box case in d/case. spinup: first a standalone single-phase run of 5 steps (as
+    the pipe's spin-up), so that the coupled run starts from latestTime = that run's last time,
+    with its time index (5: backward is second order from the first coupled step, where v1912
+    takes Euler for time indices below 2) and its U_0."""
     d.mkdir(parents=True, exist_ok=True)
     c = make_case(d, U, coupling=coupling, **kw)
     if forcing:   # the pipe's driving: meanVelocityForce, whose gradient is state written with the fields
         (c / "constant" / "fvOptions").write_text(FORCING)
+    if spinup:
+        cd = c / "system" / "controlDict"
+        t = cd.read_text()
+        cd.write_text(re.sub(r"^endTime\s+[^;]*;", "endTime 5e-6;", re.sub(r"^writeInterval\s+[^;]*;",
+                                                                           "writeInterval 5;", t, flags=re.M), flags=re.M))
+        foam.run(LESDEMFOAM, c)
+        cd.write_text(t)
+        assert (c / "5e-06" / "U_0").exists()
     if control:
         cd = c / "system" / "controlDict"
         t = cd.read_text()
@@ -107,12 +119,13 @@ def test_volume_balance_is_exact_at_every_step_from_the_first(tmp_path):
     # does not change, so sum(ddt(alpha) V) dt = 0 at every CFD step, the first included (to 1e-12
     # of the particle volume). With alpha's old levels left at 1 the first backward step would
     # see 0.5 V_p of created particle volume. The pressure at the reference cell stays what the
-    # pressure equation's reference sets (0): an incompatible source would be dumped there.
-    case(tmp_path)
+    # pressure equation's reference sets (0): an incompatible source would be dumped there. From
+    # a spun-up time, as the pipe (a start at time index 0 takes Euler for the first step).
+    case(tmp_path, spinup=True)
     _, _, dat = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0.2 0.1")
     vp, dt = particle_volume(STRADDLING), 10 * 1e-5
     steps = dat[dat[:, 18] > 0]
-    assert len(steps) == 20 and steps[0, 18] == 1
+    assert len(steps) == 20 and steps[0, 18] == 1 and steps[0, 1] == pytest.approx(5e-6 + 1e-4, rel=1e-12)
     assert np.all(np.abs(steps[:, 13]) * dt <= 1e-12 * vp), np.abs(steps[:, 13]).max() * dt / vp
     # p at the reference cell: 0 up to the p solver's tolerance (1e-12 on residuals of order 1)
     assert np.all(np.abs(dat[:, 14]) < 1e-9), np.abs(dat[:, 14]).max()
@@ -126,7 +139,7 @@ def test_floored_volume_is_spread_not_dumped_at_the_reference_cell(tmp_path):
     # reference cell stays at its reference (an incompatible source would be dumped there).
     h = L / 8
     s = [(0.5 * h, 0.5 * h, 0.5 * h, 1.1 * h)]
-    case(tmp_path, props="alphaMin 0.5;\n")
+    case(tmp_path, props="alphaMin 0.5;\n", spinup=True)
     out, _, dat = lmp(tmp_path, FRESH, s, velocity="velocity all set 0.4 0.1 0")
     assert "floored to it" in out
     steps = dat[dat[:, 18] > 0]
@@ -143,12 +156,13 @@ def test_uniform_flow_through_a_frozen_bed_stays_uniform(tmp_path):
     h = L / 8
     d = (6 * 0.3 / math.pi) ** (1 / 3) * h
     bed = [((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h, d) for i in range(8) for j in range(0, 8, 2) for k in range(8)]
-    case(tmp_path, U=(1, 0, 0.5))
+    case(tmp_path, U=(1, 0, 0.5), spinup=True)
     _, _, dat = lmp(tmp_path, FRESH, bed, forces="drag none lift_shear no lift_rotation no torque no",
                     integrate="", run="run 200")
     assert np.allclose(dat[:, 2], particle_volume(bed), rtol=1e-12, atol=0)
     last = sorted((p for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name) and p.name != "0"),
                   key=lambda p: float(p.name))[-1]
+    assert float(last.name) == pytest.approx(5e-6 + 200 * 1e-5, rel=1e-9)
     U = foam.read_vector_field(last / "U")
     alpha = foam.read_scalar_field(last / "alphaf")
     assert alpha.min() == pytest.approx(0.7, rel=1e-12, abs=0) and alpha.max() == 1.0
