@@ -11,7 +11,7 @@ fluid solver's iterations.
        max over the exchanges of |P_p + rho_f sum(alpha_f U V) - pressure impulse - P_0| / |P_0|
    is what the pressure-velocity splitting, and the correction's U (ddt(alpha) + div(alpha phi)),
    leave.
-2. Uniformity: 200 random spheres (phi = 0.05) carried by the uniform stream U0 = 1 m/s at its own
+2. Uniformity: 216 spheres on a jittered lattice (phi = 0.05) carried by the uniform stream U0 = 1 m/s at its own
    velocity, without fluid forces, at the pipe case's settings (backward, PISO 2): the largest
    |U - U0|/U0 after 20 CFD steps. Uniform flow is the exact solution; what is left is the
    predictor's inconsistency with the particles' moving volume.
@@ -54,8 +54,11 @@ def main():
     variants.append(("PIMPLE to 1e-13 (<= 50 outer)", scene.CONVERGED))
     rows = []
     rng = np.random.default_rng(7)
-    d_bed = (6 * 0.05 / np.pi / 200) ** (1 / 3) * scene.L
-    bed = [tuple(rng.random(3) * scene.L) + (d_bed,) for _ in range(200)]
+    n = 6                                    # a jittered 6^3 lattice: no two spheres touch
+    d_bed = (6 * 0.05 / np.pi / n**3) ** (1 / 3) * scene.L
+    hl = scene.L / n
+    bed = [tuple((np.array([i, j, k]) + 0.5 + 0.3 * (rng.random(3) - 0.5)) * hl) + (d_bed,)
+           for i in range(n) for j in range(n) for k in range(n)]
     with tempfile.TemporaryDirectory() as tmp:
         for corr in ("yes", "no"):
             props = f"continuityCorrection {corr};\n"
@@ -83,7 +86,7 @@ def main():
             "Explicit exchange, Euler, the straddling scene:\n\n"
             "| continuityCorrection | fluid solver | budget error / P0 | fluid momentum taken / P0 | run [s] |\n"
             "|---|---|---|---|---|\n" + "\n".join(rows) + "\n\n"
-            "A random bed (phi = 0.05) carried by the uniform stream, backward, PISO 2, 20 CFD steps:\n\n"
+            "A jittered bed (phi = 0.05) carried by the uniform stream, backward, PISO 2, 20 CFD steps:\n\n"
             "| continuityCorrection | max |U - U0| / U0 |\n|---|---|\n" + "\n".join(uni) + "\n")
     (out / "momentum_budget.md").write_text(text)
     print(f"wrote {out / 'momentum_budget.md'}")
