@@ -16,23 +16,12 @@ import numpy as np
 import pytest
 
 from jkrflow import foam, lammps
-from test_lesdemfoam_coupling import CASE, CONVERGED, LESDEMFOAM, L, RHO_P, STRADDLING, atoms, make_case, thermo
+from test_lesdemfoam_coupling import CASE, CONVERGED, INPUT, LESDEMFOAM, L, RHO_P, STRADDLING, atoms, make_case
 
 pytestmark = pytest.mark.skipif(not LESDEMFOAM, reason="lesDemFoam not built")
 
-FRESH = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-processors  ${px} 1 1
-boundary    p p p
-region      box block 0 1e-3 0 1e-3 0 1e-3
-create_box  1 box
-${atoms}
-set         type 1 density ${rho_p}
-pair_style  jkr/rolling
+# The coupling tests' input up to the particles (plugin, box, atoms, density), then the contact law.
+FRESH = INPUT[:INPUT.index("neighbor")] + """pair_style  jkr/rolling
 pair_coeff  * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.0
 """
 RESTARTED = """
