@@ -273,8 +273,8 @@ void FixCfdCouple::setup_pre_force(int)
                "they would feel no fluid (give both fixes the same group)", all, fluid->id,
                group->names[fluid->igroup], id, group->names[igroup]);
   }
-  if (session && last_exchange >= 0 && update->ntimestep < last_exchange)
-    error->all(FLERR, "fix cfd/couple: the step went back from {} (the last exchange) to {} while coupled "
+  if (session && last_exchange >= 0 && (update->ntimestep < last_exchange || update->ntimestep >= last_exchange + nevery))
+    error->all(FLERR, "fix cfd/couple: the step jumped from {} (the last exchange) to {} while coupled "
                "(reset_timestep?): the fluid's steps follow the DEM steps", last_exchange, update->ntimestep);
   if (!session) {
     start();

@@ -473,17 +473,20 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 void FixFluidForce::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const int n = 2 * sizeof(double);   // in bytes
-  const double v[2] = {double(nsum), computed ? 1.0 : 0.0};
+  // One value: the step count, as -(count + 1) when no force was ever computed (then the file
+  // holds none to reuse).
+  const int n = sizeof(double);   // in bytes
+  const double v = computed ? double(nsum) : -double(nsum + 1);
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(v, sizeof(double), 2, fp);
+  fwrite(&v, sizeof(double), 1, fp);
 }
 
 void FixFluidForce::restart(char *buf)
 {
-  const double *v = reinterpret_cast<double *>(buf);
-  nsum = static_cast<int>(v[0]);
-  restored = v[1] != 0.0;   // a file written before any force was computed holds none: compute it
+  const double v = reinterpret_cast<double *>(buf)[0];
+  restored = v >= 0.0;
+  computed = restored;
+  nsum = static_cast<int>(restored ? v : -v - 1.0);
 }
 
 int FixFluidForce::pack_restart(int i, double *buf)

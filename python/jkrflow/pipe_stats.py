@@ -48,7 +48,13 @@ def read_wall_shear(folder):
     solver): (times, stress (n, 3)), sorted by time. A later start (a restart from an earlier
     time) replaces every row of the earlier ones from its start time on."""
     rows = {}
-    for d in sorted((d for d in pathlib.Path(folder).iterdir() if d.is_dir()), key=lambda d: float(d.name)):
+    def start_time(d):
+        try:
+            return float(d.name)
+        except ValueError:
+            return None
+    for d in sorted((d for d in pathlib.Path(folder).iterdir() if d.is_dir() and start_time(d) is not None),
+                    key=start_time):
         start = float(d.name)
         rows = {t: v for t, v in rows.items() if t < start}
         for f in sorted(d.glob("surfaceFieldValue*.dat")):

@@ -240,15 +240,15 @@ def test_lammps_error_after_a_coupled_run_stops_the_solver(tmp_path):
 
 
 def test_runs_that_split_an_interval_still_hand_over_exactly_the_impulse(tmp_path):
-    # A run that starts at step 5 with an exchange every 10 (the first interval has 5 steps, the
-    # fluid step is still 10 dt: the coupler hands over 5/10 of the average), then a second run
-    # from step 155 (the interval across the run boundary is whole). Momentum (particles +
-    # fluid) stays constant to 1e-10 at every exchange of both runs.
+    # A run of 155 steps with an exchange every 10, then a second run from step 155: the interval
+    # across the run boundary (150 to 160) is whole, its average spanning both runs. Momentum
+    # (particles + fluid) stays constant to 1e-10 at every exchange of both runs. (A coupled run
+    # must start at a multiple of N: tests/lammps/test_lesdemfoam_settings.py.)
     n = 16
     L = two_way_box(n, 1.0)
     log = tmp_path / "fluid.log"
     text = (COUPLED + TAIL).replace("${atoms}", atoms(slab_positions(n, L)) + "\nvelocity all set 0.1 0 0")
-    text = text.replace("run         ${nsteps}", "reset_timestep 5\nrun         150\nrun         245")
+    text = text.replace("run         ${nsteps}", "run         155\nrun         245")
     v = dict(L=L, bin=L / 4, peer=PEER, nargs=2, peerargs=f"--log {log}", ncfd=1, every=10, two_way="yes",
              dt=TAU / 2000, nsteps=0, px=1)
     lammps.run(text, tmp_path, v)

@@ -256,17 +256,20 @@ def test_courant_number_above_the_limit_is_a_warning_naming_the_step(tmp_path):
 
 # --- coupled restart ----------------------------------------------------------------------------
 
-def split_and_unsplit(tmp_path, coupling, steps=100, split=50, after=20, dt=1e-5, ncfd=1, forcing=False):
+def split_and_unsplit(tmp_path, coupling, steps=100, split=50, after=20, dt=1e-5, ncfd=1, forcing=False,
+                      output=False):
     """The same coupled run, unsplit and split by write_restart/read_restart at step `split`; the
     first part runs `after` steps past the restart, so that the case's latestTime is later than
-    the restart and the solver must start from the restart's own time."""
+    the restart and the solver must start from the restart's own time. output: the restart file
+    comes from LAMMPS's restart output (restart N) inside one run, not from write_restart."""
     vel = "velocity all set 0.5 0.2 0.1"
     kw = dict(dt=dt, ncfd=ncfd)
     case(tmp_path / "one", coupling=coupling, ncfd=ncfd, forcing=forcing)
     _, one, dat1 = lmp(tmp_path / "one", FRESH, STRADDLING, velocity=vel, run=f"run {steps}", **kw)
     case(tmp_path / "two", coupling=coupling, ncfd=ncfd, forcing=forcing)
-    lmp(tmp_path / "two", FRESH, STRADDLING, velocity=vel,
-        run=f"run {split}\nwrite_restart restart.{split}\nrun {after}", **kw)
+    first = (f"restart {split} restart.*\nrun {split + after}" if output
+             else f"run {split}\nwrite_restart restart.{split}\nrun {after}")
+    lmp(tmp_path / "two", FRESH, STRADDLING, velocity=vel, run=first, **kw)
     out, two, dat2 = lmp(tmp_path / "two", RESTARTED, run=f"run {steps - split}", restart=f"restart.{split}", **kw)
     return one, two, dat1, dat2, out
 
@@ -286,13 +289,14 @@ def test_coupled_restart_equals_the_unsplit_run(tmp_path):
     assert np.all(np.abs(restarted[:, 13]) * 1e-4 <= 1e-12 * particle_volume(STRADDLING))
 
 
-@pytest.mark.parametrize("coupling", ["explicit", "implicit"])
-def test_coupled_restart_of_a_driven_flow_on_two_cfd_ranks(tmp_path, coupling):
+@pytest.mark.parametrize("coupling,output", [("explicit", False), ("implicit", True)])
+def test_coupled_restart_of_a_driven_flow_on_two_cfd_ranks(tmp_path, coupling, output):
     # The pipe's conditions for a restart: the flow driven by meanVelocityForce (its gradient is
     # state written only at write times), 2 CFD ranks (decomposed case: the master picks the
     # time folder for both), a CFD step of 1e-5/3 x 10 s whose time names (timePrecision 8) do
-    # not read back to the time exactly, and implicit exchange too: within 1e-8 as well.
-    one, two, _, _, out = split_and_unsplit(tmp_path, coupling, dt=1e-5 / 3, ncfd=2, forcing=True)
+    # not read back to the time exactly, implicit exchange too, and a restart file written by
+    # LAMMPS's restart output within a run: within 1e-8 as well.
+    one, two, _, _, out = split_and_unsplit(tmp_path, coupling, dt=1e-5 / 3, ncfd=2, forcing=True, output=output)
     assert "starting from time" in out
     np.testing.assert_allclose(two[:, 1:4], one[:, 1:4], rtol=1e-8, atol=0)
     np.testing.assert_allclose(two[:, 4:7], one[:, 4:7], rtol=1e-8, atol=1e-12)
@@ -337,6 +341,13 @@ def test_restart_whose_fluid_fields_are_missing_or_of_another_step_is_a_named_er
         lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
     assert "the time folder 0.0007 holds the fields of DEM step 50 but the LAMMPS restart file names CFD time " \
            "0.00050000000000000001" in str(err.value)
+
+
+def test_a_step_jump_while_coupled_is_a_named_error(tmp_path):
+    case(tmp_path)
+    with pytest.raises(RuntimeError) as err:
+        lmp(tmp_path, FRESH, STRADDLING, run="run 20\nreset_timestep 100\nrun 20")
+    assert "the step jumped from 20 (the last exchange) to 100 while coupled" in str(err.value)
 
 
 def test_coupled_run_starting_off_an_exchange_step_is_a_named_error(tmp_path):

@@ -32,6 +32,8 @@ auto recordDemStep = [&couplingState](std::int64_t demStep)
             << ": the flow and alpha_f start from the earlier particles' (start from a single-phase time"
             << " for a new run)" << endl;
     }
-    // One verdict for all CFD ranks: the first reason any of them found.
+    // One verdict for all CFD ranks: the first reason any of them found (this dictionary is a
+    // global object, read from the master's copy, so all see the same step; startError may still
+    // differ by rank).
     startError = jkrflowFirstError(startError);
 }

@@ -13,24 +13,37 @@ if (coupled && setup.restarted)
     word found;
     if (Pstream::master())
     {
-        const instantList times = Foam::Time::findTimes(args.path());
-        scalar best = GREAT;
-        forAll(times, i)
+        // The DEM step a folder's uniform/jkrflowCoupling records (-1: none, or unreadable: a
+        // file cut short by a killed job must not make the restart impossible)
+        auto recordedStep = [](const fileName& state) -> long long
         {
-            const fileName state = args.path()/times[i].name()/"uniform"/"jkrflowCoupling";
-            if (!isFile(state)) continue;
-            IFstream is(state);
-            const dictionary d(is);
-            Foam::string written;
-            if (!d.readIfPresent("demStep", written) || std::stoll(written) != setup.step) continue;
-            const scalar off = mag(times[i].value() - setup.cfd_time);
-            if (off < best)
+            std::ifstream in(state.c_str());
+            std::stringstream text;
+            text << in.rdbuf();
+            std::smatch m;
+            const std::string t = text.str();
+            return std::regex_search(t, m, std::regex("demStep\\s+\"([0-9]+)\"")) ? std::stoll(m[1]) : -1;
+        };
+        const instantList times = Foam::Time::findTimes(args.path());
+        const scalar near = 0.5*setup.steps_per_exchange*setup.dt_dem;
+        scalar best = GREAT;
+        // Folders near the recorded time first; all of them only if none of those has the step.
+        for (const bool all : {false, true})
+        {
+            forAll(times, i)
             {
-                best = off;
-                found = times[i].name();
+                const scalar off = mag(times[i].value() - setup.cfd_time);
+                if (!all && off > near) continue;
+                if (recordedStep(args.path()/times[i].name()/"uniform"/"jkrflowCoupling") != setup.step) continue;
+                if (off < best)
+                {
+                    best = off;
+                    found = times[i].name();
+                }
             }
+            if (!found.empty()) break;
         }
-        if (!found.empty() && best > 0.5*setup.steps_per_exchange*setup.dt_dem)
+        if (!found.empty() && best > near)
         {
             startError = "the time folder " + found + " holds the fields of DEM step " + std::to_string(setup.step)
                 + " but the LAMMPS restart file names CFD time " + jkrflowNumber(setup.cfd_time);

@@ -34,7 +34,10 @@ Description
 #include "jkrflow/coupler/intercomm.h"
 
 #include <cstring>
+#include <fstream>
 #include <memory>
+#include <regex>
+#include <sstream>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,6 +116,7 @@ int main(int argc, char *argv[])
             alpha.oldTime() = alpha;
             alpha.oldTime().oldTime() = alpha;
             alpha.writeOpt() = IOobject::NO_WRITE;
+            alphaPhi = phi;   // (built from a two-way run's alphaf, if the start time has one)
         }
 
         // The fluid's clock is the DEM side's: the step is exactly N DEM steps. No adjustment to
