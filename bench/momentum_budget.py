@@ -41,9 +41,7 @@ def piso(n):
 
 def last_u(d):
     from jkrflow import foam
-    case = d / "case"
-    times = [p for p in case.iterdir() if p.is_dir() and p.name.replace(".", "").replace("e-", "").isdigit() and p.name != "0"]
-    return foam.read_vector_field(max(times, key=lambda p: float(p.name)) / "U")
+    return foam.read_vector_field(foam.time_folders(d / "case")[-1] / "U")
 
 
 def main():

@@ -1,6 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
    jkrflow: fix cfd/couple — two-way coupling with a CFD solver that LAMMPS spawns
-   (MPI_Comm_spawn, DESIGN.md §2). Every N steps it sends each particle (id, position, velocity,
+   (MPI_Comm_spawn). Every N steps it sends each particle (id, position, velocity,
    radius, the interval-averaged fluid force of fix fluid/force) to the CFD ranks whose
    sub-domains hold it and receives the fluid sample (u_f, omega_f, alpha_f) that fix fluid/force
    uses until the next exchange: it is that fix's fluid field source (field fix ID).

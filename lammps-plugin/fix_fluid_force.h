@@ -1,5 +1,5 @@
 /* -*- c++ -*- -------------------------------------------------------------
-   jkrflow: fix fluid/force — drag, lift and fluid torque on spheres (DESIGN-physics.md §5-6) from
+   jkrflow: fix fluid/force — drag, lift and fluid torque on spheres (doc/fix_fluid_force.rst) from
    a fluid sample per particle: a prescribed analytic field, or the per-atom array of another fix
    (the CFD coupler). Keeps the time-average of the fluid force over the current coupling interval.
 ------------------------------------------------------------------------- */

@@ -1,6 +1,6 @@
 /* -*- c++ -*- -------------------------------------------------------------
-   jkrflow: pair_style jkr/rolling — the adhesive contact of the paper's model (DESIGN-physics.md
-   §1-4): JKR normal force with hysteresis, viscoelastic damping, tangential friction with the
+   jkrflow: pair_style jkr/rolling — the adhesive contact of the paper's model
+   (doc/pair_jkr_rolling.rst): JKR normal force with hysteresis, viscoelastic damping, tangential friction with the
    adhesive Coulomb limit, Krijt rolling resistance. The law itself lives in models/contact.h.
 ------------------------------------------------------------------------- */
 #pragma once

@@ -1,4 +1,4 @@
-// One contact of the paper's model (DESIGN-physics.md §1-3): JKR normal force with hysteresis,
+// One contact of the paper's model (doc/pair_jkr_rolling.rst): JKR normal force with hysteresis,
 // viscoelastic damping, tangential spring-dashpot with the adhesive Coulomb limit, and Krijt
 // rolling resistance. Plain numbers and arrays only: pair_style jkr/rolling (sphere-sphere),
 // fix wall/jkr (sphere-wall) and the unit tests all call evaluate().
@@ -255,7 +255,7 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     double vr[3];
     cross(k.wdiff, n, vr);                            // v_r = -R (w_i - w_j) x n
     double xi[3] = {h[H_ROLL], h[H_ROLL + 1], h[H_ROLL + 2]};
-    detail::project_to_tangent_plane(xi, n);          // DESIGN-physics §3: projected
+    detail::project_to_tangent_plane(xi, n);          // projected (Krijt et al. 2014)
     if (advance)
       for (int c = 0; c < 3; c++) xi[c] -= k.R * vr[c] * dt;
     const double xi_crit = rolling::critical_displacement(a0, law.hysteresis);

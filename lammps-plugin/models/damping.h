@@ -1,4 +1,4 @@
-// Viscoelastic damping of a contact (DESIGN-physics.md §1, paper eqs. 14-16): pure functions.
+// Viscoelastic damping of a contact (the paper's eqs. 14-19): pure functions.
 #pragma once
 
 #include <cmath>

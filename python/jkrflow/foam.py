@@ -28,6 +28,17 @@ def run(tool, case, args=(), log=None, timeout=600, env=None):
     return out
 
 
+def time_folders(folder):
+    """The subfolders of `folder` named by a number (an OpenFOAM case's time folders, or a function
+    object's postProcessing/<name>/<start time> folders), sorted by that number."""
+    def value(d):
+        try:
+            return float(d.name)
+        except ValueError:
+            return None
+    return sorted((d for d in pathlib.Path(folder).iterdir() if d.is_dir() and value(d) is not None), key=value)
+
+
 _ENV = None
 
 

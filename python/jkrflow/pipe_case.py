@@ -110,7 +110,7 @@ def groups_of(p):
     }
 
 
-# The paper's tau_L = 0.138 D/U (its St_e/St_L pairs; DESIGN-physics §8), for the printed St_L.
+# The paper's tau_L = 0.138 D/U (its St_e/St_L pairs), for the printed St_L.
 TAU_L_OVER_D_U = 0.138
 
 
@@ -140,7 +140,7 @@ def summary(g, p, mesh, re_tau):
 
 
 def blasius_re_tau(Re):
-    """Re_tau = (Re/2) sqrt(f/8) with Blasius' f = 0.316 Re^-1/4 (DESIGN-physics §8)."""
+    """Re_tau = (Re/2) sqrt(f/8) with Blasius' f = 0.316 Re^-1/4 (Blasius 1913)."""
     return Re / 2 * math.sqrt(0.316 * Re**-0.25 / 8)
 
 
@@ -314,7 +314,7 @@ PIMPLE
 }
 """
     f["system/decomposeParDict"] = foam_header("dictionary", "decomposeParDict") + f"""numberOfSubdomains {ncfd};
-method          simple;         // Debian's v1912 scotch is a stub (DESIGN.md §2)
+method          simple;         // Debian's v1912 scotch is a stub (checked)
 coeffs          {{ n ({ncfd} 1 1); }}
 """
     f["constant/transportProperties"] = foam_header("dictionary", "transportProperties") + \

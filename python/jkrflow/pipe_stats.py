@@ -15,7 +15,7 @@ import re
 
 import numpy as np
 
-KAPPA, B = 0.41, 5.2          # DESIGN-physics §8 (the paper's figure: 2.5 ln y+ + 5.5)
+KAPPA, B = 0.41, 5.2          # the log law's usual constants (the paper's figure: 2.5 ln y+ + 5.5)
 
 
 def law_of_the_wall(y_plus):
@@ -47,14 +47,9 @@ def read_wall_shear(folder):
     (postProcessing/<name>/<start time>/surfaceFieldValue*.dat, one folder per start of the
     solver): (times, stress (n, 3)), sorted by time. A later start (a restart from an earlier
     time) replaces every row of the earlier ones from its start time on."""
+    from jkrflow import foam
     rows = {}
-    def start_time(d):
-        try:
-            return float(d.name)
-        except ValueError:
-            return None
-    for d in sorted((d for d in pathlib.Path(folder).iterdir() if d.is_dir() and start_time(d) is not None),
-                    key=start_time):
+    for d in foam.time_folders(folder):
         start = float(d.name)
         rows = {t: v for t, v in rows.items() if t < start}
         for f in sorted(d.glob("surfaceFieldValue*.dat")):
@@ -178,7 +173,7 @@ def main(argv=None):
     case = pathlib.Path(a.case)
     cfd = case / "cfd"
     p = json.loads((case / "params.json").read_text())["physical"]
-    times = sorted((d for d in cfd.iterdir() if d.is_dir() and (d / "UMean").exists()), key=lambda d: float(d.name))
+    times = [d for d in foam.time_folders(cfd) if (d / "UMean").exists()]
     if not times:
         raise SystemExit(f"{cfd}: no time folder with UMean (fieldAverage has not written yet)")
     tdir = cfd / a.time if a.time else times[-1]

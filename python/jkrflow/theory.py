@@ -1,11 +1,11 @@
-"""Analytic JKR values used as references (DESIGN-physics.md §1).
+"""Analytic JKR values used as references (Johnson, Kendall & Roberts 1971; doc/pair_jkr_rolling.rst).
 
 These are the theory the simulations are checked against, not the simulation's law: the law the
 LAMMPS styles compute lives in lammps-plugin/models/jkr_contact.h.
 """
 import math
 
-# Separation work of a JKR contact from -deltaC to 0, in units of Fc*deltaC (DESIGN-physics.md §1).
+# Separation work of a JKR contact from -deltaC to 0, in units of Fc*deltaC (the integral of the JKR force).
 SEPARATION_WORK = 0.93550
 
 
@@ -92,7 +92,7 @@ def sphere_mass(d, rho):
     return rho * math.pi * d**3 / 6.0
 
 
-# --- fluid forces (DESIGN-physics.md §5-6): an independent Python statement of the laws, used by
+# --- fluid forces (doc/fix_fluid_force.rst): an independent Python statement of the laws, used by
 # the tests as the reference for the C++ ones in lammps-plugin/models/.
 
 def response_time(d, rho_p, mu):

@@ -1,5 +1,5 @@
 """LAMMPS-level physics of the plugin: head-on collisions (examples/collision/collision.in) in the
-built lmp with jkrflow.so, against JKR theory (DESIGN-physics.md §1)."""
+built lmp with jkrflow.so, against JKR theory (jkrflow.theory)."""
 import pytest
 
 from jkrflow import collision, theory
@@ -8,7 +8,7 @@ _, _, _, V_S = collision.material_scales(**collision.DEFAULTS)
 
 
 def test_sticking_velocity_of_the_reference_pair():
-    # DESIGN-physics.md §1: two 10 um spheres, E* = 1e8 Pa, gamma = 0.01, rho = 2500: v_s = 0.07092 m/s.
+    # Two 10 um spheres, E* = 1e8 Pa, gamma = 0.01, rho = 2500: v_s = 0.07092 m/s.
     assert V_S == pytest.approx(0.07092, abs=1e-5)
 
 

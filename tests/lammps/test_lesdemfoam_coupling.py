@@ -333,7 +333,7 @@ def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
     # One sphere at the centre of each of the 512 cells, all moving at v0 through fluid at rest,
     # with rho_p = 10 rho_f and mass loading rho_p phi / (rho_f alpha_f) = 1 (phi = 1/11): the
     # fluid stays uniform, so in model A (fluid inertia rho_f alpha_f) the slip decays at
-    # (1 + loading)/tau (fitted rate within 1 %; DESIGN-physics §7, the formula) and both
+    # (1 + loading)/tau (fitted rate within 1 %: both phases relax towards each other) and both
     # phases end at the momentum-weighted mean v0 loading/(1 + loading) (1 %). Leaving alpha_f
     # out of the fluid's inertia would give the loading rho_p phi / rho_f = 0.91 instead: a rate
     # 4.5 % lower, which this test rejects.

@@ -69,6 +69,13 @@ momentumSource { type meanVelocityForce; selectionMode all; fields (U); Ubar (0.
 """
 
 
+def lmp_error(*args, **kw):
+    """The error message of a LAMMPS run that must fail (lmp's arguments)."""
+    with pytest.raises(RuntimeError) as err:
+        lmp(*args, **kw)
+    return str(err.value)
+
+
 def case(d, coupling="implicit", U=(0, 0, 0), control=None, forcing=False, spinup=False, **kw):
     """The periodic box case in d/case. spinup: first a standalone single-phase run of 5 steps (as
     the pipe's spin-up), so that the coupled run starts from latestTime = that run's last time,
@@ -149,8 +156,7 @@ def test_uniform_flow_through_a_frozen_bed_stays_uniform(tmp_path):
     _, _, dat = lmp(tmp_path, FRESH, bed, forces="drag none lift_shear no lift_rotation no torque no",
                     integrate="", run="run 200")
     assert np.allclose(dat[:, 2], particle_volume(bed), rtol=1e-12, atol=0)
-    last = sorted((p for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name) and p.name != "0"),
-                  key=lambda p: float(p.name))[-1]
+    last = foam.time_folders(tmp_path / "case")[-1]
     assert float(last.name) == pytest.approx(5e-6 + 200 * 1e-5, rel=1e-9)
     U = foam.read_vector_field(last / "U")
     alpha = foam.read_scalar_field(last / "alphaf")
@@ -242,7 +248,7 @@ def test_write_times_do_not_change_the_cfd_step(tmp_path):
     case(tmp_path, control=dict(writeControl="adjustableRunTime", writeInterval="2.5e-4"))
     _, _, dat = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0.2 0.1")
     np.testing.assert_allclose(dat[:, 1], dat[:, 0] * 1e-5, rtol=1e-12, atol=0)
-    written = [p.name for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name)]
+    written = foam.time_folders(tmp_path / "case")
     assert len(written) > 5
 
 
@@ -306,16 +312,14 @@ def test_restart_not_at_an_exchange_is_a_named_error(tmp_path):
     case(tmp_path)
     out, _, _ = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0 0", run="run 55\nwrite_restart r.55")
     assert "restart file at step 55, not an exchange" in out
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, RESTARTED, run="run 20", restart="r.55")
-    assert "written at step 55, which is not a multiple of every 10" in str(err.value)
+    err = lmp_error(tmp_path, RESTARTED, run="run 20", restart="r.55")
+    assert "written at step 55, which is not a multiple of every 10" in err
 
 
 def test_restart_interval_not_a_multiple_of_every_is_a_named_error(tmp_path):
     case(tmp_path)
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, FRESH, STRADDLING, run="restart 15 r.*\nrun 30")
-    assert "restart files every 15 steps, which is not a multiple of every 10" in str(err.value)
+    err = lmp_error(tmp_path, FRESH, STRADDLING, run="restart 15 r.*\nrun 30")
+    assert "restart files every 15 steps, which is not a multiple of every 10" in err
 
 
 def test_restart_whose_fluid_fields_are_missing_or_of_another_step_is_a_named_error(tmp_path):
@@ -326,35 +330,30 @@ def test_restart_whose_fluid_fields_are_missing_or_of_another_step_is_a_named_er
     out, _, _ = lmp(tmp_path, FRESH, STRADDLING, velocity="velocity all set 0.5 0 0", run="run 50\nwrite_restart r.50")
     m = re.search(r"the solver wrote its fields at time ([0-9.eE+-]+) with step 50", out)
     assert m
-    folder = [p for p in (tmp_path / "case").iterdir() if re.fullmatch(r"[0-9.e-]+", p.name)
-              and p.name != "0" and abs(float(p.name) - float(m.group(1))) < 1e-12][0]
+    folder = [p for p in foam.time_folders(tmp_path / "case") if abs(float(p.name) - float(m.group(1))) < 1e-12][0]
     state = folder / "uniform" / "jkrflowCoupling"
     text = state.read_text()
     state.write_text(text.replace('"50"', '"40"'))
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
+    err = lmp_error(tmp_path, RESTARTED, run="run 20", restart="r.50")
     assert "the fields written with the LAMMPS restart file (DEM step 50, CFD time 0.00050000000000000001) " \
-           "are not in the case" in str(err.value)
+           "are not in the case" in err
     state.write_text(text)
     folder.rename(folder.parent / "0.0007")
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, RESTARTED, run="run 20", restart="r.50")
+    err = lmp_error(tmp_path, RESTARTED, run="run 20", restart="r.50")
     assert "the time folder 0.0007 holds the fields of DEM step 50 but the LAMMPS restart file names CFD time " \
-           "0.00050000000000000001" in str(err.value)
+           "0.00050000000000000001" in err
 
 
 def test_a_step_jump_while_coupled_is_a_named_error(tmp_path):
     case(tmp_path)
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, FRESH, STRADDLING, run="run 20\nreset_timestep 100\nrun 20")
-    assert "the step jumped from 20 (the last exchange) to 100 while coupled" in str(err.value)
+    err = lmp_error(tmp_path, FRESH, STRADDLING, run="run 20\nreset_timestep 100\nrun 20")
+    assert "the step jumped from 20 (the last exchange) to 100 while coupled" in err
 
 
 def test_coupled_run_starting_off_an_exchange_step_is_a_named_error(tmp_path):
     case(tmp_path)
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, FRESH + "reset_timestep 55\n", STRADDLING, run="run 20")
-    assert "the coupled run starts at step 55, which is not a multiple of every 10" in str(err.value)
+    err = lmp_error(tmp_path, FRESH + "reset_timestep 55\n", STRADDLING, run="run 20")
+    assert "the coupled run starts at step 55, which is not a multiple of every 10" in err
 
 
 # --- atoms and groups ---------------------------------------------------------------------------
@@ -385,10 +384,9 @@ def test_atoms_created_between_exchanges_feel_no_fluid_until_sampled(tmp_path):
 def test_fluid_force_atoms_outside_the_coupling_group_are_a_named_error(tmp_path):
     # fix fluid/force on all atoms, fix cfd/couple on atom 1 only: the others would get no sample.
     case(tmp_path)
-    with pytest.raises(RuntimeError) as err:
-        lmp(tmp_path, FRESH + "group one id 1\n", STRADDLING, run="run 10", group="one")
-    assert "4 atoms of fix ff's group all (atom" in str(err.value)
-    assert "are not in this fix's group one" in str(err.value)
+    err = lmp_error(tmp_path, FRESH + "group one id 1\n", STRADDLING, run="run 10", group="one")
+    assert "4 atoms of fix ff's group all (atom" in err
+    assert "are not in this fix's group one" in err
 
 
 def thermo3(d):

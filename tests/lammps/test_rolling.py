@@ -1,4 +1,4 @@
-"""Krijt rolling resistance through pair_style jkr/rolling in LAMMPS (DESIGN-physics.md §3): two
+"""Krijt rolling resistance through pair_style jkr/rolling in LAMMPS (Krijt et al. 2014): two
 spheres held in contact, one spun at a constant rate (no integrator moves them): the torque on it
 grows as k_r xi, k_r = 4 Fc (a/a0)^1.5, xi = R w t, and stays at k_r xi_crit past
 xi_crit = a0 (dgamma/gamma)/12; the partner gets the opposite torque."""

@@ -1,4 +1,4 @@
-// Momentum predictor of the paper's eq. 2 (model A; DESIGN-physics.md §7):
+// Momentum predictor of the paper's eq. 2 (model A):
 //   ddt(alpha U) + div(alpha phi U) - div(alpha nuEff (grad U + dev2 grad U^T))
 //     = -alpha grad p + S_U + S_p
 // alpha is the fluid volume fraction of two-way coupling and exactly 1 otherwise, which makes

@@ -563,7 +563,7 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
 void Foam::demCoupling::send(const volVectorField& U)
 {
     const double t0 = MPI_Wtime();
-    // Point values on every rank first: they communicate (DESIGN.md §2b).
+    // Point values on every rank first: they communicate (syncTools).
     const volVectorField vorticity(fvc::curl(U));
     const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
     const vectorField& pU = tpU(), &pW = tpW();

@@ -6,7 +6,7 @@ Description
     The CFD side of a jkrflow CFD-DEM run: the session with the LAMMPS side
     (cfd-coupler/session.h), the particles sent to this rank, the fluid volume
     fraction alpha_f from each particle's volume divided into 29 sub-volumes
-    (Zhao & Shan 2013; DESIGN-physics.md §7), the momentum source of the
+    (Zhao & Shan 2013), the momentum source of the
     particles' interval-averaged forces, and the fluid samples (cell-point
     interpolated velocity and vorticity, the cell's alpha_f) sent back.
 
