@@ -31,3 +31,30 @@ if(JKRFLOW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# build/env.sh: one `source` puts the tools in reach of a shell (README.md): lmp, lesDemFoam and
+# jkrflow-launch on PATH, OpenFOAM's environment, the jkrflow Python package, and the variables
+# Open MPI needs to run as root.
+get_filename_component(_lmp_dir ${LAMMPS_EXECUTABLE} DIRECTORY)
+set(_env_foam "")
+set(_env_solver "")
+if(TARGET lesDemFoam)
+  set(_env_foam "if [ -r '${OPENFOAM_BASHRC}' ]; then
+  _jkrflow_opts=$-; set +eu
+  . '${OPENFOAM_BASHRC}' >/dev/null 2>&1
+  case $_jkrflow_opts in *e*) set -e;; esac; case $_jkrflow_opts in *u*) set -u;; esac; unset _jkrflow_opts
+else
+  echo \"build/env.sh: OpenFOAM's environment '${OPENFOAM_BASHRC}' is missing (run scripts/bootstrap.sh)\" >&2
+fi
+")
+  set(_env_solver "export JKRFLOW_LESDEMFOAM='$<TARGET_FILE:lesDemFoam>'\n")
+endif()
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/env.sh CONTENT "# Written by CMake (jkrflow's CMakeLists.txt): source it once per shell, '. build/env.sh'.
+${_env_foam}export PATH='$<TARGET_FILE_DIR:jkrflow-launch>':'${_lmp_dir}':\"$PATH\"
+export PYTHONPATH='${CMAKE_SOURCE_DIR}/python'\${PYTHONPATH:+:\$PYTHONPATH}
+export JKRFLOW_LMP='${LAMMPS_EXECUTABLE}' JKRFLOW_PLUGIN='$<TARGET_FILE:jkrflow>'
+${_env_solver}if [ \"$(id -u)\" = 0 ]; then   # Open MPI refuses root without these
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+export OMPI_MCA_rmaps_base_oversubscribe=1   # more ranks than cores (the solver's beside LAMMPS's)
+")

@@ -4,6 +4,14 @@ add_library(jkrcoupler SHARED src/intercomm.cpp src/watchdog.cpp src/routing.cpp
 target_include_directories(jkrcoupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(jkrcoupler PUBLIC MPI::MPI_CXX PRIVATE Threads::Threads)
 target_compile_options(jkrcoupler PRIVATE -Wall -Wextra)
+# The launcher fix cfd/couple starts each solver rank through (jkrflow_launch.cpp): no MPI in it.
+add_executable(jkrflow-launch launcher/jkrflow_launch.cpp)
+target_include_directories(jkrflow-launch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(jkrflow-launch PRIVATE -Wall -Wextra)
+set_target_properties(jkrflow-launch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_compile_definitions(jkrcoupler PRIVATE JKRFLOW_LAUNCHER_PATH="$<TARGET_FILE:jkrflow-launch>")
+add_dependencies(jkrcoupler jkrflow-launch)
+install(TARGETS jkrflow-launch RUNTIME DESTINATION bin)
 set_target_properties(jkrcoupler PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 install(TARGETS jkrcoupler LIBRARY DESTINATION lib)
 

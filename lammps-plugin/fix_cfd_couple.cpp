@@ -2,7 +2,7 @@
    jkrflow: fix cfd/couple (see fix_cfd_couple.h and doc/fix_cfd_couple.rst).
 
    fix ID group cfd/couple every N solver CMD [args n a1 .. an] [nprocs P] [case DIR] force FLUID-FIX-ID
-                                [two_way yes|no] [timeout T] [margin M]
+                                [two_way yes|no] [timeout T] [margin M] [environment FILE]
    (solver "CMD A1 A2" in quotes works too; LAMMPS substitutes no variables inside quotes)
 ------------------------------------------------------------------------- */
 #include "fix_cfd_couple.h"
@@ -22,6 +22,8 @@
 #include "modify.h"
 #include "output.h"
 #include "update.h"
+
+#include <unistd.h>
 
 #include <cstring>
 #include <set>
@@ -83,12 +85,17 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "timeout") {
       timeout = utils::numeric(FLERR, v, false, lmp);
       if (!(timeout > 0.0)) error->all(FLERR, "fix cfd/couple: timeout = {} must be > 0 (seconds)", timeout);
+    } else if (key == "environment") {
+      environment = v;
+      if (access(v, R_OK) != 0)
+        error->all(FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
+                          "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", environment);
     } else if (key == "margin") {
       margin = utils::numeric(FLERR, v, false, lmp);
       if (!(margin >= 0.0)) error->all(FLERR, "fix cfd/couple: margin = {} must be >= 0", margin);
     } else {
       error->all(FLERR, "fix cfd/couple: unknown keyword '{}' (expected every, solver, nprocs, case, force, "
-                        "two_way, timeout or margin)", key);
+                        "two_way, timeout, margin or environment)", key);
     }
     iarg += 2;
   }
@@ -147,6 +154,7 @@ void FixCfdCouple::check_restart_intervals()
 
 void FixCfdCouple::coupling_error(const char *what)
 {
+  cpl::forget_launch_reports();
   jkrflow::error_one(lmp, FLERR, "fix cfd/couple: {}", what);
   std::abort();   // not reached: error_one does not return
 }
@@ -166,6 +174,18 @@ void FixCfdCouple::start()
   req.args.push_back("-coupled");   // lesDemFoam's switch into its coupled loop
   req.nprocs = ncfd;
   req.start_timeout_s = timeout;
+  // Through jkrflow-launch: a solver that dies before it joins ends the run at once with its exit
+  // status and last lines, and the launcher sources the solver's environment file.
+  req.launcher = cpl::default_launcher();
+  req.source = environment;
+  if (req.launcher.empty()) {
+    if (!environment.empty())
+      error->all(FLERR, "fix cfd/couple: 'environment {}' needs jkrflow-launch, which was not found (it is built "
+                 "with the plugin into build/bin; or set JKRFLOW_LAUNCH)", environment);
+    if (comm->me == 0)
+      error->warning(FLERR, "fix cfd/couple: jkrflow-launch not found (set JKRFLOW_LAUNCH): a solver that dies "
+                     "before it joins is noticed only after the timeout of {} s", timeout);
+  }
 
   cpl::Setup s;
   s.step = update->ntimestep;

@@ -46,6 +46,12 @@ target_link_libraries(coupler_spawn_not_mpi PRIVATE jkrcoupler)
 add_test(NAME coupler.spawn_of_non_mpi_program_ends_with_error COMMAND $<TARGET_FILE:coupler_spawn_not_mpi>)
 set_tests_properties(coupler.spawn_of_non_mpi_program_ends_with_error PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}"
   TIMEOUT 60 PASS_REGULAR_EXPRESSION "starting the solver '[^']*sleep' \\(MPI_Comm_spawn\\) did not finish within 3 s")
+# jkrflow-launch on its own: the report, the status and signal it passes on, the sourced environment.
+add_executable(test_launch coupler/test_launch.cpp)
+target_link_libraries(test_launch PRIVATE jkrcoupler GTest::gtest_main)
+target_compile_definitions(test_launch PRIVATE JKRFLOW_LAUNCHER="$<TARGET_FILE:jkrflow-launch>")
+add_dependencies(test_launch jkrflow-launch)
+gtest_discover_tests(test_launch TEST_PREFIX "unit.")
 # M x N routing: pure unit tests, then the exchange over a real intercommunicator (DEM x CFD ranks).
 add_executable(test_routing coupler/test_routing.cpp)
 target_link_libraries(test_routing PRIVATE jkrcoupler GTest::gtest_main)

@@ -15,7 +15,7 @@ void wait_or_throw(MPI_Request &request, double timeout_s, const char *what)
   const double t0 = MPI_Wtime();
   const bool ok = wait_for(request, timeout_s, MPI_STATUS_IGNORE, false);
   waited += MPI_Wtime() - t0;
-  if (!ok && !peer_failure().empty()) throw CouplingError(peer_failure() + " while " + what);
+  if (!ok && !peer_failure().empty()) throw CouplingError(std::string("while ") + what + ", " + peer_failure());
   if (!ok)
     throw CouplingError(std::string("no answer from the peer within ") + std::to_string(timeout_s) + " s while " +
                         what + " (did it die?)");

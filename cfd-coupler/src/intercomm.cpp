@@ -1,6 +1,8 @@
 #include "jkrflow/coupler/intercomm.h"
+#include "jkrflow/coupler/launch_report.h"
 #include "jkrflow/coupler/watchdog.h"
 
+#include <dirent.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -58,6 +61,66 @@ void share_error(std::string &message, MPI_Comm comm, int root)
 namespace {
 std::vector<long> watched;
 std::string failure;
+std::string report_dir;    // where this spawn's launchers report (root of the DEM side only)
+
+// The reports present in report_dir (complete ones only).
+std::vector<LaunchReport> launch_reports()
+{
+  std::vector<LaunchReport> out;
+  if (report_dir.empty()) return out;
+  DIR *d = opendir(report_dir.c_str());
+  if (!d) return out;
+  while (dirent *e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() < 5 || name.compare(name.size() - 5, 5, ".exit") != 0) continue;
+    LaunchReport r;
+    if (read_launch_report(report_dir + "/" + name, r)) out.push_back(r);
+  }
+  closedir(d);
+  return out;
+}
+
+std::string describe(const LaunchReport &r)
+{
+  return "solver rank " + std::to_string(r.rank) + " (pid " + std::to_string(r.pid) + ") " + describe_launch_report(r);
+}
+
+void remove_folder(const std::string &dir)
+{
+  if (DIR *d = opendir(dir.c_str())) {
+    while (dirent *e = readdir(d)) {
+      const std::string name = e->d_name;
+      if (name != "." && name != "..") unlink((dir + "/" + name).c_str());
+    }
+    closedir(d);
+  }
+  rmdir(dir.c_str());
+}
+
+void remove_reports()
+{
+  if (report_dir.empty()) return;
+  remove_folder(report_dir);
+  report_dir.clear();
+}
+
+// Report folders are named jkrflow-launch-<pid of the DEM root>-XXXXXX. A run that ends on an
+// error (MPI_Abort) leaves its folder: the next spawn removes those whose run has ended.
+const char report_prefix[] = "jkrflow-launch-";
+void remove_stale_report_folders(const std::string &tmp)
+{
+  DIR *d = opendir(tmp.c_str());
+  if (!d) return;
+  std::vector<std::string> stale;
+  while (dirent *e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.compare(0, sizeof report_prefix - 1, report_prefix) != 0) continue;
+    const long pid = std::atol(name.c_str() + sizeof report_prefix - 1);
+    if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) stale.push_back(tmp + "/" + name);
+  }
+  closedir(d);
+  for (const std::string &s : stale) remove_folder(s);
+}
 
 // A process that has exited (gone, or a zombie not yet reaped).
 bool process_ended(long pid)
@@ -72,9 +135,25 @@ bool process_ended(long pid)
 
 bool peers_alive()
 {
+  const std::string ended = ended_solver();
+  if (!ended.empty()) {
+    failure = "the " + ended;
+    remove_reports();
+    return false;
+  }
   for (long pid : watched)
     if (process_ended(pid)) {
       failure = "the peer process " + std::to_string(pid) + " has ended (crashed or exited early)";
+      // Its launcher writes the report just after the process ends: give it a moment.
+      for (int k = 0; k < 20 && !report_dir.empty(); k++) {
+        for (const LaunchReport &r : launch_reports())
+          if (r.pid == pid) {
+            failure = "the " + describe(r);
+            remove_reports();
+            return false;
+          }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
       return false;
     }
   return true;
@@ -84,11 +163,27 @@ bool peers_alive()
 void watch_processes(const std::vector<long> &pids) { watched = pids; }
 std::string peer_failure() { return failure; }
 
+void forget_launch_reports() { remove_reports(); }
+
+std::string ended_solver()
+{
+  const std::vector<LaunchReport> reports = launch_reports();
+  return reports.empty() ? std::string() : describe(reports.front());
+}
+
+std::string default_launcher()
+{
+  const char *env = std::getenv("JKRFLOW_LAUNCH");
+  const std::string path = env && *env ? env : JKRFLOW_LAUNCHER_PATH;
+  return is_executable(path) ? path : std::string();
+}
+
 bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status, bool cancellable)
 {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   auto last_check = start;
+  failure.clear();
   // A short phase of polls that yield the core (replies within the exchange come in microseconds),
   // then sleeps growing from 20 us to 2 ms: a long wait (the other side computing) costs no CPU
   // and adds at most ~2 ms of latency.
@@ -106,7 +201,7 @@ bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status, bool c
     const auto now = clock::now();
     const bool late = timeout_s > 0.0 && std::chrono::duration<double>(now - start).count() > timeout_s;
     bool dead = false;
-    if (!watched.empty() && now - last_check > std::chrono::milliseconds(100)) {
+    if ((!watched.empty() || !report_dir.empty()) && now - last_check > std::chrono::milliseconds(100)) {
       last_check = now;
       dead = !peers_alive();
     }
@@ -133,6 +228,34 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
       error = "number of solver ranks must be >= 1 (got " + std::to_string(request.nprocs) + ")";
     else if ((resolved = resolve_command(request.command)).empty())
       error = "solver '" + request.command + "' not found or not executable (PATH searched)";
+    else if (!request.launcher.empty() && !is_executable(request.launcher))
+      error = "the launcher '" + request.launcher + "' is not an executable file";
+    else if (!request.source.empty() && request.launcher.empty())
+      error = "an environment file to source needs the launcher (jkrflow-launch)";
+    else if (!request.source.empty() && access(request.source.c_str(), R_OK) != 0)
+      error = "the environment file '" + request.source + "' cannot be read";
+  }
+  share_error(error, local, root);
+  if (!error.empty()) throw CouplingError(error);
+
+  // Through the launcher: each solver rank reports its end into a fresh folder.
+  std::string program = resolved;
+  std::vector<std::string> args = request.args;
+  if (me == root && !request.launcher.empty()) {
+    remove_reports();
+    const char *tmpdir = std::getenv("TMPDIR");
+    const std::string tmp = tmpdir && *tmpdir ? tmpdir : "/tmp";
+    remove_stale_report_folders(tmp);
+    std::string templ = tmp + "/" + report_prefix + std::to_string(long(getpid())) + "-XXXXXX";
+    if (!mkdtemp(&templ[0]))
+      error = "cannot create a folder for the launcher's reports (" + templ + "): " + std::strerror(errno);
+    else
+      report_dir = templ;
+    std::vector<std::string> pre = {report_dir};
+    if (!request.source.empty()) pre.insert(pre.end(), {"--source", request.source});
+    pre.insert(pre.end(), {"--", resolved});
+    args.insert(args.begin(), pre.begin(), pre.end());
+    program = request.launcher;
   }
   share_error(error, local, root);
   if (!error.empty()) throw CouplingError(error);
@@ -142,7 +265,6 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
   MPI_Comm_dup(local, &comm);
   MPI_Comm_set_errhandler(comm, MPI_ERRORS_RETURN);
 
-  std::vector<std::string> args = request.args;
   std::vector<char *> argv;
   for (auto &a : args) argv.push_back(&a[0]);
   argv.push_back(nullptr);
@@ -151,9 +273,21 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
   std::vector<int> codes(request.nprocs, MPI_SUCCESS);
   int rc;
   {
-    Watchdog guard("starting the solver '" + (me == root ? resolved : request.command) + "' (MPI_Comm_spawn)",
-                   request.start_timeout_s);
-    rc = MPI_Comm_spawn(me == root ? &resolved[0] : nullptr, me == root ? argv.data() : nullptr,
+    // A solver rank that ends before it joins leaves MPI_Comm_spawn waiting for good: its report
+    // ends the run at once instead, with its exit status and last lines.
+    const std::string name = me == root ? resolved : request.command;
+    std::function<std::string()> probe;
+    if (me == root && !report_dir.empty())
+      probe = [name] {
+        const std::string ended = ended_solver();
+        if (!ended.empty()) remove_reports();
+        return ended.empty() ? ended
+                             : "the solver '" + name + "' ended before it joined the run: " + ended +
+                                   "\n(a solver that needs an environment, e.g. OpenFOAM's, gets it from fix "
+                                   "cfd/couple's keyword 'environment FILE')";
+      };
+    Watchdog guard("starting the solver '" + name + "' (MPI_Comm_spawn)", request.start_timeout_s, probe);
+    rc = MPI_Comm_spawn(me == root ? &program[0] : nullptr, me == root ? argv.data() : nullptr,
                         request.nprocs, MPI_INFO_NULL, root, comm, &inter, codes.data());
   }
   MPI_Comm_free(&comm);
@@ -209,7 +343,9 @@ void exchange_processes(MPI_Comm inter, MPI_Comm local, double timeout_s, std::s
   MPI_Isend(hosts.data(), nlocal * host_len, MPI_CHAR, 0, tag_processes, inter, &send[2]);
   MPI_Irecv(&npeer, 1, MPI_INT, 0, tag_processes, inter, &recv);
   if (!wait_for(recv, timeout_s)) {
-    error = "the peer sent no process list within " + std::to_string(timeout_s) + " s after the handshake";
+    error = !peer_failure().empty() ? "just after the handshake, " + peer_failure()
+                                    : "the peer sent no process list within " + std::to_string(timeout_s) +
+                                          " s after the handshake";
     return;
   }
   std::vector<long> peer_pids(npeer);
@@ -254,8 +390,9 @@ Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s, 
     MPI_Isend(&mine, n, MPI_INT32_T, 0, tag_hello, inter, &send);
     MPI_Irecv(&peer, n, MPI_INT32_T, 0, tag_hello, inter, &recv);
     if (!wait_for(recv, timeout_s)) {
-      error = "no answer from the peer within " + std::to_string(timeout_s) +
-              " s during the handshake (did it start, or did it die?)";
+      error = !peer_failure().empty() ? "during the handshake, " + peer_failure()
+                                      : "no answer from the peer within " + std::to_string(timeout_s) +
+                                            " s during the handshake (did it start, or did it die?)";
     } else if (peer.magic != protocol_magic) {
       error = "the peer is not a jkrflow program (bad handshake magic)";
     } else if (peer.version != mine.version) {
@@ -287,6 +424,8 @@ void disconnect(MPI_Comm &inter, double timeout_s)
     MPI_Comm_disconnect(&inter);
   }
   inter = MPI_COMM_NULL;
+  watched.clear();
+  remove_reports();   // the solver has ended its side: its launchers' reports are not needed
 }
 
 }  // namespace coupler

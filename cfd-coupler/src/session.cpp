@@ -17,7 +17,7 @@ void send_root(const void *buf, int n, MPI_Datatype type, int tag, MPI_Comm inte
   MPI_Request r;
   MPI_Isend(const_cast<void *>(buf), n, type, 0, tag, inter, &r);
   if (!wait_for(r, timeout)) {
-    if (!peer_failure().empty()) throw CouplingError(peer_failure() + " (sending " + what + ")");
+    if (!peer_failure().empty()) throw CouplingError(std::string("while sending ") + what + ", " + peer_failure());
     throw CouplingError(std::string("the peer did not take ") + what + " within " + std::to_string(timeout) + " s");
   }
 }
@@ -26,7 +26,7 @@ void recv_root(void *buf, int n, MPI_Datatype type, int tag, MPI_Comm inter, dou
   MPI_Request r;
   MPI_Irecv(buf, n, type, 0, tag, inter, &r);
   if (!wait_for(r, timeout)) {
-    if (!peer_failure().empty()) throw CouplingError(peer_failure() + " (waiting for " + what + ")");
+    if (!peer_failure().empty()) throw CouplingError(std::string("while waiting for ") + what + ", " + peer_failure());
     throw CouplingError(std::string("no ") + what + " from the peer within " + std::to_string(timeout) +
                         " s (did it die?)");
   }

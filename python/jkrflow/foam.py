@@ -3,11 +3,39 @@ import os
 import pathlib
 import re
 import shlex
+import shutil
 import subprocess
 
 import numpy as np
 
 BASHRC = os.environ.get("OPENFOAM_BASHRC", "/usr/share/openfoam/etc/bashrc")
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def check_environment():
+    """Raise, naming the fix, if OpenFOAM's environment file is missing."""
+    if not os.path.exists(BASHRC):
+        raise FileNotFoundError(f"jkrflow: OpenFOAM's environment file {BASHRC} is missing: install OpenFOAM with "
+                                "'bash scripts/bootstrap.sh', or set OPENFOAM_BASHRC to your etc/bashrc")
+
+
+def solver_executable():
+    """lesDemFoam: $JKRFLOW_LESDEMFOAM, else this repository's build/bin/lesDemFoam, else the one on
+    PATH (build/env.sh puts it there). Raises, saying how to get one, if there is none."""
+    path = os.environ.get("JKRFLOW_LESDEMFOAM")
+    if path:
+        if not os.access(path, os.X_OK):
+            raise FileNotFoundError(f"jkrflow: JKRFLOW_LESDEMFOAM={path} is not an executable file")
+        return path
+    built = REPO / "build" / "bin" / "lesDemFoam"
+    if os.access(built, os.X_OK):
+        return str(built)
+    found = shutil.which("lesDemFoam")
+    if found:
+        return found
+    raise FileNotFoundError(f"jkrflow: no lesDemFoam: not at {built} nor on PATH. Build it with "
+                            "'bash scripts/bootstrap.sh' (then '. build/env.sh'), or pass --solver PATH / set "
+                            "JKRFLOW_LESDEMFOAM")
 
 
 def run(tool, case, args=(), log=None, timeout=600, env=None):
@@ -15,7 +43,10 @@ def run(tool, case, args=(), log=None, timeout=600, env=None):
 
     OpenFOAM's environment is sourced first; a failure raises with the tail of the log.
     """
+    check_environment()
     case = pathlib.Path(case)
+    if "/" in str(tool) and not os.access(str(tool), os.X_OK):
+        raise FileNotFoundError(f"jkrflow: {tool} is not an executable file")
     cmd = " ".join([shlex.quote(str(tool)), "-case", shlex.quote(str(case))] + [shlex.quote(a) for a in args])
     script = f"source {shlex.quote(BASHRC)} >/dev/null 2>&1; {cmd}"
     full_env = dict(os.environ, **(env or {}))
@@ -23,6 +54,9 @@ def run(tool, case, args=(), log=None, timeout=600, env=None):
     out = proc.stdout + proc.stderr
     if log is not None:
         pathlib.Path(log).write_text(out)
+    if proc.returncode == 127 and "command not found" in out:
+        raise FileNotFoundError(f"jkrflow: '{tool}' is neither on PATH nor an OpenFOAM tool (after sourcing "
+                                f"{BASHRC}); give its path")
     if proc.returncode != 0:
         raise RuntimeError(f"{tool} failed ({proc.returncode}) on {case}:\n{out[-3000:]}")
     return out
@@ -46,6 +80,7 @@ def environment():
     """OpenFOAM's environment (the variables its bashrc sets), for processes that start OpenFOAM
     programs themselves, e.g. LAMMPS spawning lesDemFoam."""
     global _ENV
+    check_environment()
     if _ENV is None:
         out = subprocess.run(["bash", "-c", f"source {shlex.quote(BASHRC)} >/dev/null 2>&1; env -0"],
                              capture_output=True, check=True).stdout.decode()

@@ -9,8 +9,8 @@ sustains turbulence (DESIGN.md §2: coarser O-grids relaminarise); 3 000 adhesiv
   4. the figures: agglomerate fraction and size against t+, C_r/C (jkrflow.plot) and the mean
      velocity profile against the law of the wall (jkrflow.pipe_stats).
 
-    /usr/bin/python3 -m jkrflow.pipe_demo OUT [--spinup 8] [--tplus 4]   (env: JKRFLOW_LMP,
-    JKRFLOW_PLUGIN, JKRFLOW_LESDEMFOAM)
+    /usr/bin/python3 -m jkrflow.pipe_demo OUT [--spinup 8] [--tplus 4]   (the tools: JKRFLOW_LMP,
+    JKRFLOW_PLUGIN, JKRFLOW_LESDEMFOAM, else this repository's build)
 """
 import argparse
 import os
@@ -35,8 +35,7 @@ def run_demo(out, spinup=8.0, tplus=4.0, groups=DEMO_GROUPS, mesh=DEMO_MESH, cfd
     mean size, deposited, time left). vinit: random start velocities (rms per component, m/s)."""
     t0 = time.time()
     out = pathlib.Path(out)
-    lmp, plugin = os.environ["JKRFLOW_LMP"], os.environ["JKRFLOW_PLUGIN"]
-    solver = os.environ["JKRFLOW_LESDEMFOAM"]
+    lmp, plugin, solver = lammps.lmp_executable(), lammps.plugin_path(), foam.solver_executable()
     stage(t0, f"case: {out}")
     _, text = pipe_case.write_case(out, groups, mesh, ncfd=1, tplus=tplus, title="jkrflow demo",
                                    spinup_plus=spinup, average_plus=0.0)
@@ -96,7 +95,10 @@ def main(argv=None):
     ap.add_argument("--spinup", type=float, default=8.0, help="spin-up length in t+ (default 8)")
     ap.add_argument("--tplus", type=float, default=4.0, help="coupled run length in t+ (default 4)")
     a = ap.parse_args(argv)
-    run_demo(a.out, a.spinup, a.tplus)
+    try:
+        run_demo(a.out, a.spinup, a.tplus)
+    except FileNotFoundError as err:
+        raise SystemExit(str(err))
 
 
 if __name__ == "__main__":

@@ -73,10 +73,12 @@ def write_initial_field(case, amplitude=0.2, seed=2018):
     return U
 
 
-def spinup(case, solver="lesDemFoam", log=None, timeout=None):
+def spinup(case, solver=None, log=None, timeout=None):
     """Run the single-phase LES of a pipe case to its controlDict endTime (lesDemFoam standalone,
-    pimpleFoam's equations); returns the solver's output."""
+    pimpleFoam's equations; solver: its path, default foam.solver_executable()); returns the
+    solver's output."""
     case = pathlib.Path(case)
+    solver = solver or foam.solver_executable()
     env = {"MALLOC_MMAP_MAX_": "0", "MALLOC_TRIM_THRESHOLD_": "17179869184", "MALLOC_TOP_PAD_": "268435456"}
     return foam.run(solver, case / "cfd", log=log or case / "cfd" / "log.spinup", timeout=timeout, env=env)
 
@@ -87,8 +89,15 @@ def main(argv=None):
     ap.add_argument("--amplitude", type=float, default=0.2, help="rms perturbation / U (default 0.2)")
     ap.add_argument("--seed", type=int, default=2018)
     ap.add_argument("--spinup", action="store_true", help="then run the single-phase LES to endTime")
-    ap.add_argument("--solver", default="lesDemFoam")
+    ap.add_argument("--solver", help="lesDemFoam to run (default: $JKRFLOW_LESDEMFOAM, build/bin/lesDemFoam, "
+                                      "or the one on PATH)")
     a = ap.parse_args(argv)
+    try:
+        foam.check_environment()
+        if a.spinup and not a.solver:
+            a.solver = foam.solver_executable()
+    except FileNotFoundError as err:
+        raise SystemExit(str(err))
     write_initial_field(a.case, a.amplitude, a.seed)
     print(f"{a.case}/cfd/0/U: mean profile + perturbation (rms {a.amplitude} U)")
     if a.spinup:

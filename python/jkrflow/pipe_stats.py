@@ -175,29 +175,45 @@ def main(argv=None):
     p = json.loads((case / "params.json").read_text())["physical"]
     times = [d for d in foam.time_folders(cfd) if (d / "UMean").exists()]
     if not times:
-        raise SystemExit(f"{cfd}: no time folder with UMean (fieldAverage has not written yet)")
+        raise SystemExit(f"jkrflow.pipe_stats: {cfd} has no time folder with UMean: the field average starts at "
+                         "the end of the spin-up, so run the coupled run (lmp -in pipe.in) first, or write the "
+                         "case with 'pipe_case --average T' to average T t+ of single-phase flow after the spin-up")
     tdir = cfd / a.time if a.time else times[-1]
-    if not (tdir / "C").exists():
-        foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", tdir.name])
-    centres = foam.read_vector_field(tdir / "C")
-    u_mean = foam.read_vector_field(tdir / "UMean")
+    if not (tdir / "UMean").exists():
+        raise SystemExit(f"jkrflow.pipe_stats: {tdir} holds no UMean (times with one: {[d.name for d in times]})")
     # The gradient over the averaging window of UMean (fieldAverage's timeStart), from the solver
     # output: the coupled run's (LAMMPS's screen, log.run) or the standalone run's.
     m = re.search(r"fieldAverage\s*\{[^}]*?timeStart\s+([-+0-9.eE]+)", (cfd / "system" / "controlDict").read_text())
     t_start = float(m.group(1)) if m else -np.inf
+    t_end = float(tdir.name)
+    tau_e = p["D"] / p["U"]
+    window = [max(t_start, 0.0) / tau_e, t_end / tau_e]
+    if not t_end > t_start:
+        raise SystemExit(f"jkrflow.pipe_stats: the averaging window is empty: UMean at t = {t_end:g} s is where the "
+                         f"field average starts (t+ = {window[0]:g}). Run the coupled run (lmp -in pipe.in) to add "
+                         "samples, or write the case with 'pipe_case --average T' for T t+ of single-phase averaging")
+    if not (tdir / "C").exists():
+        foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", tdir.name])
+    centres = foam.read_vector_field(tdir / "C")
+    u_mean = foam.read_vector_field(tdir / "UMean")
     logs = "".join(f.read_text() for f in [case / "log.run"] + sorted(cfd.glob("log.spinup*")) if f.exists())
     g = pressure_gradients(logs, t_start)
     g_avg = float(np.mean(g)) if len(g) else float("nan")
     u_tau_gradient = float(friction_velocity(g_avg, p["R"]))
-    t_end = float(tdir.name)
     shear = cfd / "postProcessing" / "wallShear"
     if shear.exists():
         t, tau = read_wall_shear(shear)
         u_tau, u_tau_err, n_wall = wall_friction_velocity(t, tau, t_start, t_end)
         source = "the wall shear stress"
-    else:
+        if n_wall == 0:
+            raise SystemExit(f"jkrflow.pipe_stats: no wall shear stress samples in the averaging window t+ = "
+                             f"{window[0]:g} .. {window[1]:g} ({shear}): run the case's solver over that window")
+    elif len(g):
         u_tau, u_tau_err, n_wall = u_tau_gradient, float("nan"), 0
         source = "the mean pressure gradient (the case has no wallShear series)"
+    else:
+        raise SystemExit(f"jkrflow.pipe_stats: {case} has neither a wall shear series ({shear}) nor solver logs with "
+                         "the mean pressure gradient (log.run, cfd/log.spinup*): u_tau cannot be measured")
     n_theta = json.loads((case / "params.json").read_text()).get("mesh", {}).get("n_theta")
     yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"], n_theta=n_theta)
     re_tau = u_tau * p["R"] / p["nu_f"]
@@ -205,8 +221,6 @@ def main(argv=None):
     law_err = float(np.max(np.abs(up[band] / law_of_the_wall(yp[band]) - 1))) if band.any() else float("nan")
     sub = yp < 5                              # the viscous sublayer: U+ = y+
     sublayer_err = float(np.max(np.abs(up[sub] / yp[sub] - 1))) if sub.any() else float("nan")
-    tau_e = p["D"] / p["U"]
-    window = [max(t_start, 0.0) / tau_e, t_end / tau_e]
     out = {"time": t_end, "gradient": g_avg, "u_tau": u_tau, "u_tau_stderr": u_tau_err, "u_tau_source": source,
            "u_tau_gradient": u_tau_gradient, "wall_samples": n_wall, "window_t_plus": window, "re_tau": re_tau,
            "re_tau_stderr": u_tau_err * p["R"] / p["nu_f"],
@@ -216,21 +230,55 @@ def main(argv=None):
     probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
     if probe:
         t, v = read_probe(probe[-1])
+    if probe and len(t) < 10:
+        out["probe_samples"] = len(t)
+    elif probe:
         s, rho = autocorrelation(v[:, 0, 0], t[1] - t[0])
         tau, s0 = integral_time_scale(s, rho)
         out.update(tau_L=tau, tau_L_over_D_U=tau * p["U"] / p["D"], s0=s0, s=s.tolist(), rho=rho.tolist())
     dest = pathlib.Path(a.output or case)
     dest.mkdir(parents=True, exist_ok=True)
-    (dest / "flow_stats.json").write_text(json.dumps(out) + "\n")
-    write_figures(out, p, dest)
+    (dest / "flow_stats.json").write_text(json.dumps({k: _json_safe(v) for k, v in out.items()}) + "\n")
+    write_figures(out, p, dest)   # the autocorrelation figure only with rho
     if (case / "pipe.h5").exists():
         write_h5(case / "pipe.h5", out)
-    print(f"Re_tau = {out['re_tau']:.1f} +- {out['re_tau_stderr']:.1f} (Blasius {out['re_tau_blasius']:.1f}; "
-          f"u_tau = {u_tau:.4g} m/s from {source}, averaged over t+ = {window[0]:.2f} .. {window[1]:.2f}, "
-          f"{n_wall} samples; from the mean pressure gradient: Re_tau = {u_tau_gradient * p['R'] / p['nu_f']:.1f}), "
-          f"U+ within {100 * sublayer_err:.1f} % of U+ = y+ for y+ < 5 and {100 * law_err:.1f} % of the log law "
-          f"for 30 < y+ < 0.3 Re_tau" + (f", tau_L = {out['tau_L_over_D_U']:.3f} D/U" if probe else "")
-          + f" -> {dest / 'flow_stats.json'}")
+    print(report(out, source, window, n_wall, p) + f" -> {dest / 'flow_stats.json'}")
+
+
+def _num(x, fmt, missing):
+    """x formatted, or the reason it could not be computed."""
+    return missing if x is None or not math.isfinite(x) else format(x, fmt)
+
+
+def report(out, source, window, n_wall, p):
+    """One paragraph of what pipe_stats measured; every value that could not be computed says why."""
+    re_grad = out["u_tau_gradient"] * p["R"] / p["nu_f"]
+    err = _num(out["re_tau_stderr"], ".1f", "n/a (fewer than 2 samples)")
+    parts = [f"Re_tau = {out['re_tau']:.1f} +- {err} (Blasius {out['re_tau_blasius']:.1f}; u_tau = {out['u_tau']:.4g} "
+             f"m/s from {source}, averaged over t+ = {window[0]:.2f} .. {window[1]:.2f}, {n_wall} samples; from the "
+             f"mean pressure gradient: Re_tau = {_num(re_grad, '.1f', 'n/a (no gradient in the logs)')})",
+             _num(100 * out["sublayer_max_rel_error"], ".1f", None) and
+             f"U+ within {100 * out['sublayer_max_rel_error']:.1f} % of U+ = y+ for y+ < 5" or
+             "U+ = y+ not checked (no cell centre below y+ = 5: the mesh does not resolve the viscous sublayer)",
+             _num(100 * out["log_law_max_rel_error"], ".1f", None) and
+             f"{100 * out['log_law_max_rel_error']:.1f} % of the log law for 30 < y+ < 0.3 Re_tau" or
+             "the log law not checked (no cell centre in 30 < y+ < 0.3 Re_tau)"]
+    if "probe_samples" in out:
+        parts.append(f"no rho(s): the centreline record has {out['probe_samples']} samples (average longer)")
+    if "tau_L" in out:
+        parts.append("tau_L = " + _num(out["tau_L_over_D_U"], ".3f", "n/a") + " D/U"
+                     + ("" if out.get("s0") is not None and math.isfinite(out["s0"]) else
+                        " (rho(s) never crosses zero in the record: integrated over the whole record; average longer)"))
+    return ", ".join(parts)
+
+
+def _json_safe(x):
+    """NaN and infinity are not JSON: they become null."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, list):
+        return [_json_safe(v) for v in x]
+    return x
 
 
 if __name__ == "__main__":

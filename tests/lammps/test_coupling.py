@@ -171,19 +171,19 @@ def test_decompositions_give_the_same_trajectories(tmp_path, nprocs, ncfd):
     np.testing.assert_allclose(fin[:, 1:], ref[:, 1:], rtol=1e-12, atol=1e-18)
 
 
-def run_failing(tmp_path, peerargs, solver=None, extra_after="", nsteps=2000, timeout=60):
+def run_failing(tmp_path, peerargs, solver=None, extra_after="", nsteps=2000, timeout=60, nprocs=1, fix_extra=""):
     """Run a coupled input expected to fail; returns (returncode, output, seconds)."""
     args = peerargs.split()
     text = (COUPLED + TAIL + extra_after).replace("${peer}", solver or PEER).replace(
-        "${atoms}", atoms([(5e-4, 5e-4, 5e-4)]))
+        "${atoms}", atoms([(5e-4, 5e-4, 5e-4)])).replace("timeout 30", "timeout 30" + fix_extra)
     v = dict(L=1e-3, bin=2.5e-4, nargs=len(args), peerargs=" ".join(args),
-             ncfd=1, every=10, two_way="yes", dt=TAU / 1000, nsteps=nsteps, px=1)
+             ncfd=1, every=10, two_way="yes", dt=TAU / 1000, nsteps=nsteps, px=nprocs)
     if not args:
         text = text.replace("args ${nargs} ${peerargs} ", "")
         del v["nargs"], v["peerargs"]
     tmp_path.mkdir(parents=True, exist_ok=True)
     (tmp_path / "in.lmp").write_text(text)
-    cmd = lammps.command("in.lmp", v)
+    cmd = lammps.command("in.lmp", v, nprocs=nprocs)
     t0 = time.time()
     p = subprocess.run(cmd, cwd=tmp_path, env=dict(os.environ, **lammps.MPI_ENV), capture_output=True, text=True,
                        timeout=timeout)
@@ -194,8 +194,47 @@ def run_failing(tmp_path, peerargs, solver=None, extra_after="", nsteps=2000, ti
 def test_solver_killed_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     rc, out, secs = run_failing(tmp_path, "--crash-after 20")
     assert rc != 0
-    assert "has ended (crashed or exited early)" in out
+    assert "solver rank 0 (pid" in out and "exited with status 3" in out
     assert secs < 30
+
+
+def script(path, text):
+    path.write_text("#!/bin/sh\n" + text)
+    path.chmod(0o755)
+    return str(path)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_solver_that_dies_before_it_joins_ends_lammps_within_10_s(tmp_path, nprocs):
+    # A solver that exits before MPI_Init leaves MPI_Comm_spawn waiting for good (here until the
+    # fix's 30 s timeout). jkrflow-launch reports its end, and the run ends within 10 s with the
+    # solver's exit status and its last stderr lines, on 1 and 2 LAMMPS ranks.
+    solver = script(tmp_path / "dies.sh", "echo 'stand-in: cannot start: the licence file is missing' >&2\nexit 7\n")
+    rc, out, secs = run_failing(tmp_path, "", solver=solver, nprocs=nprocs)
+    assert rc != 0
+    assert secs < 10, out
+    assert "ended before it joined the run" in out and "exited with status 7" in out
+    assert "the licence file is missing" in out[out.find("its last lines"):]
+
+
+def test_environment_file_is_sourced_before_the_solver_starts(tmp_path):
+    # 'environment FILE': the launcher sources FILE in bash first, so the solver sees what it sets
+    # (OpenFOAM's bashrc in a pipe case); without it this solver refuses to start, naming why.
+    solver = script(tmp_path / "needs_env.sh", '[ "$JKRFLOW_TEST_MARK" = sourced ] || '
+                    '{ echo "needs_env: JKRFLOW_TEST_MARK is not set" >&2; exit 5; }\nexec ' + PEER + ' "$@"\n')
+    env_file = tmp_path / "env.sh"
+    env_file.write_text("export JKRFLOW_TEST_MARK=sourced\n")
+    rc, out, _ = run_failing(tmp_path / "with", "", solver=solver, nsteps=20, fix_extra=f" environment {env_file}")
+    assert rc == 0, out
+    rc, out, secs = run_failing(tmp_path / "without", "", solver=solver, nsteps=20)
+    assert rc != 0 and secs < 10
+    assert "exited with status 5" in out and "JKRFLOW_TEST_MARK is not set" in out
+
+
+def test_unreadable_environment_file_is_named(tmp_path):
+    rc, out, _ = run_failing(tmp_path, "", fix_extra=" environment /nonexistent/bashrc")
+    assert rc != 0
+    assert "environment file '/nonexistent/bashrc' cannot be read" in out
 
 
 def test_wrong_solver_path_is_named(tmp_path):

@@ -382,7 +382,8 @@ def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
         time.sleep(0.05)
     pids = [p for p in subprocess.run(["pgrep", "-f", "lesDemFoam -case case"], capture_output=True,
                                       text=True).stdout.split()
-            if pathlib.Path(f"/proc/{p}/cwd").resolve() == tmp_path.resolve()]   # this test's solver
+            if pathlib.Path(f"/proc/{p}/cwd").resolve() == tmp_path.resolve()      # this test's solver,
+            and pathlib.Path(f"/proc/{p}/comm").read_text().strip() == "lesDemFoam"]  # not its launcher
     assert pids, "lesDemFoam is not running"
     t0 = time.time()
     for pid in pids:
@@ -390,7 +391,8 @@ def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     out, _ = proc.communicate(timeout=60)
     assert time.time() - t0 < 30
     assert proc.returncode != 0
-    assert "has ended (crashed or exited early)" in out + (tmp_path / "log.lammps").read_text()
+    # jkrflow-launch reports how the solver ended: the signal that killed it
+    assert "solver rank 0 (pid" in out and "was ended by signal 9" in out + (tmp_path / "log.lammps").read_text()
 
 
 def test_a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
@@ -403,4 +405,6 @@ def test_a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
         run(tmp_path, [(5e-4, 5e-4, 5e-4, 2e-5)], les=True, nut=False, nsteps=100)
     assert time.time() - t0 < 30
     msg = str(err.value)
-    assert "has ended (crashed or exited early)" in msg and "waiting for answer to the setup" in msg
+    # the error carries the solver's exit status and its own last lines (OpenFOAM's FATAL ERROR)
+    assert "exited with status 1; its last lines on stderr" in msg and "waiting for answer to the setup" in msg
+    assert "nut" in msg[msg.find("its last lines"):]

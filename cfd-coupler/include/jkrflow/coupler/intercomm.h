@@ -19,7 +19,16 @@ struct SpawnRequest {
   std::vector<std::string> args;    // its arguments
   int nprocs = 1;                   // number of solver ranks
   double start_timeout_s = 120.0;   // the solver must join (MPI_Init) within this; <= 0: no limit
+  // jkrflow-launch (default_launcher()) to start each solver rank through; empty: spawn the
+  // solver itself. Through the launcher, a solver rank that ends before the handshake, or at any
+  // time before stop, ends the wait at once with its exit status and last stderr lines.
+  std::string launcher;
+  std::string source;               // a bash file the launcher sources first (needs launcher)
 };
+
+/// The jkrflow-launch to use: $JKRFLOW_LAUNCH, else the one built with this library; empty if
+/// neither is an executable file.
+std::string default_launcher();
 
 /// Collective over `local`: start the peer program and return the intercommunicator to it.
 /// Throws CouplingError (on every rank of `local`) if the program is missing or fails to start;
@@ -52,6 +61,13 @@ bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status = MPI_S
 void watch_processes(const std::vector<long> &pids);
 /// Why the last wait gave up early (a watched process ended), or empty.
 std::string peer_failure();
+
+/// The solver ranks' reports (launch_report.h) of the current spawn: the first that has ended,
+/// described ("rank 0 (pid 123) exited with status 1; its last lines ..."), or empty if none has.
+std::string ended_solver();
+
+/// Remove this spawn's report folder (a run that ends on an error; disconnect does it otherwise).
+void forget_launch_reports();
 
 /// Collective: disconnect and free the intercommunicator (guarded by a watchdog of timeout_s).
 void disconnect(MPI_Comm &inter, double timeout_s = 60.0);
