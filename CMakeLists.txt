@@ -51,10 +51,13 @@ fi
 endif()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/env.sh CONTENT "# Written by CMake (jkrflow's CMakeLists.txt): source it once per shell, '. build/env.sh'.
 ${_env_foam}export PATH='$<TARGET_FILE_DIR:jkrflow-launch>':'${_lmp_dir}':\"$PATH\"
+export LD_LIBRARY_PATH='$<TARGET_FILE_DIR:jkrflow>'\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}   # plugin load jkrflow.so
 export PYTHONPATH='${CMAKE_SOURCE_DIR}/python'\${PYTHONPATH:+:\$PYTHONPATH}
 export JKRFLOW_LMP='${LAMMPS_EXECUTABLE}' JKRFLOW_PLUGIN='$<TARGET_FILE:jkrflow>'
 ${_env_solver}if [ \"$(id -u)\" = 0 ]; then   # Open MPI refuses root without these
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
 export OMPI_MCA_rmaps_base_oversubscribe=1   # more ranks than cores (the solver's beside LAMMPS's)
+# Containers and chroots often forbid the cross-memory attach of Open MPI's shared-memory transport.
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
 ")

@@ -16,4 +16,4 @@ cmake -S . -B "$BUILD" -D CMAKE_BUILD_TYPE=Release ${JKRFLOW_CMAKE_ARGS:-} >"$BU
   cat "$BUILD/configure.log"; echo "bootstrap: CMake configure failed (log above)" >&2; exit 1; }
 grep -E "^-- jkrflow:" "$BUILD/configure.log" || true
 cmake --build "$BUILD" -j"$(nproc)"
-echo "bootstrap: ready in $(( $(date +%s) - t0 )) s (build tree: $BUILD)"
+echo "bootstrap: ready in $(( $(date +%s) - t0 )) s (build tree: $BUILD; for your own runs: source $BUILD/env.sh)"

@@ -9,10 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh build
-export JKRFLOW_LMP=$PWD/build/deps/lammps-build/lmp JKRFLOW_PLUGIN=$PWD/build/jkrflow.so \
-       JKRFLOW_LESDEMFOAM=$PWD/build/bin/lesDemFoam
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+. build/env.sh      # the tools, OpenFOAM's environment, PYTHONPATH, Open MPI as root
 t0=$(date +%s)
 rm -rf results/pipe
-PYTHONPATH=$PWD/python /usr/bin/python3 -m jkrflow.pipe_demo results/pipe "$@"
+/usr/bin/python3 -m jkrflow.pipe_demo results/pipe "$@"
 echo "demo.sh: the pipe case took $(( $(date +%s) - t0 )) s; figures in results/pipe/"

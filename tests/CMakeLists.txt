@@ -119,6 +119,14 @@ if(JKRFLOW_BUILD_OPENFOAM)
     ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
 endif()
 
+# --- Docs as tests: every shell block of README.md and examples/pipe/README.md, in a fresh copy
+if(JKRFLOW_BUILD_OPENFOAM)
+  add_test(NAME docs.readme_commands
+           COMMAND ${PYTHON3} -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_readme_commands.py)
+  set_tests_properties(docs.readme_commands PROPERTIES TIMEOUT 3000
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;JKRFLOW_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endif()
+
 # --- python/
 add_test(NAME python.unit COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python.unit PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 300)
