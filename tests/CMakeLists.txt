@@ -108,6 +108,11 @@ if(JKRFLOW_BUILD_OPENFOAM)
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_settings.py)
   set_tests_properties(lammps.lesdemfoam_settings PROPERTIES TIMEOUT 900
     ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  # lmp -in pipe.in from a shell without OpenFOAM's environment
+  add_test(NAME lammps.pipe_environment
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_environment.py)
+  set_tests_properties(lammps.pipe_environment PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
   # The main job shortened: the coupled turbulent pipe from the groups to the figures
   add_test(NAME lammps.pipe_demo
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_demo.py)
@@ -124,7 +129,7 @@ if(JKRFLOW_BUILD_OPENFOAM)
   add_test(NAME docs.readme_commands
            COMMAND ${PYTHON3} -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_readme_commands.py)
   set_tests_properties(docs.readme_commands PROPERTIES TIMEOUT 3000
-    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;JKRFLOW_BUILD_DIR=${CMAKE_BINARY_DIR}")
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;JKRFLOW_BUILD_DIR=${CMAKE_BINARY_DIR};JKRFLOW_LMP=${LAMMPS_EXECUTABLE}")
 endif()
 
 # --- python/

@@ -256,7 +256,7 @@ def report(out, source, window, n_wall, p):
     err = _num(out["re_tau_stderr"], ".1f", "n/a (fewer than 2 samples)")
     parts = [f"Re_tau = {out['re_tau']:.1f} +- {err} (Blasius {out['re_tau_blasius']:.1f}; u_tau = {out['u_tau']:.4g} "
              f"m/s from {source}, averaged over t+ = {window[0]:.2f} .. {window[1]:.2f}, {n_wall} samples; from the "
-             f"mean pressure gradient: Re_tau = {_num(re_grad, '.1f', 'n/a (no gradient in the logs)')})",
+             f"mean pressure gradient: Re_tau = {_num(re_grad, '.1f', 'n/a (no gradient in the logs: keep the coupled run output as CASE/log.run)')})",
              _num(100 * out["sublayer_max_rel_error"], ".1f", None) and
              f"U+ within {100 * out['sublayer_max_rel_error']:.1f} % of U+ = y+ for y+ < 5" or
              "U+ = y+ not checked (no cell centre below y+ = 5: the mesh does not resolve the viscous sublayer)",

@@ -110,8 +110,9 @@ def script_for(readme, commands):
             command = subs[command][0]
         elif long:
             raise AssertionError(f"{readme}:{n}: '{command}' is marked long but has no short form in SUBSTITUTIONS")
-        lines.append(f"echo {shlex_quote(f'@@@ {readme}:{n}: {command}')}")
+        lines.append(f'echo "@@@ $SECONDS" {shlex_quote(f"{readme}:{n}: {command}")}')
         lines.append(command)
+    lines.append('echo "@@@ $SECONDS end"')
     for orig, count in used.items():
         assert count == 1, f"{readme}: the substitution for '{orig}' matches {count} commands (expected 1): " \
                            "was the command changed in the README?"
@@ -165,7 +166,9 @@ def user_environment():
     def cached(name):
         m = re.search(rf"^{name}:[A-Z]+=(.*)$", cache, re.M)
         return m.group(1) if m else ""
-    lammps_src, lmp, foam_src = cached("LAMMPS_SOURCE_DIR"), cached("LAMMPS_EXECUTABLE"), cached("OPENFOAM_SOURCE_DIR")
+    lammps_src, foam_src = cached("LAMMPS_SOURCE_DIR"), cached("OPENFOAM_SOURCE_DIR")
+    lmp = os.environ.get("JKRFLOW_LMP") or cached("LAMMPS_EXECUTABLE") or str(BUILD / "deps" / "lammps-build" / "lmp")
+    assert lammps_src and os.access(lmp, os.X_OK), f"no LAMMPS to reuse: source {lammps_src!r}, lmp {lmp!r}"
     own = f"-D OPENFOAM_SOURCE_DIR={foam_src}" if foam_src else ""
     env = {k: os.environ[k] for k in ("HOME", "USER", "LOGNAME", "TMPDIR", "TERM") if k in os.environ}
     env.update(PATH="/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin", LANG="C.UTF-8",
@@ -188,8 +191,11 @@ def test_every_readme_command_runs_as_written(tmp_path):
         proc = subprocess.run(["bash", "-c", script], cwd=root, env=env, capture_output=True, text=True, timeout=1500)
         out = proc.stdout + proc.stderr
         (tmp_path / (readme.replace("/", "_") + ".log")).write_text(out)
-        steps = re.findall(r"^@@@ (.*)$", proc.stdout, re.M)
-        print(f"{readme}: {len(steps)} commands in {time.time() - t0:.0f} s")
+        marks = re.findall(r"^@@@ (\d+) (.*)$", proc.stdout, re.M)
+        steps = [m[1] for m in marks if m[1] != "end"]
+        print(f"\n{readme}: {len(steps)} commands in {time.time() - t0:.0f} s")
+        for (t_a, what), (t_b, _) in zip(marks, marks[1:]):
+            print(f"  {int(t_b) - int(t_a):5d} s  {what}")
         assert proc.returncode == 0, (f"{readme}: the command '{steps[-1] if steps else '?'}' failed "
                                       f"(status {proc.returncode}):\n{out[-4000:]}")
     missing = [o for o in OUTPUTS if not (root / o).exists()]

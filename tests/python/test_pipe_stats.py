@@ -91,3 +91,44 @@ def test_wall_distance_to_the_faceted_wall_of_the_o_grid():
     assert y[0] == pytest.approx(d, rel=1e-9)
     assert abs(y[1]) < 1e-15
     assert pipe_stats.wall_distance(pts, R)[0] == pytest.approx(R - rm, rel=1e-12)
+
+
+def _case_with_umean_at(tmp_path, t_start, t_umean):
+    """A pipe case folder reduced to what pipe_stats reads before it computes anything."""
+    import json
+    (tmp_path / "params.json").write_text(json.dumps({"physical": {"D": 2e-3, "U": 75.0, "R": 1e-3, "nu_f": 1.5e-5}}))
+    system = tmp_path / "cfd" / "system"
+    system.mkdir(parents=True)
+    (system / "controlDict").write_text(f"functions {{ fieldAverage {{ type fieldAverage; timeStart {t_start}; }} }}\n")
+    folder = tmp_path / "cfd" / repr(t_umean)
+    folder.mkdir()
+    (folder / "UMean").write_text("internalField uniform (1 0 0);\n")
+    return tmp_path
+
+
+def test_an_empty_averaging_window_is_named_with_what_to_run(tmp_path):
+    # UMean written at the very time the average starts (the spin-up's end, no coupled run yet):
+    # no Re_tau = nan, but the reason and the two ways to get a window.
+    case = _case_with_umean_at(tmp_path, 4e-3, 4e-3)
+    with pytest.raises(SystemExit, match=r"averaging window is empty.*lmp -in pipe\.in.*--average T"):
+        pipe_stats.main([str(case)])
+
+
+def test_no_field_average_is_named_with_what_to_run(tmp_path):
+    case = _case_with_umean_at(tmp_path, 4e-3, 4e-3)
+    (case / "cfd" / "0.004" / "UMean").unlink()
+    with pytest.raises(SystemExit, match=r"no time folder with UMean.*lmp -in pipe\.in"):
+        pipe_stats.main([str(case)])
+
+
+def test_the_report_names_what_could_not_be_computed_and_the_json_has_no_nan():
+    import json
+    nan = float("nan")
+    out = dict(u_tau_gradient=nan, re_tau_stderr=nan, re_tau=300.0, re_tau_blasius=314.0, u_tau=4.5,
+               sublayer_max_rel_error=nan, log_law_max_rel_error=0.1, tau_L=1e-5, tau_L_over_D_U=0.4, s0=nan)
+    text = pipe_stats.report(out, "the wall shear stress", [40.0, 40.02], 3, {"R": 1e-3, "nu_f": 1.5e-5})
+    assert "nan" not in text.lower()
+    assert "fewer than 2 samples" in text and "no gradient" in text and "does not resolve the viscous sublayer" in text
+    assert "never crosses zero" in text and "10.0 % of the log law" in text
+    safe = json.dumps({k: pipe_stats._json_safe(v) for k, v in dict(out, y=[1.0, nan]).items()})
+    assert "NaN" not in safe and json.loads(safe)["y"] == [1.0, None]
