@@ -206,8 +206,9 @@ def main(argv=None):
         u_tau, u_tau_err, n_wall = wall_friction_velocity(t, tau, t_start, t_end)
         source = "the wall shear stress"
         if n_wall == 0:
-            raise SystemExit(f"jkrflow.pipe_stats: no wall shear stress samples in the averaging window t+ = "
-                             f"{window[0]:g} .. {window[1]:g} ({shear}): run the case's solver over that window")
+            raise SystemExit(f"jkrflow.pipe_stats: no wall shear stress sample in the averaging window t+ = "
+                             f"{window[0]:g} .. {window[1]:g} ({shear}; sampled every executeInterval CFD steps, "
+                             "cfd/system/controlDict): average longer (a longer coupled run, or pipe_case --average T)")
     elif len(g):
         u_tau, u_tau_err, n_wall = u_tau_gradient, float("nan"), 0
         source = "the mean pressure gradient (the case has no wallShear series)"
@@ -245,6 +246,9 @@ def main(argv=None):
     print(report(out, source, window, n_wall, p) + f" -> {dest / 'flow_stats.json'}")
 
 
+NO_GRADIENT = "n/a (no gradient in the logs: keep the coupled run's output as CASE/log.run)"
+
+
 def _num(x, fmt, missing):
     """x formatted, or the reason it could not be computed."""
     return missing if x is None or not math.isfinite(x) else format(x, fmt)
@@ -256,7 +260,7 @@ def report(out, source, window, n_wall, p):
     err = _num(out["re_tau_stderr"], ".1f", "n/a (fewer than 2 samples)")
     parts = [f"Re_tau = {out['re_tau']:.1f} +- {err} (Blasius {out['re_tau_blasius']:.1f}; u_tau = {out['u_tau']:.4g} "
              f"m/s from {source}, averaged over t+ = {window[0]:.2f} .. {window[1]:.2f}, {n_wall} samples; from the "
-             f"mean pressure gradient: Re_tau = {_num(re_grad, '.1f', 'n/a (no gradient in the logs: keep the coupled run output as CASE/log.run)')})",
+             f"mean pressure gradient: Re_tau = {_num(re_grad, '.1f', NO_GRADIENT)})",
              _num(100 * out["sublayer_max_rel_error"], ".1f", None) and
              f"U+ within {100 * out['sublayer_max_rel_error']:.1f} % of U+ = y+ for y+ < 5" or
              "U+ = y+ not checked (no cell centre below y+ = 5: the mesh does not resolve the viscous sublayer)",

@@ -24,13 +24,14 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 BUILD = pathlib.Path(os.environ.get("JKRFLOW_BUILD_DIR", REPO / "build"))
 READMES = ["README.md", "examples/pipe/README.md"]
 
-# A tiny pipe: 512 cells, 2 400 particles, a spin-up of 0.05 t+ (8 CFD steps), runs of 0.02 t+ (3 exchanges).
-TINY = "--cells 16 4 8 --length 2 --phi 1e-4 --spinup 0.05 --tplus 0.02"
+# A tiny pipe: 512 cells, 2 400 particles, a spin-up of 0.05 t+ (8 CFD steps), runs of 0.07 t+ (11 exchanges:
+# the wall shear stress is sampled every 5 CFD steps, and pipe_stats needs a sample in its window).
+TINY = "--cells 16 4 8 --length 2 --phi 1e-4 --spinup 0.05 --tplus 0.07"
 
 # ---- The substitutions: (README, the command as written, what runs instead, why) -------------------
 SUBSTITUTIONS = [
     ("README.md", "bash scripts/demo.sh",
-     "bash scripts/demo.sh --spinup 0.1 --tplus 0.02", "long: the demo's 8 + 4 t+ shortened to 0.1 + 0.02 t+"),
+     "bash scripts/demo.sh --spinup 0.1 --tplus 0.07", "long: the demo's 8 + 4 t+ shortened to 0.1 + 0.07 t+"),
     ("README.md", "bash scripts/test.sh",
      ": scripts/test.sh is the suite that runs this test", "the suite itself"),
     ("README.md", "/usr/bin/python3 -m jkrflow.pipe_case --row 8 --mesh m60k -o CASE",
@@ -38,7 +39,7 @@ SUBSTITUTIONS = [
     ("README.md", "/usr/bin/python3 -m jkrflow.pipe_flow CASE --spinup",
      "/usr/bin/python3 -m jkrflow.pipe_flow CASE --spinup", "long: as written, on the tiny pipe"),
     ("README.md", "(cd CASE && lmp -in pipe.in | tee log.run)",
-     "(cd CASE && lmp -in pipe.in | tee log.run)", "long: as written, on the tiny pipe (0.02 t+)"),
+     "(cd CASE && lmp -in pipe.in | tee log.run)", "long: as written, on the tiny pipe (0.07 t+)"),
     ("README.md", 'JKRFLOW_CMAKE_ARGS="-D LAMMPS_SOURCE_DIR=$HOME/lammps/src -D '
                   'LAMMPS_EXECUTABLE=$HOME/lammps/build/lmp" bash scripts/bootstrap.sh',
      'JKRFLOW_CMAKE_ARGS="-D LAMMPS_SOURCE_DIR=$JKRFLOW_TEST_LAMMPS_SRC -D LAMMPS_EXECUTABLE=$JKRFLOW_TEST_LMP" '
@@ -50,17 +51,17 @@ SUBSTITUTIONS = [
     ("examples/pipe/README.md", "/usr/bin/python3 -m jkrflow.pipe_flow runs/row29 --spinup",
      "/usr/bin/python3 -m jkrflow.pipe_flow runs/row29 --spinup", "long: as written, on the tiny pipe"),
     ("examples/pipe/README.md", "lmp -in pipe.in -var tplus 100 | tee log.run",
-     "lmp -in pipe.in -var tplus 0.02 | tee log.run", "long: 100 t+ shortened to 0.02"),
+     "lmp -in pipe.in -var tplus 0.07 | tee log.run", "long: 100 t+ shortened to 0.07"),
     ("examples/pipe/README.md",
      "/usr/bin/python3 -m jkrflow.pipe_case --cells 96 16 64 --length 2 --spinup 20 --average 30 -o runs/les",
-     "/usr/bin/python3 -m jkrflow.pipe_case --cells 16 4 8 --length 2 --spinup 0.05 --average 0.05 -o runs/les",
-     "size: the tiny pipe, 0.05 t+ of averaging"),
+     "/usr/bin/python3 -m jkrflow.pipe_case --cells 16 4 8 --length 2 --spinup 0.05 --average 0.1 -o runs/les",
+     "size: the tiny pipe, 0.1 t+ of averaging"),
     ("examples/pipe/README.md",
      "/usr/bin/python3 -m jkrflow.pipe_flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe_stats runs/les",
      "/usr/bin/python3 -m jkrflow.pipe_flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe_stats runs/les",
      "long: as written, on the tiny pipe"),
     ("examples/pipe/README.md", "/usr/bin/python3 bench/pipe.py runs/bench",
-     "TPLUS=0.02 /usr/bin/python3 bench/pipe.py runs/bench", "long: a 0.02-t+ coupled run instead of 0.5"),
+     "TPLUS=0.07 /usr/bin/python3 bench/pipe.py runs/bench", "long: a 0.07-t+ coupled run instead of 0.5"),
 ]
 
 # ---- What the READMEs say the commands write (relative to the copy's root) ----------------------------
