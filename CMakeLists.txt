@@ -39,10 +39,15 @@ get_filename_component(_lmp_dir ${LAMMPS_EXECUTABLE} DIRECTORY)
 set(_env_foam "")
 set(_env_solver "")
 if(TARGET lesDemFoam)
-  set(_env_foam "if [ -r '${OPENFOAM_BASHRC}' ]; then
+  # Sourced in a function: OpenFOAM's bashrc reads the positional arguments as its own settings,
+  # and a script that sources this file has arguments of its own. Its noise is hidden.
+  set(_env_foam "export OPENFOAM_BASHRC='${OPENFOAM_BASHRC}'
+if [ -r \"$OPENFOAM_BASHRC\" ]; then
+  _jkrflow_foam() { . \"$OPENFOAM_BASHRC\" >/dev/null 2>&1; }
   _jkrflow_opts=$-; set +eu
-  . '${OPENFOAM_BASHRC}' >/dev/null 2>&1
-  case $_jkrflow_opts in *e*) set -e;; esac; case $_jkrflow_opts in *u*) set -u;; esac; unset _jkrflow_opts
+  _jkrflow_foam
+  case $_jkrflow_opts in *e*) set -e;; esac; case $_jkrflow_opts in *u*) set -u;; esac
+  unset -f _jkrflow_foam; unset _jkrflow_opts
 else
   echo \"build/env.sh: OpenFOAM's environment '${OPENFOAM_BASHRC}' is missing (run scripts/bootstrap.sh)\" >&2
 fi

@@ -25,6 +25,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <set>
 #include <sstream>
@@ -86,10 +87,14 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
       timeout = utils::numeric(FLERR, v, false, lmp);
       if (!(timeout > 0.0)) error->all(FLERR, "fix cfd/couple: timeout = {} must be > 0 (seconds)", timeout);
     } else if (key == "environment") {
-      environment = v;
-      if (access(v, R_OK) != 0)
-        error->all(FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
-                          "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", environment);
+      // Made absolute now: bash would look a bare name up on PATH, and 'shell cd' moves relative ones.
+      // Checked on rank 0 only (other hosts may not see the file; the solver starts from rank 0).
+      char *full = realpath(v, nullptr);
+      environment = full ? full : v;
+      std::free(full);
+      if (comm->me == 0 && (!full || access(environment.c_str(), R_OK) != 0))
+        error->one(FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
+                          "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", v);
     } else if (key == "margin") {
       margin = utils::numeric(FLERR, v, false, lmp);
       if (!(margin >= 0.0)) error->all(FLERR, "fix cfd/couple: margin = {} must be >= 0", margin);
@@ -176,16 +181,21 @@ void FixCfdCouple::start()
   req.start_timeout_s = timeout;
   // Through jkrflow-launch: a solver that dies before it joins ends the run at once with its exit
   // status and last lines, and the launcher sources the solver's environment file.
-  req.launcher = cpl::default_launcher();
-  req.source = environment;
-  if (req.launcher.empty()) {
-    if (!environment.empty())
-      error->all(FLERR, "fix cfd/couple: 'environment {}' needs jkrflow-launch, which was not found (it is built "
+  // Only rank 0 starts the solver: it alone looks for the launcher.
+  if (comm->me == 0) {
+    try {
+      req.launcher = cpl::default_launcher();
+    } catch (const cpl::CouplingError &e) {
+      error->one(FLERR, "fix cfd/couple: {}", e.what());
+    }
+    if (req.launcher.empty() && !environment.empty())
+      error->one(FLERR, "fix cfd/couple: 'environment {}' needs jkrflow-launch, which was not found (it is built "
                  "with the plugin into build/bin; or set JKRFLOW_LAUNCH)", environment);
-    if (comm->me == 0)
+    if (req.launcher.empty())
       error->warning(FLERR, "fix cfd/couple: jkrflow-launch not found (set JKRFLOW_LAUNCH): a solver that dies "
                      "before it joins is noticed only after the timeout of {} s", timeout);
   }
+  req.source = environment;
 
   cpl::Setup s;
   s.step = update->ntimestep;

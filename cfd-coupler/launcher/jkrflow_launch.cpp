@@ -14,7 +14,9 @@
 #include "jkrflow/coupler/launch_report.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,6 +32,7 @@
 namespace {
 
 volatile sig_atomic_t child_pid = 0;
+const int passed_on[] = {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2};
 
 void forward(int sig)
 {
@@ -47,12 +50,6 @@ void write_all(int fd, const char *data, std::size_t n)
   }
 }
 
-int usage()
-{
-  std::fprintf(stderr, "usage: jkrflow-launch REPORT_DIR [--source FILE] -- SOLVER [ARGS...]\n");
-  return 2;
-}
-
 int solver_rank()
 {
   for (const char *name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
@@ -60,46 +57,85 @@ int solver_rank()
   return -1;
 }
 
+// Written whole, then renamed: a reader never sees half a report. A report that cannot be
+// written is said on stderr (the DEM side then only has the solver's exit to go by).
+void write_report(const std::string &dir, const jkrflow::coupler::LaunchReport &report)
+{
+  const std::string path = jkrflow::coupler::launch_report_path(dir, report.rank < 0 ? int(report.pid) : report.rank);
+  const std::string tmp = path + ".tmp";
+  const std::string text = jkrflow::coupler::format_launch_report(report);
+  FILE *f = std::fopen(tmp.c_str(), "w");
+  bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  ok = (f && std::fclose(f) == 0) && ok && std::rename(tmp.c_str(), path.c_str()) == 0;
+  // (No folder: the DEM side has finished with it after a normal stop.)
+  if (!ok && errno != ENOENT)
+    std::fprintf(stderr, "jkrflow-launch: cannot write the report %s: %s\n", path.c_str(), std::strerror(errno));
+}
+
+// The launcher's own failure (before the solver ran): reported like a solver's, status 127.
+int fail(const std::string &dir, const std::string &what)
+{
+  std::fprintf(stderr, "jkrflow-launch: %s\n", what.c_str());
+  jkrflow::coupler::LaunchReport r;
+  r.pid = long(getpid());
+  r.rank = solver_rank();
+  r.status = 127;
+  r.lines = {"jkrflow-launch: " + what};
+  if (!dir.empty()) write_report(dir, r);
+  return 127;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
-  if (argc < 4) return usage();
-  const std::string dir = argv[1];
+  const std::string dir = argc > 1 ? argv[1] : "";
+  const char *usage = "usage: jkrflow-launch REPORT_DIR [--source FILE] -- SOLVER [ARGS...]";
+  if (argc < 4) return fail(dir, usage);
   std::string source;
   int k = 2;
   if (std::strcmp(argv[k], "--source") == 0) {
-    if (k + 1 >= argc) return usage();
+    if (k + 1 >= argc) return fail(dir, usage);
     source = argv[k + 1];
     k += 2;
   }
-  if (k >= argc || std::strcmp(argv[k], "--") != 0 || k + 1 >= argc) return usage();
+  if (k >= argc || std::strcmp(argv[k], "--") != 0 || k + 1 >= argc) return fail(dir, usage);
   std::vector<char *> cmd(argv + k + 1, argv + argc);
 
   // With --source, bash sources FILE with no positional arguments (OpenFOAM's bashrc reads its
-  // own), then replaces itself by the solver.
+  // own) and its noise hidden, then replaces itself by the solver. A FILE that ends the shell is
+  // named (the EXIT trap), not left as a silent status.
   static const char script[] =
-      "f=$1; shift; cmd=(\"$@\"); set --; source \"$f\" >/dev/null 2>&1; exec \"${cmd[@]}\"";
+      "f=$1; shift; cmd=(\"$@\"); set --; "
+      "trap 'echo \"jkrflow-launch: sourcing $f ended the shell (status $?)\" >&2' EXIT; "
+      "source \"$f\" >/dev/null 2>&1; trap - EXIT; exec \"${cmd[@]}\"";
   std::vector<char *> exec_argv;
   std::string bash = "/bin/bash", dash_c = "-c", script_s = script, name = "jkrflow-launch";
-  if (!source.empty()) {
-    exec_argv = {&bash[0], &dash_c[0], &script_s[0], &name[0], &source[0]};
-  }
+  if (!source.empty()) exec_argv = {&bash[0], &dash_c[0], &script_s[0], &name[0], &source[0]};
   exec_argv.insert(exec_argv.end(), cmd.begin(), cmd.end());
   exec_argv.push_back(nullptr);
 
   int err[2];
-  if (pipe2(err, O_CLOEXEC) != 0) {
-    std::perror("jkrflow-launch: pipe");
-    return 127;
-  }
+  if (pipe2(err, O_CLOEXEC) != 0) return fail(dir, std::string("pipe: ") + std::strerror(errno));
+  // The handlers are in place before the child exists, with the signals held until its pid is
+  // known: a signal sent at any time reaches the solver.
+  sigset_t hold, old;
+  sigemptyset(&hold);
+  for (int sig : passed_on) sigaddset(&hold, sig);
+  sigprocmask(SIG_BLOCK, &hold, &old);
+  struct sigaction sa {};
+  sa.sa_handler = forward;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  for (int sig : passed_on) sigaction(sig, &sa, nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
-  if (pid < 0) {
-    std::perror("jkrflow-launch: fork");
-    return 127;
-  }
+  if (pid < 0) return fail(dir, std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    for (int sig : passed_on) sigaction(sig, &dfl, nullptr);
+    sigprocmask(SIG_SETMASK, &old, nullptr);
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);   // the launcher died before prctl took effect
     dup2(err[1], STDERR_FILENO);
@@ -108,22 +144,42 @@ int main(int argc, char **argv)
     _exit(127);
   }
   child_pid = pid;
+  sigprocmask(SIG_SETMASK, &old, nullptr);
+  signal(SIGPIPE, SIG_IGN);   // a closed stderr must not end the launcher before it reports
   close(err[1]);
-  struct sigaction sa {};
-  sa.sa_handler = forward;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART;
-  for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2}) sigaction(sig, &sa, nullptr);
 
-  // Pass stderr through; keep its last lines (each cut at 400 characters).
+  // Pass stderr through and keep its last lines (each cut at 400 characters), until the solver
+  // has ended: a process it started may hold the pipe open for longer, so once the solver is gone
+  // the pipe is drained for at most 0.5 s.
   constexpr std::size_t keep_lines = 40, max_len = 400;
   std::deque<std::string> last;
   std::string partial;
   char buf[4096];
+  int wstatus = 0;
+  bool ended = false;
+  int drain_ms = 500;
   for (;;) {
+    if (!ended) {
+      const pid_t w = waitpid(pid, &wstatus, WNOHANG);
+      if (w == pid) ended = true;
+    }
+    pollfd pfd{err[0], POLLIN, 0};
+    const int ready = poll(&pfd, 1, ended ? 50 : 100);
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) {
+      if (ended && (drain_ms -= 50) <= 0) break;
+      continue;
+    }
     const ssize_t n = read(err[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
+    if (n <= 0) {
+      if (!ended) {
+        while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+        }
+        ended = true;
+      }
+      break;
+    }
     write_all(STDERR_FILENO, buf, std::size_t(n));
     for (ssize_t i = 0; i < n; i++) {
       if (buf[i] == '\n') {
@@ -136,9 +192,7 @@ int main(int argc, char **argv)
     }
   }
   if (!partial.empty()) last.push_back(partial);
-  int wstatus = 0;
-  while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
-  }
+  child_pid = 0;   // reaped: its pid may be reused, signals stop here
 
   jkrflow::coupler::LaunchReport report;
   report.pid = long(pid);
@@ -146,16 +200,18 @@ int main(int argc, char **argv)
   report.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
   report.signal = WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : 0;
   report.lines.assign(last.begin(), last.end());
-  // Written whole, then renamed: a reader never sees half a report.
-  const std::string path = jkrflow::coupler::launch_report_path(dir, report.rank < 0 ? int(pid) : report.rank);
-  const std::string tmp = path + ".tmp";
-  if (FILE *f = std::fopen(tmp.c_str(), "w")) {
-    const std::string text = jkrflow::coupler::format_launch_report(report);
-    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    if (std::fclose(f) == 0 && ok) std::rename(tmp.c_str(), path.c_str());
-  }
+  write_report(dir, report);
+  // A failure: give the DEM side (polling every 0.1 s) time to read the report before the MPI
+  // runtime, seeing this process end, tears the job down.
+  if (report.status != 0) usleep(300000);
   if (report.signal != 0) {
+    const struct rlimit no_core {0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);   // the solver's core file, if any, is the one to keep
     signal(report.signal, SIG_DFL);
+    sigset_t one;
+    sigemptyset(&one);
+    sigaddset(&one, report.signal);
+    sigprocmask(SIG_UNBLOCK, &one, nullptr);
     kill(getpid(), report.signal);
   }
   return report.status;

@@ -4,6 +4,7 @@
 
 #include <dirent.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -31,7 +32,11 @@ const char *role_name(std::int32_t role)
 
 namespace {
 
-bool is_executable(const std::string &path) { return access(path.c_str(), X_OK) == 0; }
+bool is_executable(const std::string &path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(path.c_str(), X_OK) == 0;
+}
 
 // Resolve a command the way a shell would: a name with a '/' as given, otherwise along PATH.
 std::string resolve_command(const std::string &command)
@@ -94,7 +99,16 @@ void remove_folder(const std::string &dir)
     }
     closedir(d);
   }
-  rmdir(dir.c_str());
+  if (rmdir(dir.c_str()) != 0 && errno == ENOTEMPTY) {   // a report renamed in meanwhile
+    if (DIR *d = opendir(dir.c_str())) {
+      while (dirent *e = readdir(d)) {
+        const std::string name = e->d_name;
+        if (name != "." && name != "..") unlink((dir + "/" + name).c_str());
+      }
+      closedir(d);
+    }
+    rmdir(dir.c_str());
+  }
 }
 
 void remove_reports()
@@ -104,19 +118,33 @@ void remove_reports()
   report_dir.clear();
 }
 
-// Report folders are named jkrflow-launch-<pid of the DEM root>-XXXXXX. A run that ends on an
-// error (MPI_Abort) leaves its folder: the next spawn removes those whose run has ended.
+// Report folders are named jkrflow-launch-<host>-<pid of the DEM root>-XXXXXX. A run that ends
+// on an error (MPI_Abort) leaves its folder: the next spawn on the same host removes this user's
+// folders whose run has ended.
 const char report_prefix[] = "jkrflow-launch-";
+std::string host_name()
+{
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  std::string h = host;
+  for (char &c : h)
+    if (c == '-' || c == '/') c = '_';
+  return h;
+}
 void remove_stale_report_folders(const std::string &tmp)
 {
   DIR *d = opendir(tmp.c_str());
   if (!d) return;
+  const std::string mine = report_prefix + host_name() + "-";
   std::vector<std::string> stale;
   while (dirent *e = readdir(d)) {
     const std::string name = e->d_name;
-    if (name.compare(0, sizeof report_prefix - 1, report_prefix) != 0) continue;
-    const long pid = std::atol(name.c_str() + sizeof report_prefix - 1);
-    if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) stale.push_back(tmp + "/" + name);
+    if (name.compare(0, mine.size(), mine) != 0) continue;
+    struct stat st;
+    const std::string path = tmp + "/" + name;
+    if (lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != getuid()) continue;
+    const long pid = std::atol(name.c_str() + mine.size());
+    if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) stale.push_back(path);
   }
   closedir(d);
   for (const std::string &s : stale) remove_folder(s);
@@ -167,15 +195,29 @@ void forget_launch_reports() { remove_reports(); }
 
 std::string ended_solver()
 {
-  const std::vector<LaunchReport> reports = launch_reports();
-  return reports.empty() ? std::string() : describe(reports.front());
+  std::vector<LaunchReport> reports = launch_reports();
+  if (reports.empty()) return std::string();
+  // The rank that failed on its own (an exit status) before those the MPI runtime then ended
+  // (a signal), then the lowest rank.
+  std::sort(reports.begin(), reports.end(), [](const LaunchReport &a, const LaunchReport &b) {
+    const bool fa = a.signal == 0 && a.status != 0, fb = b.signal == 0 && b.status != 0;
+    return fa != fb ? fa : a.rank < b.rank;
+  });
+  std::string text = describe(reports.front());
+  if (reports.size() > 1) text += "\n(and " + std::to_string(reports.size() - 1) + " more solver rank(s) ended)";
+  return text;
 }
 
 std::string default_launcher()
 {
   const char *env = std::getenv("JKRFLOW_LAUNCH");
-  const std::string path = env && *env ? env : JKRFLOW_LAUNCHER_PATH;
-  return is_executable(path) ? path : std::string();
+  if (env && *env) {
+    if (!is_executable(env))
+      throw CouplingError("JKRFLOW_LAUNCH=" + std::string(env) + " is not an executable file (jkrflow-launch)");
+    return env;
+  }
+  if (is_executable(JKRFLOW_LAUNCHER_PATH)) return JKRFLOW_LAUNCHER_PATH;   // the build's
+  return resolve_command("jkrflow-launch");                                 // an installed one
 }
 
 bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status, bool cancellable)
@@ -246,7 +288,7 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
     const char *tmpdir = std::getenv("TMPDIR");
     const std::string tmp = tmpdir && *tmpdir ? tmpdir : "/tmp";
     remove_stale_report_folders(tmp);
-    std::string templ = tmp + "/" + report_prefix + std::to_string(long(getpid())) + "-XXXXXX";
+    std::string templ = tmp + "/" + report_prefix + host_name() + "-" + std::to_string(long(getpid())) + "-XXXXXX";
     if (!mkdtemp(&templ[0]))
       error = "cannot create a folder for the launcher's reports (" + templ + "): " + std::strerror(errno);
     else
@@ -278,13 +320,13 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
     const std::string name = me == root ? resolved : request.command;
     std::function<std::string()> probe;
     if (me == root && !report_dir.empty())
-      probe = [name] {
+      probe = [name, source = request.source] {
         const std::string ended = ended_solver();
         if (!ended.empty()) remove_reports();
-        return ended.empty() ? ended
-                             : "the solver '" + name + "' ended before it joined the run: " + ended +
-                                   "\n(a solver that needs an environment, e.g. OpenFOAM's, gets it from fix "
-                                   "cfd/couple's keyword 'environment FILE')";
+        const std::string hint = source.empty() ? "\n(a solver that needs an environment, e.g. OpenFOAM's, gets it "
+                                                  "from fix cfd/couple's keyword 'environment FILE')"
+                                                : "\n(it was started after sourcing " + source + ")";
+        return ended.empty() ? ended : "the solver '" + name + "' ended before it joined the run: " + ended + hint;
       };
     Watchdog guard("starting the solver '" + name + "' (MPI_Comm_spawn)", request.start_timeout_s, probe);
     rc = MPI_Comm_spawn(me == root ? &program[0] : nullptr, me == root ? argv.data() : nullptr,
@@ -354,7 +396,8 @@ void exchange_processes(MPI_Comm inter, MPI_Comm local, double timeout_s, std::s
   const bool got_pids = wait_for(recv, timeout_s);
   MPI_Irecv(peer_hosts.data(), npeer * host_len, MPI_CHAR, 0, tag_processes, inter, &recv);
   if (!got_pids || !wait_for(recv, timeout_s)) {
-    error = "the peer's process list was cut short";
+    error = !peer_failure().empty() ? "just after the handshake, " + peer_failure()
+                                    : "the peer's process list was cut short";
     return;
   }
   for (MPI_Request &r : send)

@@ -23,16 +23,14 @@ Watchdog::Watchdog(std::string what, double timeout_s, std::function<std::string
       const std::string cause = probe();
       if (!cause.empty()) {
         std::fprintf(stderr, "cfd-coupler: ERROR: %s\n", cause.c_str());
-        std::fflush(stderr);
-        std::fflush(stdout);
+        std::fflush(nullptr);   // every stream: LAMMPS's log file keeps its last lines
         std::_Exit(1);
       }
     }
     std::fprintf(stderr, "cfd-coupler: ERROR: %s did not finish within %g s; ending the run "
                          "(no MPI call can be cancelled, so a hang is turned into this error)\n",
                  what.c_str(), timeout_s);
-    std::fflush(stderr);
-    std::fflush(stdout);
+    std::fflush(nullptr);
     // Not exit(): other threads may hold MPI; _Exit ends the process at once and the MPI launcher
     // then ends the job.
     std::_Exit(124);

@@ -183,12 +183,17 @@ def main(argv=None):
         raise SystemExit(f"jkrflow.pipe_stats: {tdir} holds no UMean (times with one: {[d.name for d in times]})")
     # The gradient over the averaging window of UMean (fieldAverage's timeStart), from the solver
     # output: the coupled run's (LAMMPS's screen, log.run) or the standalone run's.
-    m = re.search(r"fieldAverage\s*\{[^}]*?timeStart\s+([-+0-9.eE]+)", (cfd / "system" / "controlDict").read_text())
+    control = (cfd / "system" / "controlDict").read_text()
+    m = re.search(r"fieldAverage\s*\{[^}]*?timeStart\s+([-+0-9.eE]+)", control)
     t_start = float(m.group(1)) if m else -np.inf
     t_end = float(tdir.name)
+    # Time folders are named to OpenFOAM's write precision (10 digits here), timeStart exactly: a
+    # window shorter than half a step is empty.
+    m = re.search(r"^\s*deltaT\s+([-+0-9.eE]+)\s*;", control, re.M)
+    half_step = 0.5 * float(m.group(1)) if m else 1e-9 * abs(t_end)
     tau_e = p["D"] / p["U"]
     window = [max(t_start, 0.0) / tau_e, t_end / tau_e]
-    if not t_end > t_start:
+    if not t_end > t_start + half_step:
         raise SystemExit(f"jkrflow.pipe_stats: the averaging window is empty: UMean at t = {t_end:g} s is where the "
                          f"field average starts (t+ = {window[0]:g}). Run the coupled run (lmp -in pipe.in) to add "
                          "samples, or write the case with 'pipe_case --average T' for T t+ of single-phase averaging")
@@ -239,7 +244,7 @@ def main(argv=None):
         out.update(tau_L=tau, tau_L_over_D_U=tau * p["U"] / p["D"], s0=s0, s=s.tolist(), rho=rho.tolist())
     dest = pathlib.Path(a.output or case)
     dest.mkdir(parents=True, exist_ok=True)
-    (dest / "flow_stats.json").write_text(json.dumps({k: _json_safe(v) for k, v in out.items()}) + "\n")
+    (dest / "flow_stats.json").write_text(json.dumps(_json_safe(out), allow_nan=False) + "\n")
     write_figures(out, p, dest)   # the autocorrelation figure only with rho
     if (case / "pipe.h5").exists():
         write_h5(case / "pipe.h5", out)
@@ -257,7 +262,8 @@ def _num(x, fmt, missing):
 def report(out, source, window, n_wall, p):
     """One paragraph of what pipe_stats measured; every value that could not be computed says why."""
     re_grad = out["u_tau_gradient"] * p["R"] / p["nu_f"]
-    err = _num(out["re_tau_stderr"], ".1f", "n/a (fewer than 2 samples)")
+    err = _num(out["re_tau_stderr"], ".1f", "n/a (fewer than 2 samples)" if "wall" in source else
+               "n/a (none from the gradient)")
     parts = [f"Re_tau = {out['re_tau']:.1f} +- {err} (Blasius {out['re_tau_blasius']:.1f}; u_tau = {out['u_tau']:.4g} "
              f"m/s from {source}, averaged over t+ = {window[0]:.2f} .. {window[1]:.2f}, {n_wall} samples; from the "
              f"mean pressure gradient: Re_tau = {_num(re_grad, '.1f', NO_GRADIENT)})",
@@ -277,11 +283,13 @@ def report(out, source, window, n_wall, p):
 
 
 def _json_safe(x):
-    """NaN and infinity are not JSON: they become null."""
+    """NaN and infinity are not JSON: they become null (in lists, tuples and dicts too)."""
     if isinstance(x, float) and not math.isfinite(x):
         return None
-    if isinstance(x, list):
+    if isinstance(x, (list, tuple)):
         return [_json_safe(v) for v in x]
+    if isinstance(x, dict):
+        return {k: _json_safe(v) for k, v in x.items()}
     return x
 
 

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -121,4 +122,32 @@ TEST_F(Launch, MissingSolverIsReported)
   EXPECT_EQ(r.status, 127);
   ASSERT_FALSE(r.lines.empty());
   EXPECT_NE(r.lines.back().find("cannot run '/nonexistent/solver'"), std::string::npos) << r.lines.back();
+}
+
+TEST_F(Launch, ReportsAtOnceWhenAProcessTheSolverStartedHoldsItsStderr)
+{
+  // The solver leaves a background process with its stderr: the launcher must not wait for it.
+  const auto t0 = std::chrono::steady_clock::now();
+  const int w = launch("sleep 23 & echo started >&2; exit 4");
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(w));
+  EXPECT_EQ(WEXITSTATUS(w), 4);
+  EXPECT_LT(secs, 5.0);
+  LaunchReport r;
+  ASSERT_TRUE(read_launch_report(launch_report_path(dir, 0), r));
+  EXPECT_EQ(r.status, 4);
+  std::system("pkill -f 'sleep 23' >/dev/null 2>&1");
+}
+
+TEST_F(Launch, AnEnvironmentFileThatEndsTheShellIsNamed)
+{
+  std::ofstream(dir + "/env.sh") << "exit 3\n";
+  const int w = launch("echo never >&2", dir + "/env.sh");
+  ASSERT_TRUE(WIFEXITED(w));
+  EXPECT_EQ(WEXITSTATUS(w), 3);
+  LaunchReport r;
+  ASSERT_TRUE(read_launch_report(launch_report_path(dir, 0), r));
+  ASSERT_FALSE(r.lines.empty());
+  EXPECT_NE(r.lines.back().find("sourcing " + dir + "/env.sh ended the shell (status 3)"), std::string::npos)
+      << r.lines.back();
 }

@@ -81,8 +81,13 @@ def shell_commands(text):
     command's continuation lines (ending in a backslash) joined to it."""
     out, block, pending, start = [], False, "", 0
     for n, line in enumerate(text.splitlines(), 1):
-        if line.startswith("```"):
-            block = line.strip() == "```sh"
+        fence = line.strip()
+        if fence.startswith("```"):
+            # Shell commands go in ```sh blocks at the margin: another shell-like fence would be
+            # skipped without a word, so it is an error.
+            assert fence[3:] not in ("bash", "shell", "console", "shell-session", "zsh") and \
+                (line.startswith("```") or block), f"line {n}: '{fence}': write shell commands in a ```sh block"
+            block = line.startswith("```sh") and fence == "```sh" and not block
             continue
         if not block or (not pending and not line.strip()):
             continue
@@ -112,7 +117,8 @@ def script_for(readme, commands):
         elif long:
             raise AssertionError(f"{readme}:{n}: '{command}' is marked long but has no short form in SUBSTITUTIONS")
         lines.append(f'echo "@@@ $SECONDS" {shlex_quote(f"{readme}:{n}: {command}")}')
-        lines.append(command)
+        # set -e does not stop inside an && list; the group's status does ({ } keeps cd's effect).
+        lines.append(f'{{ {command}\n}} || {{ status=$?; echo "@@@ FAILED with status $status"; exit $status; }}')
     lines.append('echo "@@@ $SECONDS end"')
     for orig, count in used.items():
         assert count == 1, f"{readme}: the substitution for '{orig}' matches {count} commands (expected 1): " \
@@ -129,6 +135,15 @@ def test_the_parser_reads_blocks_comments_continuations_and_marks():
     text = ("x\n```sh\na --b   # one, not long enough\n# only a comment\n\nc \\\n  d  # long (~1 h): e\n"
             "f  # the main job (long: 9 min)\n```\n```\nnot sh\n```\n")
     assert shell_commands(text) == [(3, "a --b", False), (6, "c d", True), (8, "f", True)]
+    for fence in ("```bash", "```console", "  ```sh"):
+        with pytest.raises(AssertionError, match="sh block"):
+            shell_commands(f"{fence}\nls\n```\n")
+
+
+def test_a_failing_command_in_an_and_list_stops_the_script():
+    script = script_for("none", [(1, "false && true", False), (2, "echo after", False)])
+    proc = subprocess.run(["bash", "-c", script], capture_output=True, text=True)
+    assert proc.returncode != 0 and "after" not in proc.stdout.replace("echo after", "")
 
 
 def test_a_long_command_without_a_short_form_fails():
@@ -189,8 +204,14 @@ def test_every_readme_command_runs_as_written(tmp_path):
         script = script_for(readme, shell_commands((root / readme).read_text()))
         (tmp_path / (readme.replace("/", "_") + ".sh")).write_text(script)
         t0 = time.time()
-        proc = subprocess.run(["bash", "-c", script], cwd=root, env=env, capture_output=True, text=True, timeout=1500)
-        out = proc.stdout + proc.stderr
+        proc = subprocess.Popen(["bash", "-c", script], cwd=root, env=env, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, start_new_session=True)
+        try:
+            out, _ = proc.communicate(timeout=1500)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, 9)          # the solver and LAMMPS too, which hold the pipe
+            out, _ = proc.communicate()
+        proc.stdout = out
         (tmp_path / (readme.replace("/", "_") + ".log")).write_text(out)
         marks = re.findall(r"^@@@ (\d+) (.*)$", proc.stdout, re.M)
         steps = [m[1] for m in marks if m[1] != "end"]

@@ -106,10 +106,15 @@ def _case_with_umean_at(tmp_path, t_start, t_umean):
     return tmp_path
 
 
-def test_an_empty_averaging_window_is_named_with_what_to_run(tmp_path):
+@pytest.mark.parametrize("t_start,folder", [(4e-3, 4e-3), (0.00021333333333333333, 0.0002133333333),
+                                            (0.00021666666666666666, 0.0002166666667)])
+def test_an_empty_averaging_window_is_named_with_what_to_run(tmp_path, t_start, folder):
     # UMean written at the very time the average starts (the spin-up's end, no coupled run yet):
-    # no Re_tau = nan, but the reason and the two ways to get a window.
-    case = _case_with_umean_at(tmp_path, 4e-3, 4e-3)
+    # no Re_tau = nan, but the reason and the two ways to get a window. OpenFOAM names the folder
+    # to 10 digits, rounded either way (the last two pairs: a step of 1.67e-7).
+    case = _case_with_umean_at(tmp_path, t_start, folder)
+    control = case / "cfd" / "system" / "controlDict"
+    control.write_text("deltaT 1.6666666666666668e-07;\n" + control.read_text())
     with pytest.raises(SystemExit, match=r"averaging window is empty.*lmp -in pipe\.in.*--average T"):
         pipe_stats.main([str(case)])
 
@@ -130,5 +135,5 @@ def test_the_report_names_what_could_not_be_computed_and_the_json_has_no_nan():
     assert "nan" not in text.lower()
     assert "fewer than 2 samples" in text and "no gradient" in text and "does not resolve the viscous sublayer" in text
     assert "never crosses zero" in text and "10.0 % of the log law" in text
-    safe = json.dumps({k: pipe_stats._json_safe(v) for k, v in dict(out, y=[1.0, nan]).items()})
-    assert "NaN" not in safe and json.loads(safe)["y"] == [1.0, None]
+    safe = json.dumps(pipe_stats._json_safe(dict(out, y=[1.0, nan], w=(nan,), d={"a": nan})), allow_nan=False)
+    assert json.loads(safe)["y"] == [1.0, None] and json.loads(safe)["d"] == {"a": None}

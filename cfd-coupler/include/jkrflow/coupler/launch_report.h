@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -57,7 +58,7 @@ inline std::string describe_launch_report(const LaunchReport &r, std::size_t max
 {
   std::ostringstream out;
   if (r.signal != 0)
-    out << "was ended by signal " << r.signal;
+    out << "was ended by signal " << r.signal << " (" << strsignal(r.signal) << ")";
   else
     out << "exited with status " << r.status;
   std::size_t first = r.lines.size() > max_lines ? r.lines.size() - max_lines : 0;
