@@ -371,6 +371,10 @@ def tool_paths():
         solver = foam.solver_executable()
     except FileNotFoundError:
         solver = "lesDemFoam"
+    if not pathlib.Path(foam.BASHRC).exists():
+        import sys
+        print(f"jkrflow.pipe_case: warning: OpenFOAM's environment {foam.BASHRC} does not exist: give pipe.in "
+              "-var foamenv /path/to/etc/bashrc (or set OPENFOAM_BASHRC before writing the case)", file=sys.stderr)
     return {"plugin": plugin, "solver": solver, "foamenv": foam.BASHRC}
 
 

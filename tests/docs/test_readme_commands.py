@@ -38,8 +38,8 @@ SUBSTITUTIONS = [
      f"/usr/bin/python3 -m jkrflow.pipe_case --row 8 {TINY} -o CASE", "size: the tiny pipe"),
     ("README.md", "/usr/bin/python3 -m jkrflow.pipe_flow CASE --spinup",
      "/usr/bin/python3 -m jkrflow.pipe_flow CASE --spinup", "long: as written, on the tiny pipe"),
-    ("README.md", "(cd CASE && lmp -in pipe.in | tee log.run)",
-     "(cd CASE && lmp -in pipe.in | tee log.run)", "long: as written, on the tiny pipe (0.07 t+)"),
+    ("README.md", "(cd CASE && lmp -in pipe.in 2>&1 | tee log.run)",
+     "(cd CASE && lmp -in pipe.in 2>&1 | tee log.run)", "long: as written, on the tiny pipe (0.07 t+)"),
     ("README.md", 'JKRFLOW_CMAKE_ARGS="-D LAMMPS_SOURCE_DIR=$HOME/lammps/src -D '
                   'LAMMPS_EXECUTABLE=$HOME/lammps/build/lmp" bash scripts/bootstrap.sh',
      'JKRFLOW_CMAKE_ARGS="-D LAMMPS_SOURCE_DIR=$JKRFLOW_TEST_LAMMPS_SRC -D LAMMPS_EXECUTABLE=$JKRFLOW_TEST_LMP" '
@@ -50,8 +50,8 @@ SUBSTITUTIONS = [
      f"/usr/bin/python3 -m jkrflow.pipe_case --row 29 {TINY} -o runs/row29", "size: the tiny pipe"),
     ("examples/pipe/README.md", "/usr/bin/python3 -m jkrflow.pipe_flow runs/row29 --spinup",
      "/usr/bin/python3 -m jkrflow.pipe_flow runs/row29 --spinup", "long: as written, on the tiny pipe"),
-    ("examples/pipe/README.md", "lmp -in pipe.in -var tplus 100 | tee log.run",
-     "lmp -in pipe.in -var tplus 0.07 | tee log.run", "long: 100 t+ shortened to 0.07"),
+    ("examples/pipe/README.md", "lmp -in pipe.in -var tplus 100 2>&1 | tee log.run",
+     "lmp -in pipe.in -var tplus 0.07 2>&1 | tee log.run", "long: 100 t+ shortened to 0.07"),
     ("examples/pipe/README.md",
      "/usr/bin/python3 -m jkrflow.pipe_case --cells 96 16 64 --length 2 --spinup 20 --average 30 -o runs/les",
      "/usr/bin/python3 -m jkrflow.pipe_case --cells 16 4 8 --length 2 --spinup 0.05 --average 0.1 -o runs/les",
