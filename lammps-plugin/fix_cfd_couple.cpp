@@ -93,7 +93,7 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
       environment = full ? full : v;
       std::free(full);
       if (comm->me == 0 && (!full || access(environment.c_str(), R_OK) != 0))
-        error->one(FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
+        jkrflow::error_one(lmp, FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
                           "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", v);
     } else if (key == "margin") {
       margin = utils::numeric(FLERR, v, false, lmp);
@@ -186,10 +186,10 @@ void FixCfdCouple::start()
     try {
       req.launcher = cpl::default_launcher();
     } catch (const cpl::CouplingError &e) {
-      error->one(FLERR, "fix cfd/couple: {}", e.what());
+      jkrflow::error_one(lmp, FLERR, "fix cfd/couple: {}", e.what());
     }
     if (req.launcher.empty() && !environment.empty())
-      error->one(FLERR, "fix cfd/couple: 'environment {}' needs jkrflow-launch, which was not found (it is built "
+      jkrflow::error_one(lmp, FLERR, "fix cfd/couple: 'environment {}' needs jkrflow-launch, which was not found (it is built "
                  "with the plugin into build/bin; or set JKRFLOW_LAUNCH)", environment);
     if (req.launcher.empty())
       error->warning(FLERR, "fix cfd/couple: jkrflow-launch not found (set JKRFLOW_LAUNCH): a solver that dies "

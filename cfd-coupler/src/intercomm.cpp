@@ -325,7 +325,9 @@ MPI_Comm spawn_peer(const SpawnRequest &request, MPI_Comm local, int root)
         if (!ended.empty()) remove_reports();
         const std::string hint = source.empty() ? "\n(a solver that needs an environment, e.g. OpenFOAM's, gets it "
                                                   "from fix cfd/couple's keyword 'environment FILE')"
-                                                : "\n(it was started after sourcing " + source + ")";
+                                                : "\n(it was started after sourcing " + source +
+                                                      ": is that the environment it needs? fix cfd/couple's keyword "
+                                                      "'environment FILE' names it)";
         return ended.empty() ? ended : "the solver '" + name + "' ended before it joined the run: " + ended + hint;
       };
     Watchdog guard("starting the solver '" + name + "' (MPI_Comm_spawn)", request.start_timeout_s, probe);
