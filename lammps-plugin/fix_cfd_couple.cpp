@@ -90,9 +90,10 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
       // Made absolute now: bash would look a bare name up on PATH, and 'shell cd' moves relative ones.
       // Checked on rank 0 only (other hosts may not see the file; the solver starts from rank 0).
       char *full = realpath(v, nullptr);
-      environment = full ? full : v;
+      const bool found = full != nullptr;
+      environment = found ? full : v;
       std::free(full);
-      if (comm->me == 0 && (!full || access(environment.c_str(), R_OK) != 0))
+      if (comm->me == 0 && (!found || access(environment.c_str(), R_OK) != 0))
         jkrflow::error_one(lmp, FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
                           "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", v);
     } else if (key == "margin") {

@@ -22,6 +22,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <iterator>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -81,7 +83,10 @@ int fail(const std::string &dir, const std::string &what)
   r.rank = solver_rank();
   r.status = 127;
   r.lines = {"jkrflow-launch: " + what};
-  if (!dir.empty()) write_report(dir, r);
+  if (!dir.empty()) {
+    write_report(dir, r);
+    usleep(300000);   // as after a solver's failure: the DEM side reads the report first
+  }
   return 127;
 }
 
@@ -89,6 +94,8 @@ int fail(const std::string &dir, const std::string &what)
 
 int main(int argc, char **argv)
 {
+  signal(SIGPIPE, SIG_IGN);    // a closed stderr must not end the launcher before it reports
+  signal(SIGCHLD, SIG_DFL);    // inherited as ignored, the solver's status would be lost
   const std::string dir = argc > 1 ? argv[1] : "";
   const char *usage = "usage: jkrflow-launch REPORT_DIR [--source FILE] -- SOLVER [ARGS...]";
   if (argc < 4) return fail(dir, usage);
@@ -106,9 +113,11 @@ int main(int argc, char **argv)
   // own) and its noise hidden, then replaces itself by the solver. A FILE that ends the shell is
   // named (the EXIT trap), not left as a silent status.
   static const char script[] =
-      "f=$1; shift; cmd=(\"$@\"); set --; "
-      "trap 'echo \"jkrflow-launch: sourcing $f ended the shell (status $?)\" >&2' EXIT; "
-      "source \"$f\" >/dev/null 2>&1; trap - EXIT; exec \"${cmd[@]}\"";
+      "_jkrflow_f=$1; shift; _jkrflow_cmd=(\"$@\"); set --; "
+      "[ -r \"$_jkrflow_f\" ] || { echo \"jkrflow-launch: cannot read $_jkrflow_f\" >&2; exit 127; }; "
+      "trap '_jkrflow_s=$?; echo \"jkrflow-launch: sourcing $_jkrflow_f ended the shell (status $_jkrflow_s)\" >&2; "
+      "exit $((_jkrflow_s ? _jkrflow_s : 127))' EXIT; "
+      "source \"$_jkrflow_f\" >/dev/null 2>&1; trap - EXIT; exec \"${_jkrflow_cmd[@]}\"";
   std::vector<char *> exec_argv;
   std::string bash = "/bin/bash", dash_c = "-c", script_s = script, name = "jkrflow-launch";
   if (!source.empty()) exec_argv = {&bash[0], &dash_c[0], &script_s[0], &name[0], &source[0]};
@@ -127,14 +136,15 @@ int main(int argc, char **argv)
   sa.sa_handler = forward;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
-  for (int sig : passed_on) sigaction(sig, &sa, nullptr);
+  struct sigaction inherited[std::size(passed_on)];
+  for (std::size_t i = 0; i < std::size(passed_on); i++) sigaction(passed_on[i], &sa, &inherited[i]);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) return fail(dir, std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
-    struct sigaction dfl {};
-    dfl.sa_handler = SIG_DFL;
-    for (int sig : passed_on) sigaction(sig, &dfl, nullptr);
+    // The solver gets the dispositions the launcher inherited (e.g. SIGHUP ignored under nohup).
+    for (std::size_t i = 0; i < std::size(passed_on); i++) sigaction(passed_on[i], &inherited[i], nullptr);
+    signal(SIGPIPE, SIG_DFL);
     sigprocmask(SIG_SETMASK, &old, nullptr);
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);   // the launcher died before prctl took effect
@@ -145,41 +155,48 @@ int main(int argc, char **argv)
   }
   child_pid = pid;
   sigprocmask(SIG_SETMASK, &old, nullptr);
-  signal(SIGPIPE, SIG_IGN);   // a closed stderr must not end the launcher before it reports
   close(err[1]);
 
   // Pass stderr through and keep its last lines (each cut at 400 characters), until the solver
-  // has ended: a process it started may hold the pipe open for longer, so once the solver is gone
-  // the pipe is drained for at most 0.5 s.
+  // has ended: a process it started may hold the pipe open (and even write to it) for longer, so
+  // once the solver is gone the pipe is drained for at most 0.5 s.
   constexpr std::size_t keep_lines = 40, max_len = 400;
   std::deque<std::string> last;
   std::string partial;
   char buf[4096];
   int wstatus = 0;
   bool ended = false;
-  int drain_ms = 500;
+  using clock = std::chrono::steady_clock;
+  clock::time_point deadline;
+  // Has the solver ended? (without reaping it: the signals stop going to its pid before its pid
+  // is freed for reuse)
+  auto reap = [&](int options) {
+    siginfo_t info{};
+    if (waitid(P_PID, id_t(pid), &info, WEXITED | WNOWAIT | options) != 0 || info.si_pid != pid) return false;
+    sigprocmask(SIG_BLOCK, &hold, nullptr);
+    child_pid = 0;
+    sigprocmask(SIG_SETMASK, &old, nullptr);
+    while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+    }
+    ended = true;
+    deadline = clock::now() + std::chrono::milliseconds(500);
+    return true;
+  };
   for (;;) {
-    if (!ended) {
-      const pid_t w = waitpid(pid, &wstatus, WNOHANG);
-      if (w == pid) ended = true;
+    if (!ended) reap(WNOHANG);
+    int wait_ms = 100;
+    if (ended) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
+      if (left <= 0) break;
+      wait_ms = int(left);
     }
     pollfd pfd{err[0], POLLIN, 0};
-    const int ready = poll(&pfd, 1, ended ? 50 : 100);
+    const int ready = poll(&pfd, 1, wait_ms);
     if (ready < 0 && errno != EINTR) break;
-    if (ready <= 0) {
-      if (ended && (drain_ms -= 50) <= 0) break;
-      continue;
-    }
+    if (ready <= 0) continue;
     const ssize_t n = read(err[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (!ended) {
-        while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
-        }
-        ended = true;
-      }
-      break;
-    }
+    if (n <= 0) break;   // EOF: every writer is gone
     write_all(STDERR_FILENO, buf, std::size_t(n));
     for (ssize_t i = 0; i < n; i++) {
       if (buf[i] == '\n') {
@@ -191,8 +208,10 @@ int main(int argc, char **argv)
       }
     }
   }
+  while (!ended) {   // EOF or a poll error before the exit: wait for it
+    if (!reap(0) && errno != EINTR) break;
+  }
   if (!partial.empty()) last.push_back(partial);
-  child_pid = 0;   // reaped: its pid may be reused, signals stop here
 
   jkrflow::coupler::LaunchReport report;
   report.pid = long(pid);

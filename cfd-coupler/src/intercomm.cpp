@@ -212,9 +212,15 @@ std::string default_launcher()
 {
   const char *env = std::getenv("JKRFLOW_LAUNCH");
   if (env && *env) {
-    if (!is_executable(env))
+    std::string path = resolve_command(env);   // a name is looked up on PATH
+    if (path.empty())
       throw CouplingError("JKRFLOW_LAUNCH=" + std::string(env) + " is not an executable file (jkrflow-launch)");
-    return env;
+    if (path[0] != '/') {   // the spawn resolves a relative path elsewhere
+      char *full = realpath(path.c_str(), nullptr);
+      if (full) path = full;
+      std::free(full);
+    }
+    return path;
   }
   if (is_executable(JKRFLOW_LAUNCHER_PATH)) return JKRFLOW_LAUNCHER_PATH;   // the build's
   return resolve_command("jkrflow-launch");                                 // an installed one

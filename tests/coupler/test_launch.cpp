@@ -102,8 +102,9 @@ TEST_F(Launch, SignalIsReportedAndPassedOn)
 
 TEST_F(Launch, EnvironmentFileIsSourcedWithoutTheSolversArguments)
 {
-  // The file sees no positional arguments (OpenFOAM's bashrc reads its own from them).
-  std::ofstream(dir + "/env.sh") << "export JKRFLOW_MARK=\"sourced with $# arguments\"\n";
+  // The file sees no positional arguments (OpenFOAM's bashrc reads its own from them), and the
+  // names it sets do not replace the solver.
+  std::ofstream(dir + "/env.sh") << "export JKRFLOW_MARK=\"sourced with $# arguments\"; f=x; cmd=(true)\n";
   const int w = launch("echo \"$JKRFLOW_MARK\" >&2", dir + "/env.sh");
   ASSERT_TRUE(WIFEXITED(w));
   EXPECT_EQ(WEXITSTATUS(w), 0);
@@ -128,7 +129,9 @@ TEST_F(Launch, ReportsAtOnceWhenAProcessTheSolverStartedHoldsItsStderr)
 {
   // The solver leaves a background process with its stderr: the launcher must not wait for it.
   const auto t0 = std::chrono::steady_clock::now();
-  const int w = launch("sleep 23 & echo started >&2; exit 4");
+  // (It also keeps writing, every 20 ms: the drain after the solver's end is bounded in time.)
+  const int w = launch("(while :; do echo busy >&2; sleep 0.02; done) & echo $! > " + dir +
+                       "/bg.pid; echo started >&2; exit 4");
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(w));
   EXPECT_EQ(WEXITSTATUS(w), 4);
@@ -136,11 +139,17 @@ TEST_F(Launch, ReportsAtOnceWhenAProcessTheSolverStartedHoldsItsStderr)
   LaunchReport r;
   ASSERT_TRUE(read_launch_report(launch_report_path(dir, 0), r));
   EXPECT_EQ(r.status, 4);
-  std::system("pkill -f 'sleep 23' >/dev/null 2>&1");
+  std::system(("kill $(cat " + dir + "/bg.pid) >/dev/null 2>&1").c_str());
 }
 
 TEST_F(Launch, AnEnvironmentFileThatEndsTheShellIsNamed)
 {
+  std::ofstream(dir + "/env0.sh") << "exit 0\n";   // even with status 0: a failure (127)
+  const int w0 = launch("echo never >&2", dir + "/env0.sh");
+  ASSERT_TRUE(WIFEXITED(w0));
+  EXPECT_EQ(WEXITSTATUS(w0), 127);
+  EXPECT_EQ(launch("echo never >&2", dir + "/missing.sh"), 127 << 8);   // unreadable: named, 127
+  EXPECT_NE(file("stderr").find("cannot read " + dir + "/missing.sh"), std::string::npos) << file("stderr");
   std::ofstream(dir + "/env.sh") << "exit 3\n";
   const int w = launch("echo never >&2", dir + "/env.sh");
   ASSERT_TRUE(WIFEXITED(w));

@@ -85,9 +85,10 @@ def shell_commands(text):
         if fence.startswith("```"):
             # Shell commands go in ```sh blocks at the margin: another shell-like fence would be
             # skipped without a word, so it is an error.
-            assert fence[3:] not in ("bash", "shell", "console", "shell-session", "zsh") and \
-                (line.startswith("```") or block), f"line {n}: '{fence}': write shell commands in a ```sh block"
-            block = line.startswith("```sh") and fence == "```sh" and not block
+            shell_like = fence[3:] in ("sh", "bash", "shell", "console", "shell-session", "zsh")
+            assert not (shell_like and (fence != "```sh" or not line.startswith("```"))), \
+                f"line {n}: '{line}': write shell commands in a ```sh block at the margin"
+            block = fence == "```sh" and not block
             continue
         if not block or (not pending and not line.strip()):
             continue
@@ -116,6 +117,9 @@ def script_for(readme, commands):
             command = subs[command][0]
         elif long:
             raise AssertionError(f"{readme}:{n}: '{command}' is marked long but has no short form in SUBSTITUTIONS")
+        # One command per line: inside the group below set -e is off, so 'a; b' would hide a's failure.
+        assert not re.search(r";\s*\S", command.replace("; do ", " ").replace("; then ", " ")), \
+            f"{readme}:{n}: '{command}': one command per line ('&&' to chain), not ';'"
         lines.append(f'echo "@@@ $SECONDS" {shlex_quote(f"{readme}:{n}: {command}")}')
         # set -e does not stop inside an && list; the group's status does ({ } keeps cd's effect).
         lines.append(f'{{ {command}\n}} || {{ status=$?; echo "@@@ FAILED with status $status"; exit $status; }}')
@@ -135,6 +139,7 @@ def test_the_parser_reads_blocks_comments_continuations_and_marks():
     text = ("x\n```sh\na --b   # one, not long enough\n# only a comment\n\nc \\\n  d  # long (~1 h): e\n"
             "f  # the main job (long: 9 min)\n```\n```\nnot sh\n```\n")
     assert shell_commands(text) == [(3, "a --b", False), (6, "c d", True), (8, "f", True)]
+    assert shell_commands("  ```\n  x\n  ```\n") == []   # an indented block of another kind (in a list)
     for fence in ("```bash", "```console", "  ```sh"):
         with pytest.raises(AssertionError, match="sh block"):
             shell_commands(f"{fence}\nls\n```\n")
@@ -210,7 +215,12 @@ def test_every_readme_command_runs_as_written(tmp_path):
             out, _ = proc.communicate(timeout=1500)
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, 9)          # the solver and LAMMPS too, which hold the pipe
-            out, _ = proc.communicate()
+            try:
+                out, _ = proc.communicate(timeout=30)
+            except subprocess.TimeoutExpired:   # a process outside the session holds it
+                proc.stdout.close()
+                out = "(the output pipe stayed open after the timeout)"
+            out += f"\n{readme}: timed out after 1500 s"
         proc.stdout = out
         (tmp_path / (readme.replace("/", "_") + ".log")).write_text(out)
         marks = re.findall(r"^@@@ (\d+) (.*)$", proc.stdout, re.M)

@@ -26,8 +26,8 @@ struct SpawnRequest {
   std::string source;               // a bash file the launcher sources first (needs launcher)
 };
 
-/// The jkrflow-launch to use: $JKRFLOW_LAUNCH, else the one built with this library; empty if
-/// neither is an executable file.
+/// The jkrflow-launch to use: $JKRFLOW_LAUNCH (a path, or a name on PATH; throws CouplingError
+/// if it is neither), else the one built with this library, else one on PATH; empty if none.
 std::string default_launcher();
 
 /// Collective over `local`: start the peer program and return the intercommunicator to it.
@@ -62,8 +62,9 @@ void watch_processes(const std::vector<long> &pids);
 /// Why the last wait gave up early (a watched process ended), or empty.
 std::string peer_failure();
 
-/// The solver ranks' reports (launch_report.h) of the current spawn: the first that has ended,
-/// described ("rank 0 (pid 123) exited with status 1; its last lines ..."), or empty if none has.
+/// The solver ranks' reports (launch_report.h) of the current spawn, described: the rank that
+/// failed by itself (an exit status) before those ended by a signal, then the lowest rank
+/// ("solver rank 0 (pid 123) exited with status 1; its last lines ..."); empty if none has ended.
 std::string ended_solver();
 
 /// Remove this spawn's report folder (a run that ends on an error; disconnect does it otherwise).
