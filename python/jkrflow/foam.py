@@ -107,6 +107,12 @@ def read_vector_field(path):
     return np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float)[: 3 * n].reshape(n, 3)
 
 
+def read_symm_tensor_field(path):
+    """internalField of an ASCII volSymmTensorField file as an (n, 6) array: xx xy xz yy yz zz."""
+    n, body = _internal_field(path, "symmTensor")
+    return np.array(body.replace("(", " ").replace(")", " ").split(), dtype=float)[: 6 * n].reshape(n, 6)
+
+
 def read_scalar_field(path):
     """internalField of an ASCII volScalarField file as an (n,) array (a uniform one: 1 value)."""
     n, body = _internal_field(path, "scalar")

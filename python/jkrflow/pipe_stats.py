@@ -25,6 +25,25 @@ def law_of_the_wall(y_plus):
     return np.where(y < log, y, log)
 
 
+def reichardt(y_plus):
+    """Reichardt's (1951) mean profile of wall turbulence, one smooth fit from the wall through the
+    log region: U+ = ln(1 + kappa y+)/kappa + 7.8 (1 - exp(-y+/11) - (y+/11) exp(-y+/3)),
+    kappa = 0.41. It follows U+ = y+ in the sublayer and the log law above y+ ~ 30."""
+    y = np.asarray(y_plus, dtype=float)
+    return np.log1p(KAPPA * y) / KAPPA + 7.8 * (1 - np.exp(-y / 11) - y / 11 * np.exp(-y / 3))
+
+
+def profile_errors(y_plus, u_plus, re_tau, lo=5.0, hi_frac=0.8):
+    """The largest and the mean relative deviation of U+ from Reichardt's profile over
+    lo < y+ < hi_frac Re_tau; (nan, nan) when no bin lies there."""
+    y, u = np.asarray(y_plus), np.asarray(u_plus)
+    band = (y > lo) & (y < hi_frac * re_tau)
+    if not band.any():
+        return float("nan"), float("nan")
+    rel = np.abs(u[band] / reichardt(y[band]) - 1)
+    return float(rel.max()), float(rel.mean())
+
+
 def pressure_gradients(log_text, t_start=-np.inf):
     """The kinematic mean pressure gradients meanVelocityForce applied (one per corrector) in the
     time steps after t_start (the solver's "Time = t" lines)."""
@@ -227,12 +246,22 @@ def main(argv=None):
     law_err = float(np.max(np.abs(up[band] / law_of_the_wall(yp[band]) - 1))) if band.any() else float("nan")
     sub = yp < 5                              # the viscous sublayer: U+ = y+
     sublayer_err = float(np.max(np.abs(up[sub] / yp[sub] - 1))) if sub.any() else float("nan")
+    prof_max, prof_mean = profile_errors(yp, up, re_tau)
+    extra = {"profile_max_rel_error": prof_max, "profile_mean_rel_error": prof_mean,
+             "U_centre_over_U_bulk": float(up[-1] * u_tau / p["U"])}
+    if (tdir / "UPrime2Mean").exists():   # the streamwise rms, binned like U+
+        uu = foam.read_symm_tensor_field(tdir / "UPrime2Mean")[:, 0]
+        rms = np.zeros_like(u_mean)
+        rms[:, 0] = np.sqrt(np.maximum(uu, 0.0))
+        _, rp, _ = wall_profile(centres, rms, p["R"], u_tau, p["nu_f"], n_theta=n_theta)
+        k = int(np.argmax(rp))
+        extra.update(u_rms_plus=rp.tolist(), u_rms_plus_peak=float(rp[k]), u_rms_plus_peak_y_plus=float(yp[k]))
     out = {"time": t_end, "gradient": g_avg, "u_tau": u_tau, "u_tau_stderr": u_tau_err, "u_tau_source": source,
            "u_tau_gradient": u_tau_gradient, "wall_samples": n_wall, "window_t_plus": window, "re_tau": re_tau,
            "re_tau_stderr": u_tau_err * p["R"] / p["nu_f"],
            "re_tau_blasius": pipe_case.blasius_re_tau(p["U"] * p["D"] / p["nu_f"]),
            "log_law_max_rel_error": law_err, "sublayer_max_rel_error": sublayer_err,
-           "y_plus": yp.tolist(), "U_plus": up.tolist()}
+           "y_plus": yp.tolist(), "U_plus": up.tolist(), **extra}
     probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
     if probe:
         t, v = read_probe(probe[-1])
@@ -273,6 +302,13 @@ def report(out, source, window, n_wall, p):
              _num(100 * out["log_law_max_rel_error"], ".1f", None) and
              f"{100 * out['log_law_max_rel_error']:.1f} % of the log law for 30 < y+ < 0.3 Re_tau" or
              "the log law not checked (no cell centre in 30 < y+ < 0.3 Re_tau)"]
+    if out.get("profile_max_rel_error") is not None and math.isfinite(out["profile_max_rel_error"]):
+        parts.append(f"U+ within {100 * out['profile_max_rel_error']:.1f} % (mean {100 * out['profile_mean_rel_error']:.1f} %) "
+                     "of Reichardt's profile for 5 < y+ < 0.8 Re_tau")
+    if "U_centre_over_U_bulk" in out:
+        parts.append(f"U_c/U_b = {out['U_centre_over_U_bulk']:.3f}")
+    if "u_rms_plus_peak" in out:
+        parts.append(f"peak u_x,rms+ = {out['u_rms_plus_peak']:.2f} at y+ = {out['u_rms_plus_peak_y_plus']:.1f}")
     if "probe_samples" in out:
         parts.append(f"no rho(s): the centreline record has {out['probe_samples']} samples (average longer)")
     if "tau_L" in out:

@@ -137,3 +137,16 @@ def test_the_report_names_what_could_not_be_computed_and_the_json_has_no_nan():
     assert "never crosses zero" in text and "10.0 % of the log law" in text
     safe = json.dumps(pipe_stats._json_safe(dict(out, y=[1.0, nan], w=(nan,), d={"a": nan})), allow_nan=False)
     assert json.loads(safe)["y"] == [1.0, None] and json.loads(safe)["d"] == {"a": None}
+
+
+def test_reichardt_profile_follows_the_sublayer_and_the_log_law():
+    # Reichardt (1951): U+ -> y+ at the wall (1e-3 at y+ = 0.01) and within 3.5 % of the log law
+    # ln(y+)/0.41 + 5.2 over 50 <= y+ <= 300 (his fit's constant tends to 5.0: 3.1 % at y+ = 50,
+    # 2.3 % at 300, from evaluating his formula).
+    assert pipe_stats.reichardt(0.01) == pytest.approx(0.01, rel=1e-3)
+    y = np.array([50.0, 100.0, 300.0])
+    np.testing.assert_allclose(pipe_stats.reichardt(y), np.log(y) / 0.41 + 5.2, rtol=0.035)
+    yp = np.geomspace(1, 300, 30)
+    assert pipe_stats.profile_errors(yp, pipe_stats.reichardt(yp), 314.0) == pytest.approx((0.0, 0.0), abs=1e-15)
+    mx, mean = pipe_stats.profile_errors(yp, 1.1 * pipe_stats.reichardt(yp), 314.0)
+    assert mx == pytest.approx(0.1, rel=1e-12) and mean == pytest.approx(0.1, rel=1e-12)
