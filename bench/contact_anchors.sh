@@ -1,6 +1,6 @@
 #!/bin/bash
 # pair_style jkr/rolling against stock LAMMPS GRANULAR on the DEM anchor scenes of
-# ../shared/anchors/dem (same particles, same materials), 1 MPI rank:
+# the folder ANCHORS (same particles, same materials), 1 MPI rank:
 #   bash bench/contact_anchors.sh [OUT]      (env: REPS=3 NSTEPS=2000 SC_NSTEPS=1000)
 # Runs the anchors' in.lammps with their pair files (stock jkr + mindlin + rolling sds, stock
 # jkr, stock hertz) and with jkrflow's (bench/anchors/), and tabulates the Pair time per

@@ -15,7 +15,7 @@ SOLVER=${JKRFLOW_LESDEMFOAM:-$REPO/build/bin/lesDemFoam}
 NSTEPS=${NSTEPS:-1000}; EVERY=${EVERY:-100}
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 set +u; source /usr/share/openfoam/etc/bashrc >/dev/null 2>&1; set -u
-# The glibc allocator setting DESIGN.md §2 measured 1.45-1.85x faster for OpenFOAM.
+# The glibc allocator setting measured 1.45-1.85x faster for OpenFOAM here (no mmap, no trim).
 export MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=17179869184 MALLOC_TOP_PAD_=268435456
 WORK=$(mktemp -d); trap 'rm -rf "$WORK"' EXIT
 

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Cost of fix fluid/force per particle-step on the dilute anchor scene (20 000 spheres, phi = 1e-2,
-# ../shared/anchors/dem), 1 rank, with pair_style jkr/rolling:
+# the folder ANCHORS), 1 rank, with pair_style jkr/rolling:
 #   bash bench/fluid_force.sh [OUT]      (env: REPS=3 NSTEPS=2000)
 # Variants (bench/fluid/): no fluid; BSO drag only; all terms (drag, shear and rotational lift,
 # torque) in a prescribed shear; all terms with the sample from another fix's per-atom array (the

@@ -6,7 +6,7 @@ ranks, then TPLUS coupled on 1 DEM + 1 CFD rank), and the paper's medium case (T
   DEM:  the demo's cost per particle-step x 48 000 particles x 80 000 steps per t+ (the DEM cost is
         linear in the particles at this dilution: the fluid force dominates, contacts are rare);
   CFD:  the demo's cost per cell-step x 4.9M cells x 160 steps per t+, times 1.9 (the growth of the
-        cost per cell-step from 150k to 1.2M cells that ../shared/anchors/cfd measured: GAMG
+        cost per cell-step from 150k to 1.2M cells measured in reference runs of these settings: GAMG
         iterations grow with the mesh);
   coupling: the demo's per particle and per exchange costs scaled by particles.
 

@@ -1,6 +1,6 @@
 # Compiling applications against Debian's OpenFOAM v1912 (binaries in /usr/lib, no headers):
 # headers come from Debian's source package with lnInclude/ folders (scripts/fetch-sources.sh),
-# compiled with OpenFOAM's own flags (C++11, WM_DP, 32-bit labels): DESIGN.md §2 verified that this
+# compiled with OpenFOAM's own flags (C++11, WM_DP, 32-bit labels): it was verified that this
 # gives results bit-identical to Debian's own solvers.
 # Own OpenFOAM v1912: -D OPENFOAM_SOURCE_DIR=<OpenFOAM> (with lnInclude/ made) -D OPENFOAM_LIB_DIR=...
 set(OPENFOAM_SOURCE_DIR "" CACHE PATH "OpenFOAM v1912 source tree (headers)")

@@ -14,7 +14,7 @@
 namespace jkrflow {
 
 // A half neighbor list with contact history, cut off by the pair cutoff (not by r_i + r_j + skin,
-// which would drop JKR contacts stretched in tension beyond the skin: DESIGN.md §2b).
+// which would drop JKR contacts stretched in tension beyond the skin).
 template <class Requestor>
 inline void request_history_list(LAMMPS_NS::Neighbor *neighbor, Requestor *self, int instance)
 {

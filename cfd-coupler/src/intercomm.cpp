@@ -92,14 +92,7 @@ std::string describe(const LaunchReport &r)
 
 void remove_folder(const std::string &dir)
 {
-  if (DIR *d = opendir(dir.c_str())) {
-    while (dirent *e = readdir(d)) {
-      const std::string name = e->d_name;
-      if (name != "." && name != "..") unlink((dir + "/" + name).c_str());
-    }
-    closedir(d);
-  }
-  if (rmdir(dir.c_str()) != 0 && errno == ENOTEMPTY) {   // a report renamed in meanwhile
+  for (int attempt = 0; attempt < 2; attempt++) {   // twice: a report renamed in meanwhile
     if (DIR *d = opendir(dir.c_str())) {
       while (dirent *e = readdir(d)) {
         const std::string name = e->d_name;
@@ -107,7 +100,7 @@ void remove_folder(const std::string &dir)
       }
       closedir(d);
     }
-    rmdir(dir.c_str());
+    if (rmdir(dir.c_str()) == 0 || errno != ENOTEMPTY) return;
   }
 }
 

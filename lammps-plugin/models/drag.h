@@ -1,4 +1,4 @@
-// Drag laws (DESIGN-physics.md §5): pure functions. Each returns the factor F of the force
+// Drag laws (Benyahia, Syamlal & O'Brien 2006; Schiller & Naumann 1933; Stokes): pure functions. Each returns the factor F of the force
 // F_d = 3 pi mu d alpha_f^2 F (u_f - v_p) (BSO, MFiX's DES form) or F_d = 3 pi mu d F (u_f - v_p)
 // (single-particle laws), so that F = 1 is Stokes drag.
 #pragma once

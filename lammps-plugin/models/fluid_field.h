@@ -20,7 +20,7 @@ struct Field {
 };
 
 constexpr double kappa = 0.41;
-// Reichardt's constant, set so that the profile tends to ln(y+)/0.41 + 5.2 (DESIGN-physics §8):
+// Reichardt's constant, set so that the profile tends to ln(y+)/0.41 + 5.2 (Reichardt 1951):
 // C + ln(kappa)/kappa = 5.2 (Reichardt's own 7.8 with kappa = 0.4 gives B = 5.5).
 constexpr double reichardt_C = 5.2 + 2.1746931285567;   // -ln(0.41)/0.41
 
@@ -40,7 +40,7 @@ inline double reichardt_slope(double yp)
 }
 
 /// Friction velocity of fully developed pipe flow at Re = Ub D/nu from Blasius, f = 0.316 Re^(-1/4):
-/// u_tau = Ub sqrt(f/8) (DESIGN-physics §8).
+/// u_tau = Ub sqrt(f/8) (Blasius: f = 0.316 Re^-1/4).
 inline double blasius_friction_velocity(double Ub, double D, double nu)
 {
   const double Re = Ub * D / nu;

@@ -1,4 +1,4 @@
-// Tangential contact (DESIGN-physics.md §2): shear modulus, spring stiffness and the adhesive
+// Tangential contact (Mindlin 1949; Thornton 1991): shear modulus, spring stiffness and the adhesive
 // Coulomb limit of Thornton. Pure functions.
 #pragma once
 

@@ -1,4 +1,4 @@
-// JKR normal contact law (DESIGN-physics.md §1): pure functions of plain numbers, no LAMMPS types.
+// JKR normal contact law (Johnson, Kendall & Roberts 1971): pure functions of plain numbers, no LAMMPS types.
 // Used by pair_style jkr/rolling, fix wall/jkr and the unit tests alike.
 //
 // Conventions: R effective radius, E effective modulus 1/E = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j,

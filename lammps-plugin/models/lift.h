@@ -1,5 +1,5 @@
-// Lift (Loth & Dorgan 2009) and fluid torque (Dennis et al. 1980) on a sphere (DESIGN-physics.md
-// §6): pure functions of plain numbers and 3-vectors. w = u_f - v_p is the slip, omega_f the
+// Lift (Loth & Dorgan 2009) and fluid torque (Dennis et al. 1980) on a sphere
+// (Hærvig et al. 2018, §2.2): pure functions of plain numbers and 3-vectors. w = u_f - v_p is the slip, omega_f the
 // fluid vorticity at the particle, omega_p its spin. Every term goes to zero smoothly (no NaN) at
 // zero slip, zero vorticity or zero relative spin.
 #pragma once

@@ -1,4 +1,4 @@
-// Rolling resistance of an adhesive contact (DESIGN-physics.md §3; Dominik & Tielens 1995,
+// Rolling resistance of an adhesive contact (Dominik & Tielens 1995,
 // Krijt et al. 2014): a torque M_r = k_r xi on the rolling displacement xi, capped at xi_crit.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Reduced stiffness and collision-time estimates (DESIGN-physics.md §1, §4; Hærvig et al. 2017).
+// Reduced stiffness and collision-time estimates (Hærvig et al. 2017).
 #pragma once
 
 #include <cmath>

@@ -10,7 +10,7 @@ import subprocess
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
-# Open MPI refuses to run as root without these (DESIGN.md §2).
+# Open MPI refuses to run as root without these.
 MPI_ENV = {
     "OMPI_ALLOW_RUN_AS_ROOT": "1",
     "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",

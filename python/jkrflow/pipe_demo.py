@@ -1,7 +1,7 @@
 """The main job: a small coupled turbulent pipe case, start to figures, in about 10 minutes on 2 cores.
 
 Re = 10 000 in a 2D-long periodic pipe of 67 584 cells (N_theta, N_r, N_x) = (96, 16, 32), which
-sustains turbulence (DESIGN.md §2: coarser O-grids relaminarise); 3 000 adhesive spheres
+sustains turbulence (coarser O-grids relaminarised in trial runs); 3 000 adhesive spheres
 (eps = 0.01, St_e = 1, lambda = 500, Ad = 0.05, e = 0.3, phi = 1e-3). Stages, each printed:
   1. the case from the groups (jkrflow.pipe_case), the mesh, the initial field (jkrflow.pipe_flow);
   2. the single-phase spin-up on 2 CFD ranks (t+ = SPINUP);

@@ -57,7 +57,7 @@ class PipeMesh:
 
 
 # The paper's Table 1 (with a radial grading for a wall cell of about one wall unit at Re = 10^4),
-# and meshes small enough for this 2-core machine (DESIGN.md §2: 2.4-3.0 us per cell-step).
+# and meshes small enough for this 2-core machine (2.4-3.0 us per cell-step measured here).
 PRESETS = {
     "coarse": PipeMesh(160, 90, 160, expansion=1.03),
     "medium": PipeMesh(200, 110, 200, expansion=1.019),

@@ -14,6 +14,7 @@ Afterwards the outputs the READMEs name must exist (OUTPUTS).
 import os
 import pathlib
 import re
+import shlex
 import shutil
 import subprocess
 import time
@@ -120,7 +121,7 @@ def script_for(readme, commands):
         # One command per line: inside the group below set -e is off, so 'a; b' would hide a's failure.
         assert not re.search(r";\s*\S", command.replace("; do ", " ").replace("; then ", " ")), \
             f"{readme}:{n}: '{command}': one command per line ('&&' to chain), not ';'"
-        lines.append(f'echo "@@@ $SECONDS" {shlex_quote(f"{readme}:{n}: {command}")}')
+        lines.append(f'echo "@@@ $SECONDS" {shlex.quote(f"{readme}:{n}: {command}")}')
         # set -e does not stop inside an && list; the group's status does ({ } keeps cd's effect).
         lines.append(f'{{ {command}\n}} || {{ status=$?; echo "@@@ FAILED with status $status"; exit $status; }}')
     lines.append('echo "@@@ $SECONDS end"')
@@ -128,11 +129,6 @@ def script_for(readme, commands):
         assert count == 1, f"{readme}: the substitution for '{orig}' matches {count} commands (expected 1): " \
                            "was the command changed in the README?"
     return "\n".join(lines) + "\n"
-
-
-def shlex_quote(s):
-    import shlex
-    return shlex.quote(s)
 
 
 def test_the_parser_reads_blocks_comments_continuations_and_marks():

@@ -1,5 +1,5 @@
 """LAMMPS-level tests of fix fluid/force on single particles in prescribed flows, against the
-analytic solutions of DESIGN-physics.md §5-6."""
+analytic solutions (Stokes drag and settling, buoyancy, Dennis et al. torque)."""
 import math
 
 import pytest

@@ -1,5 +1,5 @@
 """LAMMPS-level tests of pair jkr/rolling and fix wall/jkr on small scenes: walls, energy in stiff
-and extreme cases, 1 vs 2 MPI ranks, restart (DESIGN-physics.md §1-4)."""
+and extreme cases, 1 vs 2 MPI ranks, restart (JKR, Thornton, Krijt laws)."""
 import math
 
 import pytest

@@ -1,6 +1,6 @@
 """lesDemFoam on a tiny periodic LES channel (384 cells, WALE, meanVelocityForce), against Debian's
 own pimpleFoam on the same case: the two must agree (same algorithm, same libraries, same flags:
-DESIGN.md §2 found such a rebuild bit-identical), the flow must stay divergence-free to the
+such a rebuild was found bit-identical), the flow must stay divergence-free to the
 solver tolerance, and the forcing must hold the bulk velocity."""
 import os
 import re
@@ -51,7 +51,7 @@ def test_agrees_with_debian_pimpleFoam(runs):
     a = foam.read_vector_field(os.path.join(runs["lesDemFoam"][0], "0.4", "U"))
     b = foam.read_vector_field(os.path.join(runs["pimpleFoam"][0], "0.4", "U"))
     assert a.shape == (384, 3)
-    # Round-off tolerance: 1e-12 of the velocity scale (bit-identity is what DESIGN.md §2 found).
+    # Round-off tolerance: 1e-12 of the velocity scale (bit-identity is what a rebuild of pimpleFoam gave).
     assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))
 
 

@@ -1,4 +1,4 @@
-// The assembled contact law of models/contact.h (DESIGN-physics.md §1-4): tangential Coulomb limit
+// The assembled contact law of models/contact.h (JKR, Mindlin/Thornton, Krijt): tangential Coulomb limit
 // with adhesion (Thornton), Krijt rolling resistance, reduced stiffness. The law is driven here
 // as the pair style drives it, one call per time step.
 #include "models/contact.h"
@@ -87,7 +87,7 @@ TEST(Contact, RollingTorqueHoldsBelowMcritAndRollsAbove)
 {
   // Sphere j fixed, sphere i held in place but free to spin about x under an applied torque M,
   // ramped up over 10 periods of the rolling spring (quasi-static: the spring is undamped,
-  // DESIGN-physics §3) and then held. Krijt: k_r = 4 Fc (a/a0)^1.5, xi_crit = a0 (dgamma/gamma)/12;
+  // Krijt et al. 2014) and then held. Krijt: k_r = 4 Fc (a/a0)^1.5, xi_crit = a0 (dgamma/gamma)/12;
   // at a = a0, M_crit = pi R a0 dgamma. Below M_crit the contact holds with k_r xi = M (5 %: the
   // ramp leaves a small swing); above it, it rolls: xi stays at xi_crit and i spins up at
   // (M - M_crit)/I (1 %).

@@ -1,5 +1,5 @@
 // The fluid-force laws of models/drag.h, models/lift.h and models/fluid_field.h against published
-// values and limits (DESIGN-physics.md §5-6, §8).
+// values and limits (Benyahia-Syamlal-O'Brien, Schiller-Naumann, Loth-Dorgan, Dennis, Reichardt, Blasius).
 #include "models/drag.h"
 #include "models/fluid_field.h"
 #include "models/lift.h"
@@ -14,7 +14,7 @@ namespace field = jkrflow::field;
 
 TEST(Drag, BsoReproducesTheReferenceTable)
 {
-  // DESIGN-physics §5: F(phi, Re) of Benyahia, Syamlal & O'Brien (2006), 4 decimals: to 1e-4.
+  // F(phi, Re) of Benyahia, Syamlal & O'Brien (2006), 4 decimals: to 1e-4.
   const double Re[6] = {0.0, 0.1, 1.0, 5.0, 10.0, 50.0};
   const double phi[4] = {0.001, 0.01, 0.1, 0.3};
   const double F[4][6] = {{1.0000, 1.0375, 1.1073, 1.2577, 1.4457, 2.9499},
@@ -123,7 +123,7 @@ TEST(Field, PipeProfilesAndVorticity)
 {
   // Poiseuille: u = 2 Ub (1 - r^2/R^2), curl u by central differences (1e-6); Reichardt: U+ = y+
   // at the wall (1e-3 at y+ = 0.01) and ln(y+)/0.41 + 5.2 at y+ = 100 (1 %) and 1000 (0.1 %); Blasius at Re = 1e4:
-  // u_tau/Ub = 0.0629 (DESIGN-physics §8: 0.063).
+  // u_tau/Ub = 0.0629 (Blasius at Re = 10^4: 0.063).
   field::Field f;
   f.kind = field::Kind::poiseuille;
   f.Ub = 2.0;

@@ -1,4 +1,4 @@
-// The JKR law of models/jkr_contact.h against JKR theory (DESIGN-physics.md §1; Johnson, Kendall &
+// The JKR law of models/jkr_contact.h against JKR theory (Johnson, Kendall &
 // Roberts 1971; the normalised forms F/Fc = 4(x^3 - x^1.5), delta/deltaC = 6^(1/3)(2x^2 - 4/3 x^0.5)).
 #include "models/jkr_contact.h"
 
@@ -9,7 +9,7 @@
 namespace jkr = jkrflow::jkr;
 
 namespace {
-// Two 10 um spheres: R = 2.5 um, E = 1e8 Pa (effective), gamma = 0.01 J/m^2 (DESIGN-physics.md §1).
+// Two 10 um spheres: R = 2.5 um, E = 1e8 Pa (effective), gamma = 0.01 J/m^2.
 constexpr double R = 2.5e-6, E = 1.0e8, G = 0.01;
 
 // Independent root of delta(a) = delta on the stable branch by Newton's method in long double:
@@ -65,7 +65,7 @@ TEST(JkrContact, CharacteristicForces)
 TEST(JkrContact, SeparationWorkAndStickingVelocity)
 {
   // W = integral of |F| from -deltaC to 0 = 0.93550 Fc deltaC (5 digits); with rho = 2500 and
-  // m* = m/2 for two 10 um spheres, v_s = sqrt(2W/m*) = 0.07092 m/s (4 digits, DESIGN-physics §1).
+  // m* = m/2 for two 10 um spheres, v_s = sqrt(2W/m*) = 0.07092 m/s (4 digits, JKR theory).
   const jkr::Scales s = jkr::scales(R, E, G);
   // Integrate in a (delta(a) is smooth there) from the branch point a_c to a(0): dW = |F| d delta/da da.
   const double a_c = std::cbrt(R * R * jkr::pi * G / (4.0 * E));
@@ -97,7 +97,7 @@ TEST(JkrContact, WarmStartedSolveMatchesClosedForm)
 {
   // The solver the pair style uses (Halley/Newton on the normalised quartic) against the closed
   // form, cold and warm-started from a neighbouring overlap in either direction, over
-  // -0.999 ... 50 deltaC: 1e-12 relative (the closed form's own accuracy, DESIGN-physics §1).
+  // -0.999 ... 50 deltaC: 1e-12 relative (the closed form's own accuracy).
   const jkr::Scales s = jkr::scales(R, E, G);
   double worst = 0.0;
   for (int k = 0; k <= 2000; k++) {

@@ -6,7 +6,7 @@ Description
     Every cell's face planes packed in one array (outward unit normal, offset,
     the cell across, the face): what locating a particle and the cell-point
     interpolation at it read, in cache order instead of through the mesh's
-    cells(), faceAreas() and faceCentres() lists (DESIGN.md §2: the coupling's
+    cells(), faceAreas() and faceCentres() lists (the coupling's
     per-particle work must stay small against the DEM steps).
 
     walk() crosses, from a seed cell, the face whose plane the point lies

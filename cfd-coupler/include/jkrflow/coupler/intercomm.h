@@ -1,5 +1,5 @@
 // Setting up the DEM <-> CFD intercommunicator: the DEM side spawns the solver (so the solver gets
-// an MPI_COMM_WORLD of its own, which OpenFOAM's Pstream requires: DESIGN.md §2), then both sides
+// an MPI_COMM_WORLD of its own, which OpenFOAM's Pstream requires), then both sides
 // exchange a versioned Hello. Every wait has a timeout and sleeps between polls, so a dead or
 // silent peer ends the run with an error instead of a hang, and a waiting side leaves the CPU free.
 #pragma once

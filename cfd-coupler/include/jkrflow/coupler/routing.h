@@ -1,6 +1,6 @@
 // M x N routing of particles between DEM ranks and CFD ranks: each particle goes only to the CFD
 // ranks whose sub-domain bounding box, grown by a margin, holds it (or one of its periodic images),
-// instead of to every rank (the all-reduce of CFDEMcoupling: DESIGN.md §2b). The margin (at least
+// instead of to every rank (the all-reduce of CFDEMcoupling's particle arrays). The margin (at least
 // a particle diameter) lets every CFD rank whose cells a particle's volume reaches see it.
 // Plain data only: no LAMMPS, OpenFOAM or MPI types.
 #pragma once
