@@ -2,7 +2,7 @@
 SGS model and time step, each run from the initial field through a spin-up and an averaging
 window, with one table of accuracy against cost and the profiles overlaid.
 
-    /usr/bin/python3 -m jkrflow.les_study MATRIX.json -o OUT [--dry-run | --report]
+    /usr/bin/python3 -m jkrflow.les_study MATRIX.json -o OUT [--dry-run | --report | --restat] [--readme FILE]
 
 MATRIX.json: {"defaults": {...}, "cases": [{"name": ..., ...}, ...]}; a case's keys override the
 defaults: cells [N_theta, N_r, N_x], expansion (radial grading), length (L/D), scheme (LUST,
@@ -14,7 +14,8 @@ Each case runs in OUT/runs/NAME and leaves OUT/summaries/NAME.json: its settings
 statistics of jkrflow.pipe_stats (Re_tau from the wall shear stress with its correlated error,
 the U+ and u_x,rms+ profiles, U_c/U_b), the largest Courant number, the wall time per t+ and the
 peak memory of the solver. A case whose summary exists is skipped (resume after a stop: the
-summaries are small, commit them; the run folders are not). A case whose solver stops with an error (an unstable setting) leaves a summary that
+summaries are small, commit them; the run folders are not); a summary whose settings differ from
+its matrix entry (an edited case) stops the study with the keys that differ. A case whose solver stops with an error (an unstable setting) leaves a summary that
 says so, and the study goes on; delete that summary to retry it. Then OUT/table.md, OUT/table.csv,
 OUT/profiles.png and, for a mesh series, OUT/trend.png are written from every summary, with the
 errors against the pipe DNS (jkrflow.pipe_dns) at the case's Re_b recomputed from the stored
@@ -37,6 +38,9 @@ DEFAULTS = {"cells": [48, 12, 42], "expansion": 1.2, "length": 2.0, "scheme": "L
             "steps_per_tplus": 160, "spinup": 20.0, "average": 30.0, "Re": 1.0e4, "ncfd": 1, "series": ""}
 SCHEMES = {"LUST": "Gauss LUST grad(U)", "linear": "Gauss linear", "limitedLinear": "Gauss limitedLinearV 1"}
 SGS = ("WALE", "none")
+SERIES = ("", "mesh")
+# What the cases of one mesh series share (the trend is over the mesh alone)
+SERIES_SAME = ("scheme", "sgs", "steps_per_tplus", "spinup", "average", "length", "Re")
 
 
 def settings(matrix):
@@ -53,6 +57,16 @@ def settings(matrix):
         if s["name"] in names:
             raise ValueError(f"case {k}: the name '{s['name']}' is used twice")
         names.add(s["name"])
+        for key in ("steps_per_tplus", "average", "spinup", "expansion", "length", "Re"):
+            if isinstance(s[key], bool) or not isinstance(s[key], (int, float)):
+                raise ValueError(f"case {s['name']}: {key} must be a number (got {s[key]!r})")
+        if isinstance(s["ncfd"], bool) or not isinstance(s["ncfd"], int) or s["ncfd"] < 1:
+            raise ValueError(f"case {s['name']}: ncfd (CFD ranks) must be an integer >= 1 (got {s['ncfd']!r})")
+        if (not isinstance(s["cells"], list) or len(s["cells"]) != 3
+                or not all(isinstance(c, int) and not isinstance(c, bool) for c in s["cells"])):
+            raise ValueError(f"case {s['name']}: cells must be [N_theta, N_r, N_x], three integers (got {s['cells']!r})")
+        if s["series"] not in SERIES:
+            raise ValueError(f"case {s['name']}: series '{s['series']}' is not one of {SERIES}")
         if s["scheme"] not in SCHEMES:
             raise ValueError(f"case {s['name']}: scheme '{s['scheme']}' is not one of {sorted(SCHEMES)}")
         if s["sgs"] not in SGS:
@@ -63,7 +77,20 @@ def settings(matrix):
         cases.append(s)
     if not cases:
         raise ValueError("the matrix has no cases")
+    series = [c for c in cases if c["series"] == "mesh"]
+    for c in series[1:]:
+        differ = [k for k in SERIES_SAME if c[k] != series[0][k]]
+        if differ:
+            raise ValueError(f"case {c['name']}: a mesh-series case differs from {series[0]['name']} in {differ} "
+                             "(a series varies the mesh only)")
     return cases
+
+
+def settings_differ(summary, s):
+    """The keys in which a finished case's summary differs from its matrix entry (the series
+    excepted: it only says how the case is read); empty when the summary is the entry's."""
+    old = summary.get("settings", {})
+    return sorted(k for k in s if k != "series" and old.get(k, DEFAULTS.get(k)) != s[k])
 
 
 def write_case(folder, s):
@@ -75,9 +102,20 @@ def write_case(folder, s):
     cfd = folder / "cfd"
     dt = p["D"] / (p["U"] * s["steps_per_tplus"])
     control = cfd / "system" / "controlDict"
-    control.write_text(re.sub(r"^deltaT\s+[^;]+;", f"deltaT          {dt!r};", control.read_text(), flags=re.M))
+    text, n = re.subn(r"^deltaT\s+[^;]+;", f"deltaT          {dt!r};", control.read_text(), flags=re.M)
+    if n != 1:
+        raise RuntimeError(f"{control}: no single deltaT entry to set (pipe_case's controlDict changed?)")
+    control.write_text(text)
     schemes = cfd / "system" / "fvSchemes"
-    schemes.write_text(schemes.read_text().replace("Gauss LUST grad(U)", SCHEMES[s["scheme"]]))
+    text = schemes.read_text()
+    if text.count(SCHEMES["LUST"]) != 1:
+        raise RuntimeError(f"{schemes}: no single '{SCHEMES['LUST']}' to replace (pipe_case's fvSchemes changed?)")
+    schemes.write_text(text.replace(SCHEMES["LUST"], SCHEMES[s["scheme"]]))
+    params = folder / "params.json"   # the run folder's record says the time step it ran
+    record = json.loads(params.read_text())
+    record["physical"]["dt_cfd"] = dt
+    params.write_text(json.dumps(record, indent=1) + "\n")
+    p["dt_cfd"] = dt
     if s["sgs"] == "none":
         (cfd / "constant" / "turbulenceProperties").write_text(
             pipe_case.foam_header("dictionary", "turbulenceProperties") + "simulationType  laminar;\n")
@@ -109,7 +147,9 @@ def run_solver(cfd, ncfd, log):
     seconds = time.time() - t0
     peak = usage.ru_maxrss / 1024
     text = pathlib.Path(log).read_text(errors="replace")
-    killed = proc.returncode < 0 or proc.returncode in (137, 143)   # a signal from outside (OOM, a stop)
+    # a signal from outside (the OOM killer, a stop, ^C) ends the study; a floating-point
+    # exception or a segmentation fault (OpenFOAM re-raises SIGFPE) is the solver's own failure
+    killed = proc.returncode in (-9, -15, -2, 137, 143, 130)
     if proc.returncode != 0 and (killed or not re.search(r"^ExecutionTime = ", text, re.M)):
         # it never finished a step (the set-up: MPI, the environment, a dictionary), or was killed
         raise RuntimeError(f"lesDemFoam did not run ({proc.returncode}) in {cfd}:\n{text[-2000:]}")
@@ -133,7 +173,7 @@ def failure_reason(text):
     return rest[-1] if rest else "no output"
 
 
-def run_case(out, s, log=print):
+def run_case(out, s, log=print, matrix="MATRIX"):
     """Run one case and write its summary; returns the summary."""
     folder = out / "runs" / s["name"]
     if folder.exists():
@@ -149,7 +189,7 @@ def run_case(out, s, log=print):
         summary = {"settings": s, "cells": mesh.cells,
                    "resolution_at_blasius": mesh.resolution(p["D"], pipe_case.blasius_re_tau(s["Re"])),
                    "failed": f"lesDemFoam stopped: {why[:200]} (log: {folder / 'cfd' / 'log.spinup'})",
-                   "command": f"python3 -m jkrflow.les_study MATRIX -o {out} (case {s['name']})"}
+                   "command": f"python3 -m jkrflow.les_study {matrix} -o {out} (case {s['name']})"}
         write_summary(out / "summaries" / f"{s['name']}.json", summary)
         return summary
     if s["ncfd"] > 1:
@@ -158,13 +198,14 @@ def run_case(out, s, log=print):
     summary = {"settings": s, "cells": mesh.cells, "resolution_at_blasius": mesh.resolution(p["D"], stats["re_tau_blasius"]),
                "courant_max": courant, "wall_seconds": seconds,
                "seconds_per_tplus": seconds / (s["spinup"] + s["average"]), "memory_mib": mib,
-               "command": f"python3 -m jkrflow.les_study MATRIX -o {out} (case {s['name']})",
+               "command": f"python3 -m jkrflow.les_study {matrix} -o {out} (case {s['name']})",
                "stats": stats}
     write_summary(out / "summaries" / f"{s['name']}.json", summary)
     return summary
 
 
-STATS_KEPT = ("re_tau", "re_tau_stderr", "re_tau_stderr_correlated", "wall_shear_n_eff", "re_tau_halves", "re_tau_blasius", "u_tau_source", "window_t_plus",
+STATS_KEPT = ("re_tau", "re_tau_stderr", "re_tau_stderr_correlated", "wall_shear_n_eff", "wall_shear_tau_int_t_plus",
+              "re_tau_halves", "re_tau_history_gradient", "re_tau_blasius", "u_tau_source", "window_t_plus",
               "wall_samples", "profile_max_rel_error", "profile_mean_rel_error", "log_law_max_rel_error",
               "sublayer_max_rel_error", "U_centre_over_U_bulk", "u_rms_plus_peak", "u_rms_plus_peak_y_plus",
               "y_plus", "U_plus", "u_rms_plus")
@@ -193,7 +234,10 @@ STUDY = pathlib.Path(__file__).resolve().parents[2] / "bench" / "les_study"   # 
 
 def measured(mesh, Re, steps_per_tplus=DEFAULTS["steps_per_tplus"], study=STUDY):
     """The finished study case of this mesh (a jkrflow.pipe_mesh.PipeMesh) at Re with pipe_case's
-    own settings (LUST, WALE, the time step), or None: what a case's mesh is known to be worth."""
+    own settings (LUST, WALE, the time step), or None: what a case's mesh is known to be worth.
+    Of several realisations the one with the longest window (spin-up + averaging), then the first
+    by name; its "others" lists the other realisations' Re_tau."""
+    found = []
     for f in sorted((pathlib.Path(study) / "summaries").glob("*.json")):
         try:
             s = json.loads(f.read_text())
@@ -203,9 +247,12 @@ def measured(mesh, Re, steps_per_tplus=DEFAULTS["steps_per_tplus"], study=STUDY)
                     and st["sgs"] == "WALE" and st["steps_per_tplus"] == steps_per_tplus)
         except (OSError, ValueError, KeyError):
             continue
-        if same and "failed" not in s:
-            return s
-    return None
+        if same and "failed" not in s and s.get("stats"):
+            found.append(s)
+    if not found:
+        return None
+    best = max(found, key=lambda s: s["settings"]["spinup"] + s["settings"]["average"])   # first of equals
+    return dict(best, others=[s["stats"]["re_tau"] for s in found if s is not best])
 
 
 def fidelity_text(mesh, Re, steps_per_tplus=DEFAULTS["steps_per_tplus"], study=STUDY):
@@ -216,8 +263,11 @@ def fidelity_text(mesh, Re, steps_per_tplus=DEFAULTS["steps_per_tplus"], study=S
         return ("this mesh's LES fidelity is not measured (no case of it in bench/les_study: add one to "
                 "bench/les_study/matrix.json and run jkrflow.les_study)")
     st = s["settings"]
+    others = "".join(f", {r:.0f}" for r in s["others"] if r is not None)
     return (f"measured for this mesh (bench/les_study, case {st['name']}, {st['spinup']:g} + {st['average']:g} t+ "
-            f"single phase): Re_tau = {s['stats']['re_tau']:.0f} ({_pct(d['re_tau_rel_error'], '+.0f')} against the "
+            f"single phase): Re_tau = {s['stats']['re_tau']:.0f}"
+            + (f" (other runs: {others[2:]})" if others else "")
+            + f" ({_pct(d['re_tau_rel_error'], '+.0f')} against the "
             f"pipe DNS's {d['ref_re_tau']:.0f}), U+ within {_pct(d['U_plus_log_band_max_rel_error'], '.0f')} of it "
             "over 30 < y+ < 0.3 Re_tau")
 
@@ -225,6 +275,13 @@ def fidelity_text(mesh, Re, steps_per_tplus=DEFAULTS["steps_per_tplus"], study=S
 # The issue's targets for the flow (against the DNS reference at the case's Re_b): Re_tau within
 # 5 %, U+ within 5 % over the log band, the u_x,rms+ peak within 10 % and near y+ = 15.
 TARGETS = {"re_tau": 0.05, "U_plus_log_band": 0.05, "u_rms_peak": 0.10, "u_rms_peak_y_plus": (10.0, 20.0)}
+
+
+def targets_text():
+    lo, hi = TARGETS["u_rms_peak_y_plus"]
+    return (f"targets: Re_tau within {100 * TARGETS['re_tau']:g} %, U+ within {100 * TARGETS['U_plus_log_band']:g} % "
+            f"over 30 < y+ < 0.3 Re_tau, the u_x,rms+ peak within {100 * TARGETS['u_rms_peak']:g} % at "
+            f"{lo:g} <= y+ <= {hi:g}")
 
 
 def fidelity(s):
@@ -260,7 +317,8 @@ def meets_targets(d):
 
 
 def _pct(x, fmt=".1f"):
-    return _f(None if x is None else 100 * x, fmt) + " %"
+    text = _f(None if x is None else 100 * x, fmt)
+    return text if text == "n/a" else text + " %"
 
 
 def _res(s, d=None):
@@ -433,8 +491,7 @@ def write_table(out, summaries):
         "dr_w+ RdTheta+ dx+: the wall cells in wall units at the Blasius Re_tau; Co max: the largest Courant number "
         "of the run; ranks: CFD ranks; s per t+: wall seconds per D/U_b on this machine; core-s per t+: times the "
         "ranks; MiB: the solver's peak resident memory (of the largest rank); "
-        "targets: Re_tau within 5 %, U+ within 5 % over 30 < y+ < 0.3 Re_tau, the u_x,rms+ peak within 10 % at "
-        "10 <= y+ <= 20. At a fixed bulk velocity U_b+ = Re_b/(2 Re_tau), so a low Re_tau lifts the whole U+ "
+        + targets_text() + ". At a fixed bulk velocity U_b+ = Re_b/(2 Re_tau), so a low Re_tau lifts the whole U+ "
         "profile: the U+ errors largely restate the Re_tau error. u_x,rms+ is the resolved part (UPrime2Mean), "
         "the DNS's the whole.\n\n" + reference_line(summaries) + "\n" + trend_text(t, window)
         + ("".join(f"\nFailed: {f}" for f in failed) + "\n" if failed else ""))
@@ -550,6 +607,18 @@ def main(argv=None):
         raise SystemExit(f"jkrflow.les_study: {a.matrix}: {err}")
     done = {s["name"] for s in cases if (out / "summaries" / f"{s['name']}.json").exists()}
     todo = [s for s in cases if s["name"] not in done]
+    for s in cases:
+        if s["name"] in done:
+            differ = settings_differ(json.loads((out / "summaries" / f"{s['name']}.json").read_text()), s)
+            if differ:
+                raise SystemExit(f"jkrflow.les_study: case {s['name']}: its summary was run with other settings "
+                                 f"({', '.join(differ)} differ from {a.matrix}): rename the case, or delete "
+                                 f"{out / 'summaries' / (s['name'] + '.json')} to rerun it")
+    if a.dry_run:
+        print(f"les_study: {len(cases)} cases, {len(done)} done, {len(todo)} to run", flush=True)
+        for s in cases:
+            print(f"  {'done' if s['name'] in done else 'todo'}  {s['name']}: {s}")
+        return
     if a.restat:
         for s in cases:
             folder = out / "runs" / s["name"]
@@ -569,16 +638,12 @@ def main(argv=None):
         print(f"les_study: reporting the {len(cases)} finished cases", flush=True)
     else:
         print(f"les_study: {len(cases)} cases, {len(done)} done (skipped), {len(todo)} to run", flush=True)
-    if a.dry_run:
-        for s in cases:
-            print(f"  {'done' if s['name'] in done else 'todo'}  {s['name']}: {s}")
-        return
     t0 = time.time()
     for k, s in enumerate(todo, 1):
         print(f"[{time.time() - t0:7.0f} s] case {k}/{len(todo)}: {s['name']} ({s['cells']}, {s['scheme']}, {s['sgs']}, "
               f"{s['steps_per_tplus']} steps per t+, {s['spinup']} + {s['average']} t+)", flush=True)
         try:
-            summary = run_case(out, s)
+            summary = run_case(out, s, matrix=a.matrix)
         except (RuntimeError, FileNotFoundError) as err:
             raise SystemExit(f"jkrflow.les_study: case {s['name']} failed: {err}")
         if "failed" in summary:

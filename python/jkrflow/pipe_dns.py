@@ -46,6 +46,8 @@ class Profile:
     def u_rms_peak(self):
         """(peak u_rms+, its y+): the grid maximum refined by a parabola through its neighbours."""
         k = int(np.argmax(self.u_rms_plus))
+        if not 0 < k < len(self.y_plus) - 1:   # at an end: no neighbours to refine with
+            return float(self.u_rms_plus[k]), float(self.y_plus[k])
         y, u = self.y_plus[k - 1:k + 2], self.u_rms_plus[k - 1:k + 2]
         a, b, c = np.polyfit(y, u, 2)
         return float(c - b * b / (4 * a)), float(-b / (2 * a))
@@ -65,6 +67,7 @@ def load(case):
     re_tau = float(re.search(r"^%?\s*Re_tau\s*=\s*([-0-9.eE+]+)", text, re.M).group(1))
     rows = [line.split() for line in text.splitlines() if line.strip() and line.lstrip()[0] in "0123456789.-+"]
     d = np.array(rows, dtype=float)[::-1]    # from the wall to the centre
+    d.flags.writeable = False                # cached and shared: read-only
     return Profile(re_b, re_tau, d[:, 1], d[:, 2], d[:, 6], f"{SOURCE}, Re_tau = {re_tau:.0f}")
 
 

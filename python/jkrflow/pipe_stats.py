@@ -56,6 +56,35 @@ def pressure_gradients(log_text, t_start=-np.inf):
     return np.array(out)
 
 
+def gradient_history(log_text, tau_e, R, nu, window_plus=2.5):
+    """Re_tau from the mean pressure gradient over consecutive windows of window_plus t+ of the
+    whole run (spin-up included; t+ = t/tau_e): how far a spin-up has settled, which the
+    averaging window's wall shear alone cannot show. Returns {"t_plus": window centres,
+    "re_tau": ...}, empty lists without gradients in the log."""
+    t_step, g_step, t = [], [], None
+    for line in log_text.splitlines():
+        if line.startswith("Time = "):
+            t = float(line.split()[2])
+        elif t is not None and "pressure gradient = " in line:
+            if t_step and t_step[-1] == t:
+                g_step[-1] = float(line.rsplit("=", 1)[1])   # the step's last corrector
+            else:
+                t_step.append(t)
+                g_step.append(float(line.rsplit("=", 1)[1]))
+    if not t_step:
+        return {"t_plus": [], "re_tau": []}
+    tp, g = np.asarray(t_step) / tau_e, np.asarray(g_step)
+    k = np.floor(tp / window_plus).astype(int)
+    out = {"t_plus": [], "re_tau": []}
+    for b in np.unique(k):
+        sel = k == b
+        if sel.sum() < 2 or np.mean(g[sel]) <= 0:
+            continue
+        out["t_plus"].append(float((b + 0.5) * window_plus))
+        out["re_tau"].append(float(friction_velocity(np.mean(g[sel]), R) * R / nu))
+    return out
+
+
 def friction_velocity(gradient, R):
     """u_tau = sqrt(g R/2): the wall shear balances the driving gradient in a periodic pipe."""
     return np.sqrt(np.asarray(gradient) * R / 2)
@@ -112,9 +141,11 @@ def correlated_error(times, stress, t0=-np.inf, t1=np.inf):
         return float("nan"), float("nan"), float("nan")
     x, ts = np.asarray(stress)[sel, 0], t[sel]
     dt = float(np.median(np.diff(ts)))
+    T = float(ts[-1] - ts[0]) + dt
+    if not np.std(x) > 0:   # a steady record (laminar): no fluctuation, every sample the same
+        return 0.0, dt / 2, T / dt
     lag, rho = autocorrelation(x, dt)
     tau_int, _ = integral_time_scale(lag, rho)
-    T = float(ts[-1] - ts[0]) + dt
     tau_int = max(tau_int, dt / 2)   # white noise: each sample independent
     rel = float(np.std(x) * np.sqrt(2 * tau_int / T) / abs(np.mean(x)))
     return rel / 2, tau_int, T / (2 * tau_int)   # d sqrt(x)/sqrt(x) = dx/(2x)
@@ -158,6 +189,17 @@ def wall_profile(centres, u_mean, R, u_tau, nu, nbins=40, n_theta=None):
     usum = np.bincount(k, weights=u_mean[:, 0] / u_tau, minlength=nbins)
     keep = count > 0
     return ysum[keep] / count[keep], usum[keep] / count[keep], count[keep]
+
+
+def centre_velocity(centres, u_mean, R, radius=0.1, at_least=4):
+    """The mean axial velocity on the axis: over the cells within radius*R of it (at least the
+    `at_least` nearest). Not the last y+ bin, whose cells reach out to y ~ 0.9 R, where U is
+    0.5 % below the centre's at Re_tau ~ 300."""
+    r = np.hypot(centres[:, 1], centres[:, 2])
+    sel = r < radius * R
+    if sel.sum() < at_least:
+        sel = np.argsort(r)[:at_least]
+    return float(np.mean(u_mean[sel, 0]))
 
 
 def autocorrelation(signal, dt, max_lag=None):
@@ -218,10 +260,13 @@ def write_h5(path, stats):
             del f["flow"]
         g = f.create_group("flow")
         for k, v in stats.items():
-            if isinstance(v, dict):   # the DNS comparison: a subgroup of attributes
+            if isinstance(v, dict):   # the DNS comparison, the Re_tau history: a subgroup
                 sub = g.create_group(k)
                 for kk, vv in v.items():
-                    sub.attrs[kk] = vv
+                    if isinstance(vv, list):
+                        sub.create_dataset(kk, data=np.asarray(vv, dtype=float))
+                    else:
+                        sub.attrs[kk] = vv
             elif isinstance(v, list):
                 g.create_dataset(k, data=np.asarray(v))
             else:
@@ -298,7 +343,7 @@ def main(argv=None):
     sublayer_err = float(np.max(np.abs(up[sub] / yp[sub] - 1))) if sub.any() else float("nan")
     prof_max, prof_mean = profile_errors(yp, up, re_tau)
     extra = {"profile_max_rel_error": prof_max, "profile_mean_rel_error": prof_mean,
-             "U_centre_over_U_bulk": float(up[-1] * u_tau / p["U"])}
+             "U_centre_over_U_bulk": centre_velocity(centres, u_mean, p["R"]) / p["U"]}
     if (tdir / "UPrime2Mean").exists():   # the streamwise rms, binned like U+
         # the bins average <u'u'> (the variance), then the root: the rms of the bin, not the mean
         # of the cells' rms. (UPrime2Mean holds the resolved fluctuations only; the SGS part,
@@ -316,7 +361,8 @@ def main(argv=None):
            "wall_shear_tau_int_t_plus": tau_int / tau_e, "wall_shear_n_eff": n_eff,
            "re_tau_blasius": pipe_case.blasius_re_tau(p["U"] * p["D"] / p["nu_f"]),
            "log_law_max_rel_error": law_err, "sublayer_max_rel_error": sublayer_err,
-           "y_plus": yp.tolist(), "U_plus": up.tolist(), **extra}
+           "y_plus": yp.tolist(), "U_plus": up.tolist(),
+           "re_tau_history_gradient": gradient_history(logs, tau_e, p["R"], p["nu_f"]), **extra}
     ref = dns_reference(p)
     if ref is not None:   # the fidelity against the pipe DNS at this Re_b
         from jkrflow import pipe_dns

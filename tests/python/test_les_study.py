@@ -23,6 +23,13 @@ def test_bad_matrices_are_named():
                        ({"cases": [{"name": "a"}, {"name": "a"}]}, "used twice"),
                        ({"cases": [{"name": "a", "mesh": 3}]}, "unknown keys"),
                        ({"cases": [{"name": "a", "cells": [10, 4, 4]}]}, "multiple of 4"),
+                       ({"cases": [{"name": "a", "ncfd": 0}]}, "ncfd"),
+                       ({"cases": [{"name": "a", "ncfd": 1.5}]}, "ncfd"),
+                       ({"cases": [{"name": "a", "steps_per_tplus": "160"}]}, "steps_per_tplus must be a number"),
+                       ({"cases": [{"name": "a", "cells": [48, 12]}]}, "cells must be"),
+                       ({"cases": [{"name": "a", "series": "Mesh"}]}, "series 'Mesh'"),
+                       ({"cases": [{"name": "a", "series": "mesh"},
+                                   {"name": "b", "series": "mesh", "scheme": "linear"}]}, r"differs from a in \['scheme'\]"),
                        ({"cases": []}, "no cases")):
         with pytest.raises(ValueError, match=match):
             les_study.settings(bad)
@@ -138,6 +145,13 @@ def test_a_case_says_what_its_mesh_is_measured_to_be_worth(tmp_path):
     mesh = pipe_mesh.PipeMesh(96, 16, 24, length_over_d=2.0, expansion=1.2)
     text = les_study.fidelity_text(mesh, 1e4, study=tmp_path)
     assert "case m40k" in text and "-20 % against the pipe DNS's 315" in text and "U+ within 25 %" in text
+    assert "other runs" not in text
+    # a second realisation with a longer window is the one quoted, the other named beside it
+    long = _summary("m40k_long", 40000, 0.9, 1.1, 1.0)
+    long["settings"].update(cells=[96, 16, 24], expansion=1.2, length=2.0, spinup=30.0)
+    (tmp_path / "summaries" / "m40k_long.json").write_text(json.dumps(long))
+    text = les_study.fidelity_text(mesh, 1e4, study=tmp_path)
+    assert "case m40k_long, 30 + 30 t+" in text and "(other runs: 252)" in text and "-10 % against" in text
     other = pipe_mesh.PipeMesh(96, 16, 24, length_over_d=4.0, expansion=1.2)
     assert "not measured" in les_study.fidelity_text(other, 1e4, study=tmp_path)
     assert "not measured" in les_study.fidelity_text(mesh, 1e4, steps_per_tplus=80, study=tmp_path)
@@ -169,8 +183,12 @@ def test_a_solver_that_never_starts_ends_the_study_and_one_that_stops_is_a_resul
     fake = tmp_path / "fake_solver"
     log = tmp_path / "log"
     step = "echo 'Time = 1e-05'\necho 'ExecutionTime = 0.1 s  ClockTime = 0 s'\n"
+    # a floating-point exception after a step (OpenFOAM re-raises SIGFPE: exit status -8 on one
+    # rank) is the setting's failure too; SIGTERM from outside is not
     for body, raised in (("echo 'Time = 1e-05'\nexit 1\n", RuntimeError), (step + "exit 137\n", RuntimeError),
-                         (step + "echo 'FOAM FATAL ERROR'\nexit 1\n", les_study.SolverFailed)):
+                         (step + "echo 'FOAM FATAL ERROR'\nexit 1\n", les_study.SolverFailed),
+                         (step + "echo 'Floating point exception'\nkill -FPE $$\n", les_study.SolverFailed),
+                         (step + "kill -TERM $$\n", RuntimeError)):
         fake.write_text("#!/bin/sh\n" + body)
         fake.chmod(0o755)
         monkeypatch.setenv("JKRFLOW_LESDEMFOAM", str(fake))
@@ -178,6 +196,21 @@ def test_a_solver_that_never_starts_ends_the_study_and_one_that_stops_is_a_resul
             les_study.run_solver(tmp_path, 1, log)
         assert type(err.value) is raised
         assert ("did not run" in str(err.value)) == (raised is RuntimeError)
+
+
+def test_an_edited_case_is_not_resumed_from_its_old_summary(tmp_path):
+    out = tmp_path / "study"
+    (out / "summaries").mkdir(parents=True)
+    s = les_study.settings(TINY)[0]
+    les_study.write_summary(out / "summaries" / "lust_wale.json", {"settings": s, "cells": 320, "stats": {}})
+    edited = {"defaults": TINY["defaults"], "cases": [{"name": "lust_wale", "scheme": "linear", "steps_per_tplus": 80}]}
+    matrix = tmp_path / "m.json"
+    matrix.write_text(json.dumps(edited))
+    for extra in ([], ["--dry-run"], ["--report"]):
+        with pytest.raises(SystemExit, match=r"lust_wale: its summary was run with other settings \(scheme, "
+                                             r"steps_per_tplus differ"):
+            les_study.main([str(matrix), "-o", str(out)] + extra)
+    assert les_study.settings_differ({"settings": dict(s, series="mesh")}, s) == []   # the series is not a setting
 
 
 def test_the_failure_reason_is_the_line_that_says_why():

@@ -188,3 +188,35 @@ def test_correlated_error_counts_independent_samples():
     rel, tau_int, n_eff = pipe_stats.correlated_error(t, stress)
     assert tau_int == pytest.approx(dt / 2, rel=1e-9) and n_eff == pytest.approx(n, rel=1e-3)
     assert all(map(np.isnan, pipe_stats.correlated_error(t[:5], stress[:5])))
+    # a steady record (a laminar run): no error and every sample independent, not 0/0
+    stress[:, 0] = -1.0
+    rel, tau_int, n_eff = pipe_stats.correlated_error(t, stress)
+    assert rel == 0 and tau_int == pytest.approx(dt / 2) and n_eff == pytest.approx(n, rel=1e-3)
+
+
+def test_centre_velocity_is_the_axis_not_the_last_bin():
+    # U = 1 - (r/R)^2 on a cloud of points: the cells within 0.1 R of the axis average to
+    # 1 - <r^2>/R^2 = 1 - 0.005 (uniform in area), within 1e-3 for 200 points
+    rng = np.random.default_rng(3)
+    r, th = np.sqrt(rng.uniform(0, 1, 20000)), rng.uniform(0, 2 * np.pi, 20000)
+    c = np.column_stack([np.zeros_like(r), r * np.cos(th), r * np.sin(th)])
+    u = np.zeros_like(c)
+    u[:, 0] = 1 - r ** 2
+    assert pipe_stats.centre_velocity(c, u, 1.0) == pytest.approx(0.995, abs=1e-3)
+    # without a cell near the axis the four nearest
+    far = r > 0.5
+    assert pipe_stats.centre_velocity(c[far], u[far], 1.0) == pytest.approx(0.75, abs=0.01)
+
+
+def test_gradient_history_reads_re_tau_over_windows_of_the_whole_run():
+    # the Blasius gradient g = 2 u_tau^2/R for u_tau = 1 in the first window, 1.1 in the second
+    # (the step's last corrector counts): Re_tau = u_tau R/nu = 1000 and 1100 exactly
+    R, nu, tau_e = 1e-3, 1e-6, 1e-3
+    log = []
+    for k in range(10):
+        t = (k + 0.5) * 0.5e-3
+        u = 1.0 if t < 2.5e-3 else 1.1
+        log += [f"Time = {t}", "pressure gradient = 123", f"pressure gradient = {2 * u * u / R}"]
+    h = pipe_stats.gradient_history("\n".join(log), tau_e, R, nu, window_plus=2.5)
+    assert h["t_plus"] == [1.25, 3.75] and h["re_tau"] == pytest.approx([1000, 1100], rel=1e-12)
+    assert pipe_stats.gradient_history("no solver output", tau_e, R, nu) == {"t_plus": [], "re_tau": []}
