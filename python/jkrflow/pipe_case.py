@@ -141,6 +141,12 @@ def summary(g, p, mesh, re_tau):
     return "\n".join(lines)
 
 
+# The mesh of a custom case (not a Table 2 row): the finest L/D = 4 mesh of the LES study
+# (bench/les_study: Re_tau within 14 % of the pipe DNS, 58 s per t+ on 2 CFD ranks); the targets
+# (5 %) need ~0.6 M cells for Re_tau, see examples/pipe/README.md.
+DEFAULT_MESH = "m177k"
+
+
 def blasius_re_tau(Re):
     """Re_tau = (Re/2) sqrt(f/8) with Blasius' f = 0.316 Re^-1/4 (Blasius 1913)."""
     return Re / 2 * math.sqrt(0.316 * Re**-0.25 / 8)
@@ -430,7 +436,8 @@ def main(argv=None):
                        ("nu_p", "--nu-p"), ("length_over_d", "--length"),
                        ("stiffness_reduction", "--stiffness-reduction")):
         ap.add_argument(flag, dest=name, type=float, help=f"default {getattr(d, name)!r} (or the row's)")
-    ap.add_argument("--mesh", choices=sorted(pipe_mesh.PRESETS), help="mesh preset (default: the row's, else m60k)")
+    ap.add_argument("--mesh", choices=sorted(pipe_mesh.PRESETS), help="mesh preset (default: the row's, else m177k: the finest L/D 4 mesh the LES "
+                         "study measured, bench/les_study)")
     ap.add_argument("--cells", type=int, nargs=3, metavar=("N_THETA", "N_R", "N_X"), help="mesh cell counts")
     ap.add_argument("--expansion", type=float, help="radial cell-to-cell ratio toward the wall")
     ap.add_argument("--D", type=float, default=2.0e-3, help="pipe diameter (m, default 2e-3: d_p = 10 um at eps 0.005)")
@@ -444,7 +451,7 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=2018)
     ap.add_argument("--no-lift", action="store_true", help="drag and torque only")
     a = ap.parse_args(argv)
-    base, mesh_name, title = Groups(), "m60k", "custom"
+    base, mesh_name, title = Groups(), DEFAULT_MESH, "custom"
     if a.row is not None:
         rows = table2()
         if a.row not in rows:

@@ -65,6 +65,9 @@ PRESETS = {
     "m20k": PipeMesh(32, 8, 64),
     "m60k": PipeMesh(48, 12, 84),
     "m150k": PipeMesh(64, 16, 120),
+    # pipe_case's default: the finest L/D = 4 mesh the LES study measured (bench/les_study, case
+    # m177k_LUST_WALE_L4: Re_tau 14 % below the pipe DNS; no affordable mesh met the 5 % target)
+    "m177k": PipeMesh(96, 16, 84),
 }
 
 

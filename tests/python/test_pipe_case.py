@@ -122,3 +122,14 @@ def test_single_phase_spinup_and_statistics(tmp_path):
     stats = json.loads((tmp_path / "flow_stats.json").read_text())
     assert stats["re_tau"] > 0 and len(stats["y_plus"]) > 10 and stats["s0"] > 0
     assert (tmp_path / "velocity_profile.png").exists() and (tmp_path / "autocorrelation.png").exists()
+
+
+def test_the_default_mesh_is_one_the_les_study_measured():
+    # a custom case's summary states its flow's measured fidelity (issue: "the main job states
+    # honestly what fidelity its mesh has"): the default mesh must be a case of bench/les_study
+    from jkrflow import les_study
+    mesh = pipe_mesh.PRESETS[pipe_case.DEFAULT_MESH]
+    assert mesh.length_over_d == 4.0   # the paper's pipe length
+    s = les_study.measured(mesh, 1e4)
+    assert s is not None and "failed" not in s
+    assert "measured for this mesh" in les_study.fidelity_text(mesh, 1e4)
