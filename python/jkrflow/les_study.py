@@ -108,8 +108,8 @@ def write_case(folder, s):
     control.write_text(text)
     schemes = cfd / "system" / "fvSchemes"
     text = schemes.read_text()
-    if text.count(SCHEMES["LUST"]) != 1:
-        raise RuntimeError(f"{schemes}: no single '{SCHEMES['LUST']}' to replace (pipe_case's fvSchemes changed?)")
+    if "div(phi,U)      " + SCHEMES["LUST"] not in text:   # div(phi,U) and div(alphaPhi,U) alike
+        raise RuntimeError(f"{schemes}: no 'div(phi,U) {SCHEMES['LUST']}' to replace (pipe_case's fvSchemes changed?)")
     schemes.write_text(text.replace(SCHEMES["LUST"], SCHEMES[s["scheme"]]))
     params = folder / "params.json"   # the run folder's record says the time step it ran
     record = json.loads(params.read_text())
