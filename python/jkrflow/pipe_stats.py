@@ -44,16 +44,22 @@ def profile_errors(y_plus, u_plus, re_tau, lo=5.0, hi_frac=0.8):
     return float(rel.max()), float(rel.mean())
 
 
-def pressure_gradients(log_text, t_start=-np.inf):
-    """The kinematic mean pressure gradients meanVelocityForce applied (one per corrector) in the
-    time steps after t_start (the solver's "Time = t" lines)."""
-    out, t = [], -np.inf
+def log_gradients(log_text):
+    """(t, g) of every "pressure gradient = g" line of a solver log (one per corrector), t the
+    step's "Time = t"; lines before the first step are skipped."""
+    out, t = [], None
     for line in log_text.splitlines():
         if line.startswith("Time = "):
             t = float(line.split()[2])
-        elif t > t_start and "pressure gradient = " in line:
-            out.append(float(line.rsplit("=", 1)[1]))
-    return np.array(out)
+        elif t is not None and "pressure gradient = " in line:
+            out.append((t, float(line.rsplit("=", 1)[1])))
+    return out
+
+
+def pressure_gradients(log_text, t_start=-np.inf):
+    """The kinematic mean pressure gradients meanVelocityForce applied (one per corrector) in the
+    time steps after t_start (the solver's "Time = t" lines)."""
+    return np.array([g for t, g in log_gradients(log_text) if t > t_start])
 
 
 def gradient_history(log_text, tau_e, R, nu, window_plus=2.5):
@@ -61,16 +67,8 @@ def gradient_history(log_text, tau_e, R, nu, window_plus=2.5):
     whole run (spin-up included; t+ = t/tau_e): how far a spin-up has settled, which the
     averaging window's wall shear alone cannot show. Returns {"t_plus": window centres,
     "re_tau": ...}, empty lists without gradients in the log."""
-    t_step, g_step, t = [], [], None
-    for line in log_text.splitlines():
-        if line.startswith("Time = "):
-            t = float(line.split()[2])
-        elif t is not None and "pressure gradient = " in line:
-            if t_step and t_step[-1] == t:
-                g_step[-1] = float(line.rsplit("=", 1)[1])   # the step's last corrector
-            else:
-                t_step.append(t)
-                g_step.append(float(line.rsplit("=", 1)[1]))
+    last = dict(log_gradients(log_text))   # per step, its last corrector's gradient
+    t_step, g_step = list(last), list(last.values())
     if not t_step:
         return {"t_plus": [], "re_tau": []}
     tp, g = np.asarray(t_step) / tau_e, np.asarray(g_step)
