@@ -108,14 +108,13 @@ def write_case(folder, s):
     control.write_text(text)
     schemes = cfd / "system" / "fvSchemes"
     text = schemes.read_text()
-    if "div(phi,U)      " + SCHEMES["LUST"] not in text:   # div(phi,U) and div(alphaPhi,U) alike
+    if not re.search(r"^\s*div\(phi,U\)\s+" + re.escape(SCHEMES["LUST"]), text, re.M):   # and div(alphaPhi,U)
         raise RuntimeError(f"{schemes}: no 'div(phi,U) {SCHEMES['LUST']}' to replace (pipe_case's fvSchemes changed?)")
     schemes.write_text(text.replace(SCHEMES["LUST"], SCHEMES[s["scheme"]]))
     params = folder / "params.json"   # the run folder's record says the time step it ran
     record = json.loads(params.read_text())
     record["physical"]["dt_cfd"] = dt
     params.write_text(json.dumps(record, indent=1) + "\n")
-    p["dt_cfd"] = dt
     if s["sgs"] == "none":
         (cfd / "constant" / "turbulenceProperties").write_text(
             pipe_case.foam_header("dictionary", "turbulenceProperties") + "simulationType  laminar;\n")
