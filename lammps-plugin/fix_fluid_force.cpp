@@ -9,6 +9,8 @@
            | fix ID      (a fix whose per-atom array holds u_f(3) omega_f(3) alpha_f per atom)
      alpha A            (fluid volume fraction of a prescribed field; default 1)
      dt_fraction f      (warn when dt > f * the shortest response time; default 0.1)
+     coeff_tol t        (keep a particle's lift and torque coefficients while |w|^2, |omega_f|^2,
+                         |Omega|^2 stay within a relative t of those they were computed at; default 1e-2, 0: every step)
      buoyancy gx gy gz  (add the Archimedes force -rho_f V_p g; default none)
 ------------------------------------------------------------------------- */
 
@@ -46,7 +48,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), nsum(0), warned_re(false), first_step(true), in_setup(false),
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
     re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -84,6 +86,13 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
       need(iarg, 1);
       dt_fraction = num(iarg + 1);
       if (!(dt_fraction > 0.0)) error->all(FLERR, "fix fluid/force: dt_fraction = {} must be > 0", dt_fraction);
+      iarg += 2;
+    } else if (strcmp(key, "coeff_tol") == 0) {
+      need(iarg, 1);
+      coeff_tol = num(iarg + 1);
+      if (!(coeff_tol >= 0.0 && coeff_tol <= 0.1))
+        error->all(FLERR, "fix fluid/force: coeff_tol = {} must be in [0, 0.1] (a relative change of the squared "
+                   "slip, vorticity and relative spin; 0 computes the lift and torque coefficients every step)", coeff_tol);
       iarg += 2;
     } else if (strcmp(key, "buoyancy") == 0) {
       need(iarg, 3);
@@ -124,7 +133,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
       }
     } else {
       error->all(FLERR, "fix fluid/force: unknown keyword {} (expected rho, mu, drag, lift_shear, lift_rotation, "
-                 "torque, field, alpha, dt_fraction, buoyancy)", key);
+                 "torque, field, alpha, dt_fraction, coeff_tol, buoyancy)", key);
     }
   }
   if (rho_f < 0.0 && mu < 0.0) error->all(FLERR, "fix fluid/force: missing fluid density 'rho' and viscosity 'mu'");
@@ -142,13 +151,14 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = NCOLS;
   peratom_freq = 1;
   vector_flag = 1;          // the fluid force on the group
-  size_vector = 3;
+  size_vector = 4;          // and the share of lift/torque particle-steps that recomputed the coefficients
   global_freq = 1;
-  extvector = 1;
+  extvector = -1;           // the force is extensive, the share not
+  extlist = new int[4]{1, 1, 1, 0};
   create_attribute = 1;     // atoms created later start with empty sums (set_arrays)
   restart_global = 1;       // the interval's step count
-  restart_peratom = 1;      // the last force, torque and k, and the interval sums
-  maxexchange = NCOLS + NSUM;
+  restart_peratom = 1;      // the last force, torque and k, the interval sums and the kept coefficients
+  maxexchange = NCOLS + NSUM + NCACHE;
   total[0] = total[1] = total[2] = 0.0;
 
   array_atom = nullptr;
@@ -160,6 +170,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
     bso_cache[i].phi = -1.0;
+    lift_cache[i] = jkrflow::lift::Coefficients();
   }
 }
 
@@ -171,7 +182,9 @@ FixFluidForce::~FixFluidForce()
   memory->destroy(array_atom);
   memory->destroy(fsum);
   memory->destroy(bso_cache);
+  memory->destroy(lift_cache);
   delete[] source_id;
+  delete[] extlist;
 }
 
 int FixFluidForce::setmask() { return POST_FORCE; }
@@ -241,6 +254,7 @@ void FixFluidForce::setup(int vflag)
 {
   check_time_step();
   first_step = true;
+  nrefresh = nlift = 0.0;
   if (restored) {
     // The first setup after read_restart: the force of the step the restart was written at (at the
     // half-step velocity) kicks the first half step, as in the unsplit run; recomputing it at the
@@ -300,6 +314,16 @@ template <int DRAG> void FixFluidForce::eval()
   double **src = prescribed ? nullptr : source->array_atom;
   const double three_pi_mu = 3.0 * jkrflow::lift::pi * mu;
   double tot[3] = {0.0, 0.0, 0.0}, w2max = 0.0, dmax = 0.0;
+  // Members in locals: the stores into f[][] could alias them, which would make the compiler reload
+  // them every iteration.
+  const bool any_lift = lift_shear || lift_rotation || fluid_torque;
+  const bool do_shear = lift_shear, do_rotation = lift_rotation, do_torque = fluid_torque;
+  const double rho = rho_f, mu_f = mu, nu_f = nu, tol = coeff_tol, alpha_p = alpha_prescribed;
+  const double re_factor = rho_f / (2.0 * mu);   // Re = rho alpha |w| d/(2 mu)
+  lift::Coefficients *const cache = lift_cache;
+  drag::BSO *const bso_c = bso_cache;
+  const drag::BSO bso_p = bso_prescribed;
+  double refreshed = 0.0, lifted = 0.0;
   // setup() of a fresh interval: the half of this force that kicks in the interval's first step;
   // setup() within an interval: the force is the last one already counted; a step: add it.
   const int open = in_setup ? (nsum == 0 ? 1 : 0) : 2;
@@ -311,7 +335,7 @@ template <int DRAG> void FixFluidForce::eval()
     double u[3], om[3], alpha;
     if (prescribed) {
       field::sample(field, x[i], u, om);
-      alpha = alpha_prescribed;
+      alpha = alpha_p;
     } else {
       for (int c = 0; c < 3; c++) {
         u[c] = src[i][SRC_U + c];
@@ -324,7 +348,7 @@ template <int DRAG> void FixFluidForce::eval()
     }
     const double d = 2.0 * radius[i];
     const double w[3] = {u[0] - v[i][0], u[1] - v[i][1], u[2] - v[i][2]};
-    double F[3] = {0.0, 0.0, 0.0};
+    double F[3] = {0.0, 0.0, 0.0}, T[3] = {0.0, 0.0, 0.0};
     const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
     if (w2 * d * d > w2max * dmax * dmax) {   // the largest Re_p = d|w|/nu of the step
       w2max = w2;
@@ -336,43 +360,53 @@ template <int DRAG> void FixFluidForce::eval()
       k = three_pi_mu * d;
       if (DRAG == BSO) {
         const double wm = std::sqrt(w2);
-        const double Re = rho_f * alpha * wm * d / (2.0 * mu);
+        const double Re = re_factor * alpha * wm * d;
         double Fb;
-        if (prescribed) {
-          Fb = drag::bso(bso_prescribed, Re);
+        if (!src) {
+          Fb = drag::bso(bso_p, Re);
         } else {
           // The coefficients depend on phi only, which the source changes once per coupling
           // interval: recompute them (exp, log, pow) only when it has.
-          drag::BSO &c = bso_cache[i];
+          drag::BSO &c = bso_c[i];
           const double phi = 1.0 - alpha;
           if (c.phi != phi) c = drag::bso_coefficients(phi);
           Fb = drag::bso(c, Re);
         }
         k *= alpha * alpha * Fb;
       } else if (DRAG == SCHILLER_NAUMANN) {
-        k *= drag::schiller_naumann(d * std::sqrt(w2) / nu);
+        k *= drag::schiller_naumann(d * std::sqrt(w2) / nu_f);
       }
       for (int c = 0; c < 3; c++) F[c] = k * w[c];
     }
     const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
-    const double wm = (lift_shear || lift_rotation) ? std::sqrt(w2) : 0.0;
-    const double Omm = (lift_rotation || fluid_torque) ? lift::norm(Om) : 0.0;
-    if (lift_shear) {
-      double L[3];
-      lift::shear(w, wm, om, lift::norm(om), d, rho_f, nu, L);
-      for (int c = 0; c < 3; c++) F[c] += L[c];
-    }
-    if (lift_rotation) {
-      double L[3];
-      lift::rotation(w, wm, Om, Omm, d, rho_f, nu, L);
-      for (int c = 0; c < 3; c++) F[c] += L[c];
+    if (any_lift) {
+      // The coefficients of the fits (exp, log, sqrt) are recomputed only when the magnitudes
+      // they depend on have moved by more than coeff_tol (models/lift.h).
+      lift::Coefficients &lc = cache[i];
+      const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
+      const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
+      if (!lift::coefficients_hold(lc, w2, om2, Om2, d, tol)) {
+        const double wm = std::sqrt(w2), Omm = std::sqrt(Om2);
+        lc.w2 = w2;
+        lc.om2 = om2;
+        lc.Om2 = Om2;
+        lc.d = d;
+        lc.shear = do_shear ? lift::shear_coefficient(wm, std::sqrt(om2), d, rho, nu_f) : 0.0;
+        lc.rotation = do_rotation ? lift::rotation_coefficient(wm, Omm, d, rho, nu_f) : 0.0;
+        lc.torque = do_torque ? lift::torque_coefficient(Omm, d, mu_f, nu_f) : 0.0;
+        refreshed++;
+      }
+      const double cs = lc.shear, cr = lc.rotation;
+      F[0] += cs * (w[1] * om[2] - w[2] * om[1]) + cr * (Om[1] * w[2] - Om[2] * w[1]);
+      F[1] += cs * (w[2] * om[0] - w[0] * om[2]) + cr * (Om[2] * w[0] - Om[0] * w[2]);
+      F[2] += cs * (w[0] * om[1] - w[1] * om[0]) + cr * (Om[0] * w[1] - Om[1] * w[0]);
+      for (int c = 0; c < 3; c++) T[c] = lc.torque * Om[c];
+      lifted++;
     }
     if (buoyancy) {
       const double m_f = rho_f * jkrflow::lift::pi / 6.0 * d * d * d;   // displaced fluid
       for (int c = 0; c < 3; c++) F[c] -= m_f * gravity[c];
     }
-    double T[3] = {0.0, 0.0, 0.0};
-    if (fluid_torque) lift::torque(Om, Omm, d, mu, nu, T);
 
     if (!std::isfinite(F[0] + F[1] + F[2] + T[0] + T[1] + T[2]))
       jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
@@ -398,6 +432,8 @@ template <int DRAG> void FixFluidForce::eval()
     out[KAVG] = (fsum[i][3] - 0.5 * k) * inv_n;
   }
   for (int c = 0; c < 3; c++) total[c] = tot[c];
+  nrefresh += refreshed;
+  nlift += lifted;
   re_max_local = MAX(re_max_local, dmax * std::sqrt(w2max) / nu);
 }
 
@@ -423,18 +459,28 @@ int FixFluidForce::modify_param(int narg, char **arg)
 
 double FixFluidForce::compute_vector(int n)
 {
+  if (n == 3) {
+    const double mine[2] = {nrefresh, nlift};
+    double all[2];
+    MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+    return all[1] > 0.0 ? all[0] / all[1] : 0.0;
+  }
   double all = 0.0;
   MPI_Allreduce(&total[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }
 
-double FixFluidForce::memory_usage() { return (double) atom->nmax * ((NCOLS + NSUM) * sizeof(double) + sizeof(drag::BSO)); }
+double FixFluidForce::memory_usage()
+{
+  return (double) atom->nmax * ((NCOLS + NSUM) * sizeof(double) + sizeof(drag::BSO) + sizeof(lift::Coefficients));
+}
 
 void FixFluidForce::grow_arrays(int nmax)
 {
   memory->grow(array_atom, nmax, NCOLS, "fluid/force:array_atom");
   memory->grow(fsum, nmax, NSUM, "fluid/force:fsum");
   memory->grow(bso_cache, nmax, "fluid/force:bso_cache");
+  memory->grow(lift_cache, nmax, "fluid/force:lift_cache");
 }
 
 void FixFluidForce::copy_arrays(int i, int j, int)
@@ -442,6 +488,7 @@ void FixFluidForce::copy_arrays(int i, int j, int)
   for (int m = 0; m < NCOLS; m++) array_atom[j][m] = array_atom[i][m];
   for (int m = 0; m < NSUM; m++) fsum[j][m] = fsum[i][m];
   bso_cache[j] = bso_cache[i];
+  lift_cache[j] = lift_cache[i];
 }
 
 void FixFluidForce::set_arrays(int i)
@@ -449,6 +496,28 @@ void FixFluidForce::set_arrays(int i)
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
   bso_cache[i].phi = -1.0;
+  lift_cache[i] = lift::Coefficients();
+}
+
+// The kept coefficients travel with their atom (exchange, restart), so that a run gives the same
+// forces whatever the decomposition and across a restart.
+void FixFluidForce::pack_cache(int i, double *buf) const
+{
+  const lift::Coefficients &c = lift_cache[i];
+  const double v[NCACHE] = {c.w2, c.om2, c.Om2, c.d, c.shear, c.rotation, c.torque};
+  for (int m = 0; m < NCACHE; m++) buf[m] = v[m];
+}
+
+void FixFluidForce::unpack_cache(int i, const double *buf)
+{
+  lift::Coefficients &c = lift_cache[i];
+  c.w2 = buf[0];
+  c.om2 = buf[1];
+  c.Om2 = buf[2];
+  c.d = buf[3];
+  c.shear = buf[4];
+  c.rotation = buf[5];
+  c.torque = buf[6];
 }
 
 // The running sum travels with its atom, so the interval average survives a move to another rank.
@@ -456,7 +525,8 @@ int FixFluidForce::pack_exchange(int i, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) buf[m] = array_atom[i][m];
   for (int m = 0; m < NSUM; m++) buf[NCOLS + m] = fsum[i][m];
-  return NCOLS + NSUM;
+  pack_cache(i, buf + NCOLS + NSUM);
+  return NCOLS + NSUM + NCACHE;
 }
 
 int FixFluidForce::unpack_exchange(int nlocal, double *buf)
@@ -464,7 +534,8 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
   for (int m = 0; m < NSUM; m++) fsum[nlocal][m] = buf[NCOLS + m];
   bso_cache[nlocal].phi = -1.0;   // recomputed on first use
-  return NCOLS + NSUM;
+  unpack_cache(nlocal, buf + NCOLS + NSUM);
+  return NCOLS + NSUM + NCACHE;
 }
 
 // Restart: the interval's step count (global) and, per atom, the last force, torque and drag
@@ -499,6 +570,7 @@ int FixFluidForce::pack_restart(int i, double *buf)
   }
   b[6] = array_atom[i][K];
   for (int m = 0; m < NSUM; m++) b[7 + m] = fsum[i][m];
+  pack_cache(i, b + 7 + NSUM);
   return NRESTART + 1;
 }
 
@@ -514,6 +586,10 @@ void FixFluidForce::unpack_restart(int nlocal, int nth)
   }
   array_atom[nlocal][K] = b[6];
   for (int k = 0; k < NSUM; k++) fsum[nlocal][k] = b[7 + k];
+  // A file of an earlier version holds no coefficients: they are computed at the first step.
+  const int nvalues = static_cast<int>(extra[nlocal][m]) - 1;
+  if (nvalues >= NRESTART) unpack_cache(nlocal, b + 7 + NSUM);
+  else lift_cache[nlocal] = lift::Coefficients();
 }
 
 int FixFluidForce::size_restart(int) { return NRESTART + 1; }

@@ -68,8 +68,12 @@ inline BSO bso_coefficients(double phi)
 /// superficial).
 inline double bso(const BSO &c, double Re)
 {
-  if (!(c.phi > 0.01)) return Re <= c.ReT1 ? 1.0 + 3.0 * Re / 8.0 : c.F2 + c.F3 * Re;
-  return Re <= c.ReT2 ? c.F0 + c.F1 * Re * Re : c.F2 + c.F3 * Re;
+  // Both branches are evaluated and one is selected (no jump): Re sits near the switch in dilute
+  // flows, where a branch would be mispredicted half the time.
+  const double high = c.F2 + c.F3 * Re;
+  const double low = !(c.phi > 0.01) ? 1.0 + 0.375 * Re : c.F0 + c.F1 * Re * Re;
+  const double switch_Re = !(c.phi > 0.01) ? c.ReT1 : c.ReT2;
+  return Re <= switch_Re ? low : high;
 }
 
 inline double bso(double phi, double Re) { return bso(bso_coefficients(phi), Re); }

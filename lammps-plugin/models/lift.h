@@ -31,19 +31,23 @@ inline double J_star(double eps)
 
 /// Shear-lift force on a sphere of diameter d in slip w and vorticity omega_f (fluid rho, nu):
 /// F = (pi/8) rho d^2 |w|^2 C_L along w x omega_f, C_L = J*(eps) (12.92/pi) eps, eps = sqrt(nu |omega_f|)/|w|
-/// (= sqrt(omega*/Re_p)). Written as F = (pi/8) rho d^2 |w| C_L (w x omega_f)/|omega_f|, which is the same
-/// for w normal to omega_f and vanishes when they are parallel. Re_p is capped at Re_max.
-/// wm = |w| and om = |omega_f| are passed in (the caller has them); the overload below computes them.
-inline void shear(const double *w, double wm, const double *omega_f, double om, double d, double rho, double nu,
-                  double *F)
+/// (= sqrt(omega*/Re_p)). Written as F = c_s (w x omega_f), c_s = (pi/8) rho d^2 |w| C_L/|omega_f|, which is the
+/// same for w normal to omega_f and vanishes when they are parallel. Re_p is capped at Re_max.
+/// c_s depends on the magnitudes |w| = wm and |omega_f| = om only (a caller may keep it while they hold).
+inline double shear_coefficient(double wm, double om, double d, double rho, double nu)
 {
-  F[0] = F[1] = F[2] = 0.0;
-  if (!(wm > 0.0) || !(om > 0.0)) return;
+  if (!(wm > 0.0) || !(om > 0.0)) return 0.0;
   const double Re = d * wm / nu;
   // eps = sqrt(omega*/Re_p), omega* = |omega_f| d/|w|: sqrt(nu |omega_f|)/|w| below the cap.
   const double eps = Re < Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * Re_max));
   const double CL = J_star(eps) * (12.92 / pi) * eps;
-  const double c = pi / 8.0 * rho * d * d * wm * CL / om;
+  return pi / 8.0 * rho * d * d * wm * CL / om;
+}
+
+inline void shear(const double *w, double wm, const double *omega_f, double om, double d, double rho, double nu,
+                  double *F)
+{
+  const double c = shear_coefficient(wm, om, d, rho, nu);
   F[0] = c * (w[1] * omega_f[2] - w[2] * omega_f[1]);
   F[1] = c * (w[2] * omega_f[0] - w[0] * omega_f[2]);
   F[2] = c * (w[0] * omega_f[1] - w[1] * omega_f[0]);
@@ -58,20 +62,25 @@ inline void shear(const double *w, const double *omega_f, double d, double rho, 
 
 /// Rotational lift: F = (pi/8) rho d^2 |w|^2 C_L along Omega x w, Omega = omega_f/2 - omega_p,
 /// C_L = Omega* (1 - {0.675 + 0.15(1 + tanh[0.28(Omega* - 2)])} tanh[0.18 Re_p^(1/2)]),
-/// Omega* = d|Omega|/|w|. Written as F = (pi/8) rho d^3 g (Omega x w) with g = C_L/Omega*: at low
+/// Omega* = d|Omega|/|w|. Written as F = c_r (Omega x w), c_r = (pi/8) rho d^3 g, g = C_L/Omega*: at low
 /// Re_p, g -> 1 and F = pi r^3 rho (Omega x w) (Rubinow & Keller). Re_p is capped at Re_max. The
-/// tanh are evaluated as 1 - 2/(1 + e^(2y)) (one exp each; same numbers).
-inline void rotation(const double *w, double wm, const double *Omega, double Om, double d, double rho, double nu,
-                     double *F)
+/// tanh are evaluated as 1 - 2/(1 + e^(2y)) (one exp each; same numbers). c_r depends on |w| = wm
+/// and |Omega| = Om only.
+inline double rotation_coefficient(double wm, double Om, double d, double rho, double nu)
 {
-  F[0] = F[1] = F[2] = 0.0;
-  if (!(wm > 0.0) || !(Om > 0.0)) return;
+  if (!(wm > 0.0) || !(Om > 0.0)) return 0.0;
   const double Re = d * wm / nu, Re_eff = Re < Re_max ? Re : Re_max;
   const double Os = d * Om / wm;
   const double t1 = 1.0 - 2.0 / (1.0 + std::exp(0.56 * (Os - 2.0)));        // tanh[0.28(Omega* - 2)]
   const double t2 = 1.0 - 2.0 / (1.0 + std::exp(0.36 * std::sqrt(Re_eff)));  // tanh[0.18 Re^(1/2)]
   const double g = 1.0 - (0.675 + 0.15 * (1.0 + t1)) * t2;
-  const double c = pi / 8.0 * rho * d * d * d * g;
+  return pi / 8.0 * rho * d * d * d * g;
+}
+
+inline void rotation(const double *w, double wm, const double *Omega, double Om, double d, double rho, double nu,
+                     double *F)
+{
+  const double c = rotation_coefficient(wm, Om, d, rho, nu);
   F[0] = c * (Omega[1] * w[2] - Omega[2] * w[1]);
   F[1] = c * (Omega[2] * w[0] - Omega[0] * w[2]);
   F[2] = c * (Omega[0] * w[1] - Omega[1] * w[0]);
@@ -90,11 +99,16 @@ inline double torque_factor(double Re_r)
   return (12.9 / std::sqrt(Re_r) + 128.4 / Re_r) * Re_r / (64.0 * pi);
 }
 
-/// Fluid torque T = 8 pi mu r^3 Omega f(Re_r), Omega = omega_f/2 - omega_p (|Omega| = Om passed in).
-inline void torque(const double *Omega, double Om, double d, double mu, double nu, double *T)
+/// Fluid torque T = c_t Omega, c_t = 8 pi mu r^3 f(Re_r), Omega = omega_f/2 - omega_p (|Omega| = Om).
+inline double torque_coefficient(double Om, double d, double mu, double nu)
 {
   const double r = 0.5 * d;
-  const double c = 8.0 * pi * mu * r * r * r * torque_factor(d * d * Om / nu);
+  return 8.0 * pi * mu * r * r * r * torque_factor(d * d * Om / nu);
+}
+
+inline void torque(const double *Omega, double Om, double d, double mu, double nu, double *T)
+{
+  const double c = torque_coefficient(Om, d, mu, nu);
   T[0] = c * Omega[0];
   T[1] = c * Omega[1];
   T[2] = c * Omega[2];
@@ -103,6 +117,26 @@ inline void torque(const double *Omega, double Om, double d, double mu, double n
 inline void torque(const double *Omega, double d, double mu, double nu, double *T)
 {
   torque(Omega, norm(Omega), d, mu, nu, T);
+}
+
+
+/// The lift and torque coefficients of one particle (F = c_s (w x omega_f) + c_r (Omega x w),
+/// T = c_t Omega) with the squared magnitudes and the diameter they were computed at. They depend on
+/// those magnitudes only, which change slowly between collisions (by dt/tau_p per step), so a
+/// particle may keep them while the magnitudes stay close: the force directions are always the
+/// current ones.
+struct Coefficients {
+  double w2 = -1.0, om2 = -1.0, Om2 = -1.0, d = -1.0;   // -1: never computed
+  double shear = 0.0, rotation = 0.0, torque = 0.0;
+};
+
+/// Whether coefficients computed at (c.w2, c.om2, c.Om2, c.d) still serve |w|^2 = w2, |omega_f|^2 = om2,
+/// |Omega|^2 = Om2 and the diameter d: each square within the relative tolerance tol of the stored one
+/// (so each magnitude within about tol/2), the same diameter. tol = 0 asks for equal values.
+inline bool coefficients_hold(const Coefficients &c, double w2, double om2, double Om2, double d, double tol)
+{
+  return d == c.d && std::fabs(w2 - c.w2) <= tol * c.w2 && std::fabs(om2 - c.om2) <= tol * c.om2 &&
+         std::fabs(Om2 - c.Om2) <= tol * c.Om2;
 }
 
 }  // namespace lift

@@ -220,3 +220,42 @@ def test_source_fix_with_bso_matches_the_prescribed_field(tmp_path):
     _, pre = run(tmp_path / "pre", dt=tau / 1000, nsteps=500, field="uniform 1 0 0", terms=terms + " alpha 0.9")
     assert src[-1][2] == pytest.approx(pre[-1][2], rel=1e-12, abs=0)
     assert src[-1][2] > 1.0 - math.exp(-0.5)   # t = tau/2: BSO at alpha 0.9 relaxes faster than Stokes
+
+
+def _lagging_in_shear(tmp_path, tol):
+    # u_x = G y, G = 1000/s; a particle at y = 0 lagging by 0.12 m/s (eps = sqrt(nu G)/|w| = 1, the
+    # middle branch of J*, Re_p = 0.08) relaxes by Stokes drag over one tau_p: |w| falls by e, so
+    # the shear-lift coefficient changes by ~50 % and must be recomputed as it goes. dt = tau_p/10^4
+    # (the main job's is tau_p/80 000).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    text = ONE.replace("${extra}", "").replace(
+        "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
+        "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3] f_ff[4]")
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=-0.12, wx=100.0, rho_f=1.2, mu=1.8e-5, dt=tau / 10000,
+             nsteps=10000, every=500, field="shear 1000 0.0",
+             terms=f"drag stokes lift_shear yes lift_rotation yes torque yes coeff_tol {tol}")
+    out = lammps.run(text, tmp_path, p)
+    rows = [[float(x) for x in l.split()] for l in out.split("Loop time")[0].splitlines()
+            if len(l.split()) == 10 and l.split()[0].isdigit()]
+    return rows
+
+
+def test_kept_lift_coefficients_stay_within_their_tolerance_of_the_fits(tmp_path):
+    # coeff_tol t keeps a coefficient while |w|^2, |omega_f|^2, |Omega|^2 stay within t: the
+    # magnitudes within t/2, and the lift coefficients, whose log-slope in them is below 2 here
+    # (J* at eps ~ 1-3: 2.17 (1 - a/2) <= 1.6), within t of the fits'. The lift (F_y, the global
+    # vector's y) against coeff_tol 0 at every output: within t = 1e-2; and the coefficients are
+    # recomputed on a small share of the steps (f_ff[4]) but on every step at 0.
+    exact, kept = _lagging_in_shear(tmp_path / "exact", 0.0), _lagging_in_shear(tmp_path / "kept", 1e-2)
+    assert len(exact) == len(kept) == 21
+    for e, k in zip(exact[1:], kept[1:]):
+        assert k[7] == pytest.approx(e[7], rel=1e-2, abs=0)
+    assert exact[0][7] / exact[-1][7] > 1.5          # the lift changed over the run
+    assert exact[-1][9] == 1.0
+    # |Omega|^2 changes by up to 2 dt/tau_r = 0.07 % a step (the spin-up), |w|^2 by 0.02 %
+    assert 0.0 < kept[-1][9] < 0.2
+
+
+def test_coeff_tol_out_of_range_is_named(tmp_path):
+    with pytest.raises(RuntimeError, match="coeff_tol = 0.5 must be in"):
+        run(tmp_path, terms="drag bso coeff_tol 0.5", dt=1e-6, nsteps=1, field="uniform 1 0 0")

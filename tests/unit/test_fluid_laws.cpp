@@ -119,6 +119,51 @@ TEST(Lift, EveryTermVanishesSmoothlyAtZero)
   }
 }
 
+TEST(Lift, KeptCoefficientsHoldWithinTheirToleranceOnly)
+{
+  // coefficients_hold: never-computed coefficients do not hold; at tol 0 only equal magnitudes;
+  // each squared magnitude within tol (relative) and the same diameter otherwise.
+  lift::Coefficients c;
+  EXPECT_FALSE(lift::coefficients_hold(c, 0.0, 0.0, 0.0, 1e-5, 0.1));
+  c.w2 = 4.0;
+  c.om2 = 9.0;
+  c.Om2 = 1.0;
+  c.d = 1e-5;
+  EXPECT_TRUE(lift::coefficients_hold(c, 4.0, 9.0, 1.0, 1e-5, 0.0));
+  EXPECT_FALSE(lift::coefficients_hold(c, 4.0 * (1 + 1e-15), 9.0, 1.0, 1e-5, 0.0));
+  EXPECT_TRUE(lift::coefficients_hold(c, 4.0 * 1.0099, 9.0 * 0.9901, 1.0 * 1.0099, 1e-5, 0.01));
+  EXPECT_FALSE(lift::coefficients_hold(c, 4.0 * 1.0101, 9.0, 1.0, 1e-5, 0.01));
+  EXPECT_FALSE(lift::coefficients_hold(c, 4.0, 9.0 * 0.9899, 1.0, 1e-5, 0.01));
+  EXPECT_FALSE(lift::coefficients_hold(c, 4.0, 9.0, 1.0101, 1e-5, 0.01));
+  EXPECT_FALSE(lift::coefficients_hold(c, 4.0, 9.0, 1.0, 1.1e-5, 0.01));
+  EXPECT_FALSE(lift::coefficients_hold(c, NAN, 9.0, 1.0, 1e-5, 0.01));   // a NaN never holds
+}
+
+TEST(Lift, ForcesAreTheirCoefficientsTimesTheCrossProducts)
+{
+  // The fix applies c_s (w x omega_f), c_r (Omega x w), c_t Omega with kept coefficients: the same
+  // numbers as the force functions of the fits (to round-off) across the J* branches and the Re cap.
+  const double d = 2e-5, rho = 1.2, nu = 1.5e-5, mu = rho * nu;
+  for (double wm : {1e-3, 0.05, 0.3, 2.0, 60.0}) {
+    const double w[3] = {0.6 * wm, -0.8 * wm, 0.0}, om[3] = {300.0, 1000.0, -2000.0}, Om[3] = {-4e4, 1e3, 2e5};
+    const double omm = lift::norm(om), Omm = lift::norm(Om);
+    double F[3], R[3], T[3];
+    lift::shear(w, om, d, rho, nu, F);
+    lift::rotation(w, Om, d, rho, nu, R);
+    lift::torque(Om, d, mu, nu, T);
+    const double cs = lift::shear_coefficient(wm, omm, d, rho, nu);
+    const double cr = lift::rotation_coefficient(wm, Omm, d, rho, nu);
+    const double ct = lift::torque_coefficient(Omm, d, mu, nu);
+    const double ws[3] = {w[1] * om[2] - w[2] * om[1], w[2] * om[0] - w[0] * om[2], w[0] * om[1] - w[1] * om[0]};
+    const double wr[3] = {Om[1] * w[2] - Om[2] * w[1], Om[2] * w[0] - Om[0] * w[2], Om[0] * w[1] - Om[1] * w[0]};
+    for (int c = 0; c < 3; c++) {
+      EXPECT_NEAR(F[c], cs * ws[c], 1e-12 * lift::norm(F)) << "|w| " << wm;
+      EXPECT_NEAR(R[c], cr * wr[c], 1e-12 * lift::norm(R)) << "|w| " << wm;
+      EXPECT_NEAR(T[c], ct * Om[c], 1e-12 * lift::norm(T)) << "|w| " << wm;
+    }
+  }
+}
+
 TEST(Field, PipeProfilesAndVorticity)
 {
   // Poiseuille: u = 2 Ub (1 - r^2/R^2), curl u by central differences (1e-6); Reichardt: U+ = y+
