@@ -1,71 +1,199 @@
-"""Wall time per t+ of the coupled pipe: the demo case (python/jkrflow/pipe_demo.py: 67 584 cells,
-3 000 particles) split into DEM, CFD solve and coupling, from a short run (spin-up 0.3 t+ on 2 CFD
-ranks, then TPLUS coupled on 1 DEM + 1 CFD rank), and the paper's medium case (Table 1: 4.9M cells,
-48 000 particles) extrapolated from it:
+"""Wall time per t+ = tU/D of the coupled pipe, measured on the case itself: the demo (67 584
+cells, 3 000 particles), or the paper's coarse (2.56M cells) or medium (4.9M cells) mesh with the
+48 000 particles of its Table 2 (row 4 / row 11: St_e 3.2, eps 0.005, phi 1e-3, L = 4D).
 
-  DEM:  the demo's cost per particle-step x 48 000 particles x 80 000 steps per t+ (the DEM cost is
-        linear in the particles at this dilution: the fluid force dominates, contacts are rare);
-  CFD:  the demo's cost per cell-step x 4.9M cells x 160 steps per t+, times 1.9 (the growth of the
-        cost per cell-step from 150k to 1.2M cells measured in reference runs of these settings: GAMG
-        iterations grow with the mesh);
-  coupling: the demo's per particle and per exchange costs scaled by particles.
+Two coupled runs of A and B exchanges (each exchange: 500 DEM steps, then one CFD step) start from
+the same field; their difference is the cost of B - A steady intervals, free of the start (mesh
+read, decomposition, GAMG set-up, the first exchange) and of the final write. It is split by
+phase: DEM steps, CFD solve, coupling (pack/route, locate, alpha_f + source, sampling, messages),
+and projected to t+ = 100 (160 CFD steps per t+). Peak memory is the largest sum of the resident
+sizes of lmp and lesDemFoam seen during the runs.
 
-    PYTHONPATH=python /usr/bin/python3 bench/pipe.py [OUT]    (env TPLUS=0.5; JKRFLOW_* as the tests)
-Writes OUT/pipe.md (default bench/results)."""
+    PYTHONPATH=python /usr/bin/python3 bench/pipe.py [--mesh demo|coarse|medium] [--dem N] [--cfd M]
+        [--exchanges A B] [--spinup T] [--keep DIR] [-o OUT]
+
+The demo is spun up for T = 0.3 t+ on 2 CFD ranks first (single phase); the big meshes start
+from the perturbed mean profile (jkrflow.pipe_flow), T = 0 (a spin-up of them is hours). Writes
+OUT/pipe_MESH_DxC.md (default bench/results) and prints it."""
+import argparse
 import datetime
+import json
 import os
 import pathlib
 import re
+import shutil
+import subprocess
 import sys
 import tempfile
+import threading
+import time
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 for var, path in (("JKRFLOW_LMP", "build/deps/lammps-build/lmp"), ("JKRFLOW_PLUGIN", "build/jkrflow.so"),
                   ("JKRFLOW_LESDEMFOAM", "build/bin/lesDemFoam")):
     os.environ.setdefault(var, str(REPO / path))
-from jkrflow import pipe_case, pipe_demo, pipe_mesh   # noqa: E402
+sys.path.insert(0, str(REPO / "python"))
+from jkrflow import foam, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh   # noqa: E402
 
-MEDIUM_CELLS, MEDIUM_PARTICLES, CELL_COST_GROWTH = pipe_mesh.PRESETS["medium"].cells, 48000, 1.9
+CASES = {   # mesh name -> (groups, mesh, default spin-up t+)
+    "demo": (pipe_demo.DEMO_GROUPS, pipe_demo.DEMO_MESH, 0.3),
+    "coarse": (pipe_case.table2()[4][0], pipe_mesh.PRESETS["coarse"], 0.0),
+    "medium": (pipe_case.table2()[11][0], pipe_mesh.PRESETS["medium"], 0.0),
+}
+STEPS_PER_TPLUS = pipe_case.CFD_PER_D_OVER_U
 
 
-def main():
-    out = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "bench" / "results"
-    out.mkdir(parents=True, exist_ok=True)
-    tplus = float(os.environ.get("TPLUS", "0.5"))
-    with tempfile.TemporaryDirectory() as tmp:
-        case = pathlib.Path(tmp) / "demo"
-        pipe_demo.run_demo(case, spinup=0.3, tplus=tplus)
-        log = (case / "log.run").read_text()
-        loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", log).group(1))
-        nsteps = int(re.search(r"Loop time of [0-9.eE+-]+ on \d+ procs for (\d+) steps", log).group(1))
-        m = re.search(r"jkrflow coupling: ([0-9.eE+-]+) exchanges, ([0-9.eE+-]+) s in them, of which "
-                      r"([0-9.eE+-]+) s waiting for the CFD side and ([0-9.eE+-]+) s packing", log)
-        nx, exch, wait, pack = map(float, m.groups())
-        timing = (case / "cfd" / "jkrflow_timing.dat").read_text().split("\n")[1].split()
-        _, _, locate, alpha, solve, sample = map(float, timing)
-    p = pipe_case.physical(pipe_demo.DEMO_GROUPS)
-    cells = pipe_demo.DEMO_MESH.cells
-    dem = loop - exch
-    coupling = exch - solve
-    per_tplus = (pipe_case.CFD_PER_D_OVER_U * pipe_case.DEM_PER_CFD) / nsteps   # runs per t+
-    demo = {"DEM": dem * per_tplus, "CFD": solve * per_tplus, "coupling": coupling * per_tplus}
-    dem_ps = dem / (nsteps * p["n_p"])
-    cfd_cs = solve / (nx * cells)
-    medium = {"DEM": dem_ps * MEDIUM_PARTICLES * pipe_case.CFD_PER_D_OVER_U * pipe_case.DEM_PER_CFD,
-              "CFD": cfd_cs * MEDIUM_CELLS * CELL_COST_GROWTH * pipe_case.CFD_PER_D_OVER_U,
-              "coupling": coupling * per_tplus * MEDIUM_PARTICLES / p["n_p"]}
-    rows = [f"| demo ({cells} cells, {p['n_p']} particles), measured | {sum(demo.values()):.0f} | "
-            + " | ".join(f"{demo[k]:.0f}" for k in ("DEM", "CFD", "coupling")) + " |",
-            f"| paper's medium ({MEDIUM_CELLS} cells, {MEDIUM_PARTICLES} particles), extrapolated | "
-            f"{sum(medium.values()):.0f} | " + " | ".join(f"{medium[k]:.0f}" for k in ("DEM", "CFD", "coupling")) + " |"]
-    text = (f"# Coupled pipe: wall time per t+ = tU/D ({datetime.date.today()}; 1 DEM + 1 CFD rank; "
-            f"from {nsteps} DEM steps = {nx:.0f} exchanges)\n\n"
-            f"DEM {dem_ps * 1e9:.0f} ns per particle-step; CFD solve {cfd_cs * 1e6:.2f} us per cell-step; "
-            f"coupling (locate {locate:.2f} s, alpha_f {alpha:.2f} s, sampling {sample:.2f} s, pack/route {pack:.2f} s, "
-            f"the rest messages) {coupling:.2f} s of {loop:.1f} s.\n\n"
-            "| case | total [s per t+] | DEM | CFD solve | coupling |\n|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
-    (out / "pipe.md").write_text(text)
+class PeakMemory(threading.Thread):
+    """Largest sum of VmRSS over the processes named lmp or lesDemFoam, sampled every 0.5 s."""
+
+    def __init__(self):
+        super().__init__(daemon=True)
+        self.peak, self.stop = 0, threading.Event()
+
+    def run(self):
+        while not self.stop.is_set():
+            total = 0
+            for status in pathlib.Path("/proc").glob("[0-9]*/status"):
+                try:
+                    text = status.read_text()
+                except OSError:
+                    continue
+                name = re.search(r"^Name:\s*(\S+)", text, re.M)
+                rss = re.search(r"^VmRSS:\s*(\d+) kB", text, re.M)
+                if name and rss and name.group(1) in ("lmp", "lesDemFoam"):
+                    total += int(rss.group(1)) * 1024
+            self.peak = max(self.peak, total)
+            self.stop.wait(0.5)
+
+
+def prepare(case, groups, mesh, ncfd, spinup, env):
+    """The case folder with its mesh, initial field and decomposition; returns pipe_case.physical."""
+    t0 = time.time()
+    p, _ = pipe_case.write_case(case, groups, mesh, ncfd=ncfd, tplus=0.0, spinup_plus=spinup, average_plus=0.0)
+    cfd = case / "cfd"
+    pipe_flow.write_initial_field(case)
+    control = cfd / "system" / "controlDict"
+    # Binary output: the final write of a 4.9M-cell case in ascii takes minutes (it cancels out of
+    # the difference, but is waited for twice).
+    control.write_text(control.read_text().replace("writeFormat     ascii;", "writeFormat     binary;"))
+    print(f"  mesh and initial field: {mesh.cells} cells ({time.time() - t0:.0f} s)", flush=True)
+    decompose = cfd / "system" / "decomposeParDict"
+    text = decompose.read_text()
+    if spinup > 0:
+        decompose.write_text(text.replace(f"numberOfSubdomains {ncfd};", "numberOfSubdomains 2;")
+                             .replace(f"n ({ncfd} 1 1);", "n (2 1 1);"))
+        foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+        with open(cfd / "log.spinup", "w") as log:
+            subprocess.run(["mpiexec", "-n", "2", os.environ["JKRFLOW_LESDEMFOAM"], "-case", str(cfd), "-parallel"],
+                           stdout=log, stderr=subprocess.STDOUT, env=env, check=True)
+        foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
+        shutil.rmtree(cfd / "processor0"), shutil.rmtree(cfd / "processor1")
+        decompose.write_text(text)
+        print(f"  spin-up t+ = {spinup} on 2 CFD ranks ({time.time() - t0:.0f} s)", flush=True)
+    if ncfd > 1:
+        foam.run("decomposePar", cfd, ["-force", "-latestTime"], log=cfd / "log.decomposePar", timeout=3600)
+        print(f"  decomposed for {ncfd} CFD ranks ({time.time() - t0:.0f} s)", flush=True)
+    return p
+
+
+def coupled(case, exchanges, ndem, env):
+    """One coupled run of `exchanges` exchanges; returns its totals (s)."""
+    tplus = exchanges / STEPS_PER_TPLUS
+    cmd = lammps.command("pipe.in", {"plugin": os.environ["JKRFLOW_PLUGIN"], "solver": os.environ["JKRFLOW_LESDEMFOAM"],
+                                     "tplus": tplus}, nprocs=ndem)
+    t0 = time.time()
+    proc = subprocess.run(cmd, cwd=case, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wall = time.time() - t0
+    (case / f"log.run{exchanges}").write_text(proc.stdout)
+    if proc.returncode != 0:
+        raise SystemExit(f"bench/pipe.py: the coupled run failed ({proc.returncode}): see {case}/log.run{exchanges}\n"
+                         + proc.stdout[-2000:])
+    log = (case / "log.lammps").read_text()
+    loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs", log).group(1))
+    m = re.search(r"jkrflow coupling: ([0-9.eE+-]+) exchanges, ([0-9.eE+-]+) s in them, of which "
+                  r"([0-9.eE+-]+) s waiting for the CFD side and ([0-9.eE+-]+) s packing", log)
+    nx, exch, wait, pack = map(float, m.groups())
+    timing = (case / "cfd" / "jkrflow_timing.dat").read_text().split("\n")[1].split()
+    _, cwait, locate, alpha, solve, sample = map(float, timing)
+    return {"exchanges": nx, "loop": loop, "exchange": exch, "wait": wait, "pack": pack, "cfd_wait": cwait,
+            "locate": locate, "alpha": alpha, "solve": solve, "sample": sample, "wall": wall}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--mesh", choices=sorted(CASES), default="demo")
+    ap.add_argument("--dem", type=int, default=1, help="DEM (LAMMPS) ranks")
+    ap.add_argument("--cfd", type=int, default=1, help="CFD (lesDemFoam) ranks")
+    ap.add_argument("--exchanges", type=int, nargs=2, default=(2, 6), metavar=("A", "B"))
+    ap.add_argument("--spinup", type=float, help="single-phase spin-up t+ before the runs (demo 0.3, else 0)")
+    ap.add_argument("--keep", type=pathlib.Path, help="build the case in DIR/MESH and keep it; a later run with the "
+                    "same --cfd reuses it (default: a temporary folder)")
+    ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
+    a = ap.parse_args(argv)
+    A, B = a.exchanges
+    if not 1 <= A < B:
+        ap.error("--exchanges A B needs 1 <= A < B")
+    groups, mesh, spinup = CASES[a.mesh]
+    spinup = spinup if a.spinup is None else a.spinup
+    env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
+    os.environ.update(lammps.MPI_ENV)
+    a.out.mkdir(parents=True, exist_ok=True)
+    tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-pipe-bench-")
+    case = (a.keep or pathlib.Path(tmp.name)) / a.mesh
+    mem = PeakMemory()
+    mem.start()
+    print(f"bench/pipe.py: {a.mesh}, {a.dem} DEM + {a.cfd} CFD ranks, runs of {A} and {B} exchanges in {case}", flush=True)
+    t0 = time.time()
+    marker = case / f"prepared_for_{a.cfd}_cfd_ranks"
+    if a.keep and marker.exists():   # a kept case of the same decomposition: its mesh and field are reused
+        p = json.loads((case / "params.json").read_text())["physical"]
+        print("  reusing the prepared case", flush=True)
+    else:
+        if case.exists():
+            shutil.rmtree(case)
+        p = prepare(case, groups, mesh, a.cfd, spinup, env)
+        marker.touch()
+    runs = {}
+    for n in (A, B):
+        runs[n] = coupled(case, n, a.dem, env)
+        print(f"  {n} exchanges: loop {runs[n]['loop']:.1f} s (wall {runs[n]['wall']:.0f} s)", flush=True)
+    mem.stop.set()
+    mem.join()
+    d = {k: (runs[B][k] - runs[A][k]) / (B - A) for k in runs[A]}   # per steady interval
+    dem = d["loop"] - d["exchange"]
+    coupling = d["exchange"] - d["solve"]
+    per_tplus = {"total": d["loop"] * STEPS_PER_TPLUS, "DEM": dem * STEPS_PER_TPLUS, "CFD": d["solve"] * STEPS_PER_TPLUS,
+                 "coupling": coupling * STEPS_PER_TPLUS}
+    days = per_tplus["total"] * 100 / 86400
+    msgs = max(d["wait"] - (d["locate"] + d["alpha"] + d["solve"] + d["sample"]), 0.0)
+    steps = p["steps_per_exchange"]
+    text = (
+        f"# Coupled pipe, {a.mesh} mesh, measured ({datetime.date.today()}; {a.dem} DEM + {a.cfd} CFD ranks on this "
+        f"machine's {os.cpu_count()} cores)\n\n"
+        f"{mesh.cells} cells, {p['n_p']} particles; from runs of {A} and {B} exchanges ({steps} DEM steps + 1 CFD step "
+        f"each), the difference divided by {B - A}; spin-up t+ {spinup}.\n"
+        f"`PYTHONPATH=python /usr/bin/python3 bench/pipe.py --mesh {a.mesh} --dem {a.dem} --cfd {a.cfd} "
+        f"--exchanges {A} {B}`\n\n"
+        "| per | total | DEM steps | CFD solve | coupling |\n|---|---|---|---|---|\n"
+        f"| interval [s] | {d['loop']:.2f} | {dem:.2f} | {d['solve']:.2f} | {coupling:.2f} |\n"
+        f"| t+ [s] | {per_tplus['total']:.0f} | {per_tplus['DEM']:.0f} | {per_tplus['CFD']:.0f} | {per_tplus['coupling']:.0f} |\n\n"
+        f"Projection to t+ = 100: **{days:.2f} days** ({per_tplus['total'] * 100 / 3600:.1f} h).\n"
+        f"DEM {dem / (steps * p['n_p']) * 1e9:.0f} ns per particle-step; CFD solve {d['solve'] / mesh.cells * 1e6:.2f} us "
+        f"per cell-step ({d['solve'] * a.cfd / mesh.cells * 1e6:.2f} core-us); coupling per interval: pack/route "
+        f"{d['pack']:.3f} s, locate {d['locate']:.3f} s, alpha_f + source {d['alpha']:.3f} s, sampling {d['sample']:.3f} s, "
+        f"messages {msgs:.3f} s; the DEM side waits {d['wait'] / d['loop'] * 100:.0f} % of the interval, the CFD side "
+        f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
+        f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
+        f"{time.time() - t0:.0f} s.\n")
+    name = a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}.md"
+    name.write_text(text)
+    (a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}.json").write_text(json.dumps(
+        {"mesh": a.mesh, "cells": mesh.cells, "particles": p["n_p"], "dem_ranks": a.dem, "cfd_ranks": a.cfd,
+         "exchanges": [A, B], "runs": runs, "per_interval": d, "per_tplus": per_tplus, "days_to_tplus_100": days,
+         "peak_memory_bytes": mem.peak}, indent=1) + "\n")
     print(text)
+    if tmp:
+        tmp.cleanup()
 
 
 if __name__ == "__main__":

@@ -1,0 +1,205 @@
+"""Cost against error of the CFD step's solver settings, on the pipe case's own LES (lesDemFoam
+standalone: WALE, backward, LUST, PISO with 2 correctors, the mean-velocity forcing, startFrom
+latestTime): each variant of system/fvSolution (or of the mesh's cell order) runs the same N steps
+from the same spun-up turbulent field as a reference with tight tolerances, and is timed.
+
+  error: || U - U_ref || / || U_ref - <U_ref> || over the cells after N steps (the velocity
+         difference relative to the fluctuations; cells matched by their centres, so a renumbered
+         mesh compares too); the floor is the reference rerun at a tenth of its tolerances;
+  cost:  solver seconds per step (ExecutionTime, steps 3..N; one rank unless --ncfd), and the
+         speed-up against today's pipe_case settings.
+
+    PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py [--mesh demo|m177k|medium] [--spinup 2]
+        [--steps 40] [--ncfd 1] [--only NAME ...] [--keep DIR] [-o OUT]
+
+The spin-up (single phase from the perturbed profile; t+ = tU/D) is done once per --keep folder.
+Writes OUT/cfd_settings_MESH.md (default bench/results)."""
+import argparse
+import datetime
+import json
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+os.environ.setdefault("JKRFLOW_LESDEMFOAM", str(REPO / "build/bin/lesDemFoam"))
+sys.path.insert(0, str(REPO / "python"))
+from jkrflow import foam, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh   # noqa: E402
+
+MESHES = {"demo": (pipe_demo.DEMO_GROUPS, pipe_demo.DEMO_MESH),
+          "m177k": (pipe_demo.DEMO_GROUPS, pipe_mesh.PRESETS["m177k"]),
+          "medium": (pipe_case.table2()[11][0], pipe_mesh.PRESETS["medium"])}
+
+TODAY = {   # pipe_case's fvSolution solvers today
+    "p": "solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05;",
+    "pFinal": "$p; relTol 0;",
+    "U": "solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;",
+}
+
+
+def solvers(p=None, pFinal=None, U=None, UFinal=None):
+    """An fvSolution solvers block: today's entries with the given ones replaced."""
+    e = dict(TODAY, **{k: v for k, v in (("p", p), ("pFinal", pFinal)) if v})
+    u, uf = U or TODAY["U"], UFinal or U or TODAY["U"]
+    return (f"solvers\n{{\n    p      {{ {e['p']} }}\n    pFinal {{ {e['pFinal']} }}\n"
+            f"    U      {{ {u} }}\n    UFinal {{ {uf} }}\n}}\n")
+
+
+GAMG = "solver GAMG; smoother GaussSeidel; relTol 0; "
+VARIANTS = {   # name -> (what it changes, solvers block, renumber)
+    "reference": ("p and pFinal 1e-10 absolute, U 1e-12", solvers(p=GAMG + "tolerance 1e-10;", pFinal="$p;",
+                                                                   U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0;"), False),
+    "floor": ("the reference at a tenth of its tolerances", solvers(p=GAMG + "tolerance 1e-11;", pFinal="$p;",
+                                                                    U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-13; relTol 0;"), False),
+    "today": ("pipe_case today: p GAMG GaussSeidel 1e-6 relTol 0.05, pFinal relTol 0, U 1e-6", solvers(), False),
+    "p_rel0.2": ("p relTol 0.2 (first corrector)", solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.2;"), False),
+    "pFinal_1e-5": ("pFinal tolerance 1e-5", solvers(pFinal="$p; tolerance 1e-5; relTol 0;"), False),
+    "pFinal_rel0.01": ("pFinal relTol 0.01 (tolerance 1e-6)", solvers(pFinal="$p; relTol 0.01;"), False),
+    "p_1e-5_all": ("p and pFinal tolerance 1e-5", solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-5; relTol 0.05;",
+                                                          pFinal="$p; relTol 0;"), False),
+    "gamg_DICGS": ("GAMG smoother DICGaussSeidel", solvers(p="solver GAMG; smoother DICGaussSeidel; tolerance 1e-6; relTol 0.05;"), False),
+    "gamg_coarsest100": ("GAMG nCellsInCoarsestLevel 100 (default 10)",
+                         solvers(p="solver GAMG; smoother GaussSeidel; nCellsInCoarsestLevel 100; tolerance 1e-6; relTol 0.05;"), False),
+    "gamg_sweeps": ("GAMG nPreSweeps 1, nPostSweeps 2 (default 0, 2)",
+                    solvers(p="solver GAMG; smoother GaussSeidel; nPreSweeps 1; tolerance 1e-6; relTol 0.05;"), False),
+    "pcg_DIC": ("p PCG with DIC instead of GAMG", solvers(p="solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0.05;"), False),
+    "U_1e-5": ("U tolerance 1e-5", solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-5; relTol 0;"), False),
+    "U_rel0.1": ("U relTol 0.1, UFinal relTol 0 (tolerance 1e-6)",
+                 solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0.1;",
+                         UFinal="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;"), False),
+    "renumber": ("renumberMesh (cell order by bandwidth) with today's solvers", solvers(), True),
+}
+
+
+def set_solvers(case, block):
+    path = case / "system" / "fvSolution"
+    text = path.read_text()
+    new, n = re.subn(r"solvers\s*\{.*?\n\}\n", lambda _: block, text, count=1, flags=re.S)
+    if n != 1:
+        raise SystemExit(f"bench/cfd_settings.py: no solvers block in {path}")
+    path.write_text(new)
+
+
+def set_control(case, **entries):
+    path = case / "system" / "controlDict"
+    text = path.read_text()
+    for key, value in entries.items():
+        text, n = re.subn(rf"^{key}\s+[^;]*;", f"{key:<16}{value};", text, count=1, flags=re.M)
+        if n != 1:
+            raise SystemExit(f"bench/cfd_settings.py: no {key} in {path}")
+    path.write_text(text)
+
+
+def solve(cfd, ncfd, env, log):
+    solver = os.environ["JKRFLOW_LESDEMFOAM"]
+    cmd = [solver, "-case", str(cfd)] if ncfd == 1 else ["mpiexec", "-n", str(ncfd), solver, "-case", str(cfd), "-parallel"]
+    with open(log, "w") as f:
+        proc = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=env)
+    if proc.returncode != 0:
+        raise SystemExit(f"bench/cfd_settings.py: {cmd[0]} failed ({proc.returncode}): see {log}")
+    return pathlib.Path(log).read_text()
+
+
+def latest(cfd):
+    return max(foam.time_folders(cfd), key=float)
+
+
+def cell_order(cfd, time):
+    """Cell centres at `time` (written by postProcess), and the order that sorts them."""
+    foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", time], log=cfd / "log.C")
+    c = foam.read_vector_field(cfd / time / "C")
+    return np.lexsort(np.round(c / np.abs(c).max(), 9).T[::-1])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--mesh", choices=sorted(MESHES), default="demo")
+    ap.add_argument("--spinup", type=float, default=2.0, help="t+ of single-phase spin-up before the runs")
+    ap.add_argument("--steps", type=int, default=40, help="CFD steps of each run")
+    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (simple decomposition along x)")
+    ap.add_argument("--only", nargs="+", choices=sorted(VARIANTS), help="these variants (and the reference)")
+    ap.add_argument("--keep", type=pathlib.Path, help="keep the cases in DIR (the spin-up is reused)")
+    ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
+    a = ap.parse_args(argv)
+    groups, mesh = MESHES[a.mesh]
+    env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
+    tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-cfd-settings-")
+    root = (a.keep or pathlib.Path(tmp.name)) / a.mesh
+    base = root / "spunup"
+    p = pipe_case.physical(groups)
+    if not (base / "done").exists():
+        if base.exists():
+            shutil.rmtree(base)
+        pipe_case.write_case(base, groups, mesh, ncfd=a.ncfd, spinup_plus=a.spinup, average_plus=0.0)
+        pipe_flow.write_initial_field(base)
+        cfd = base / "cfd"
+        set_control(cfd, writeInterval=repr(a.spinup * p["tau_e"]))
+        if a.ncfd > 1:
+            foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+        print(f"spin-up: t+ = {a.spinup} on {a.ncfd} rank(s)", flush=True)
+        solve(cfd, a.ncfd, env, cfd / "log.spinup")
+        if a.ncfd > 1:
+            foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
+        (base / "done").touch()
+    start = latest(base / "cfd")
+    end = float(start) + a.steps * p["dt_cfd"]
+    names = ["reference"] + [n for n in VARIANTS if n != "reference" and (not a.only or n in a.only)]
+    rows, ref = [], None
+    for name in names:
+        what, block, renumber = VARIANTS[name]
+        case = root / name
+        if case.exists():
+            shutil.rmtree(case)
+        cfd = case / "cfd"
+        cfd.mkdir(parents=True)
+        for sub in ("system", "constant", start):
+            shutil.copytree(base / "cfd" / sub, cfd / sub)
+        set_solvers(cfd, block)
+        set_control(cfd, endTime=repr(end), writeInterval=repr(a.steps * p["dt_cfd"]), writeFormat="ascii")
+        if renumber:
+            foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh")
+        if a.ncfd > 1:
+            foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+        log = solve(cfd, a.ncfd, env, cfd / "log.run")
+        if a.ncfd > 1:
+            foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
+        t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log, re.M)]
+        if len(t) < a.steps:
+            raise SystemExit(f"bench/cfd_settings.py: {name} ran {len(t)} of {a.steps} steps: see {cfd / 'log.run'}")
+        per_step = (t[-1] - t[1]) / (len(t) - 2)
+        iters = [int(x) for x in re.findall(r"Solving for p, .*No Iterations (\d+)", log)]
+        final = latest(cfd)
+        U = foam.read_vector_field(cfd / final / "U")[cell_order(cfd, final)]
+        if ref is None:
+            ref = U
+        err = np.linalg.norm(U - ref) / np.linalg.norm(ref - ref.mean(axis=0))
+        rows.append((name, what, per_step, err, np.mean(iters) if iters else float("nan")))
+        print(f"  {name:18s} {per_step:7.3f} s/step  error {err:.2e}  p iterations {rows[-1][4]:.1f}", flush=True)
+    today = next((r[2] for r in rows if r[0] == "today"), None)
+    text = (f"# CFD solver settings: cost against error ({datetime.date.today()}; {a.mesh} mesh, {mesh.cells} cells, "
+            f"{a.ncfd} rank(s))\n\n"
+            f"{a.steps} PISO steps from a field spun up for t+ = {a.spinup}; error = ||U - U_ref|| / ||U_ref - <U_ref>|| "
+            f"after them.\n`PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py --mesh {a.mesh} --spinup {a.spinup} "
+            f"--steps {a.steps} --ncfd {a.ncfd}`\n\n"
+            "| variant | change | s per step | speed-up vs today | mean p iterations per solve | error |\n|---|---|---|---|---|---|\n")
+    for name, what, per_step, err, it in rows:
+        speed = f"{today / per_step:.2f}" if today else "-"
+        text += f"| {name} | {what} | {per_step:.3f} | {speed} | {it:.1f} | {err:.1e} |\n"
+    a.out.mkdir(parents=True, exist_ok=True)
+    (a.out / f"cfd_settings_{a.mesh}.md").write_text(text)
+    (a.out / f"cfd_settings_{a.mesh}.json").write_text(json.dumps(
+        {"mesh": a.mesh, "cells": mesh.cells, "steps": a.steps, "ncfd": a.ncfd, "spinup": a.spinup,
+         "rows": [dict(zip(("name", "change", "s_per_step", "error", "p_iterations"), r)) for r in rows]}, indent=1) + "\n")
+    print(text)
+    if tmp:
+        tmp.cleanup()
+
+
+if __name__ == "__main__":
+    main()
