@@ -68,12 +68,21 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
                          solvers(p="solver GAMG; smoother GaussSeidel; nCellsInCoarsestLevel 100; tolerance 1e-6; relTol 0.05;"), False),
     "gamg_sweeps": ("GAMG nPreSweeps 1, nPostSweeps 2 (default 0, 2)",
                     solvers(p="solver GAMG; smoother GaussSeidel; nPreSweeps 1; tolerance 1e-6; relTol 0.05;"), False),
+    "gamg_DIC": ("GAMG smoother DIC", solvers(p="solver GAMG; smoother DIC; tolerance 1e-6; relTol 0.05;"), False),
+    "pcg_gamg": ("p PCG preconditioned by a GAMG V-cycle",
+                 solvers(p="solver PCG; preconditioner { preconditioner GAMG; smoother GaussSeidel; } tolerance 1e-6; relTol 0.05;"), False),
     "pcg_DIC": ("p PCG with DIC instead of GAMG", solvers(p="solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0.05;"), False),
     "U_1e-5": ("U tolerance 1e-5", solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-5; relTol 0;"), False),
     "U_rel0.1": ("U relTol 0.1, UFinal relTol 0 (tolerance 1e-6)",
                  solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0.1;",
                          UFinal="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;"), False),
     "renumber": ("renumberMesh (cell order by bandwidth) with today's solvers", solvers(), True),
+    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01", solvers(pFinal="$p; relTol 0.01;"), True),
+    "renumber+pFinal_rel0.05": ("renumberMesh, pFinal relTol 0.05", solvers(pFinal="$p; relTol 0.05;"), True),
+    "renumber+pcg_gamg": ("renumberMesh, p PCG preconditioned by GAMG",
+                          solvers(p="solver PCG; preconditioner { preconditioner GAMG; smoother GaussSeidel; } tolerance 1e-6; relTol 0.05;"), True),
+    "renumber+DIC+pFinal_rel0.01": ("renumberMesh, GAMG smoother DIC, pFinal relTol 0.01",
+                                    solvers(p="solver GAMG; smoother DIC; tolerance 1e-6; relTol 0.05;", pFinal="$p; relTol 0.01;"), True),
 }
 
 
@@ -107,7 +116,7 @@ def solve(cfd, ncfd, env, log):
 
 
 def latest(cfd):
-    return max(foam.time_folders(cfd), key=float)
+    return foam.time_folders(cfd)[-1].name
 
 
 def cell_order(cfd, time):
@@ -124,6 +133,7 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, default=40, help="CFD steps of each run")
     ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (simple decomposition along x)")
     ap.add_argument("--only", nargs="+", choices=sorted(VARIANTS), help="these variants (and the reference)")
+    ap.add_argument("--repeat", type=int, default=1, help="runs of each variant; the fastest counts (a shared machine)")
     ap.add_argument("--keep", type=pathlib.Path, help="keep the cases in DIR (the spin-up is reused)")
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
     a = ap.parse_args(argv)
@@ -166,13 +176,22 @@ def main(argv=None):
             foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh")
         if a.ncfd > 1:
             foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
-        log = solve(cfd, a.ncfd, env, cfd / "log.run")
+        per_step = float("inf")
+        for r in range(a.repeat):
+            for d in foam.time_folders(cfd):
+                if d.name != start:
+                    shutil.rmtree(d)
+            for d in cfd.glob("processor*"):
+                for t in foam.time_folders(d):
+                    if t.name != start:
+                        shutil.rmtree(t)
+            log = solve(cfd, a.ncfd, env, cfd / "log.run")
+            t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log, re.M)]
+            if len(t) < a.steps:
+                raise SystemExit(f"bench/cfd_settings.py: {name} ran {len(t)} of {a.steps} steps: see {cfd / 'log.run'}")
+            per_step = min(per_step, (t[-1] - t[1]) / (len(t) - 2))
         if a.ncfd > 1:
             foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
-        t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log, re.M)]
-        if len(t) < a.steps:
-            raise SystemExit(f"bench/cfd_settings.py: {name} ran {len(t)} of {a.steps} steps: see {cfd / 'log.run'}")
-        per_step = (t[-1] - t[1]) / (len(t) - 2)
         iters = [int(x) for x in re.findall(r"Solving for p, .*No Iterations (\d+)", log)]
         final = latest(cfd)
         U = foam.read_vector_field(cfd / final / "U")[cell_order(cfd, final)]
@@ -186,7 +205,7 @@ def main(argv=None):
             f"{a.ncfd} rank(s))\n\n"
             f"{a.steps} PISO steps from a field spun up for t+ = {a.spinup}; error = ||U - U_ref|| / ||U_ref - <U_ref>|| "
             f"after them.\n`PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py --mesh {a.mesh} --spinup {a.spinup} "
-            f"--steps {a.steps} --ncfd {a.ncfd}`\n\n"
+            f"--steps {a.steps} --ncfd {a.ncfd} --repeat {a.repeat}` (the fastest of {a.repeat} runs each)\n\n"
             "| variant | change | s per step | speed-up vs today | mean p iterations per solve | error |\n|---|---|---|---|---|---|\n")
     for name, what, per_step, err, it in rows:
         speed = f"{today / per_step:.2f}" if today else "-"

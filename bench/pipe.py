@@ -10,11 +10,11 @@ and projected to t+ = 100 (160 CFD steps per t+). Peak memory is the largest sum
 sizes of lmp and lesDemFoam seen during the runs.
 
     PYTHONPATH=python /usr/bin/python3 bench/pipe.py [--mesh demo|coarse|medium] [--dem N] [--cfd M]
-        [--exchanges A B] [--spinup T] [--keep DIR] [-o OUT]
+        [--exchanges A B] [--solvers fast|study] [--spinup T] [--keep DIR] [-o OUT]
 
 The demo is spun up for T = 0.3 t+ on 2 CFD ranks first (single phase); the big meshes start
 from the perturbed mean profile (jkrflow.pipe_flow), T = 0 (a spin-up of them is hours). Writes
-OUT/pipe_MESH_DxC.md (default bench/results) and prints it."""
+OUT/pipe_MESH_DxC_SOLVERS.md (default bench/results) and prints it."""
 import argparse
 import datetime
 import json
@@ -66,10 +66,11 @@ class PeakMemory(threading.Thread):
             self.stop.wait(0.5)
 
 
-def prepare(case, groups, mesh, ncfd, spinup, env):
+def prepare(case, groups, mesh, ncfd, spinup, env, solvers):
     """The case folder with its mesh, initial field and decomposition; returns pipe_case.physical."""
     t0 = time.time()
-    p, _ = pipe_case.write_case(case, groups, mesh, ncfd=ncfd, tplus=0.0, spinup_plus=spinup, average_plus=0.0)
+    p, _ = pipe_case.write_case(case, groups, mesh, ncfd=ncfd, tplus=0.0, spinup_plus=spinup, average_plus=0.0,
+                                solvers=solvers)
     cfd = case / "cfd"
     pipe_flow.write_initial_field(case)
     control = cfd / "system" / "controlDict"
@@ -125,6 +126,8 @@ def main(argv=None):
     ap.add_argument("--dem", type=int, default=1, help="DEM (LAMMPS) ranks")
     ap.add_argument("--cfd", type=int, default=1, help="CFD (lesDemFoam) ranks")
     ap.add_argument("--exchanges", type=int, nargs=2, default=(2, 6), metavar=("A", "B"))
+    ap.add_argument("--solvers", choices=sorted(pipe_case.SOLVERS), default="fast",
+                    help="the CFD linear solver settings (pipe_case.SOLVERS; default fast)")
     ap.add_argument("--spinup", type=float, help="single-phase spin-up t+ before the runs (demo 0.3, else 0)")
     ap.add_argument("--keep", type=pathlib.Path, help="build the case in DIR/MESH and keep it; a later run with the "
                     "same --cfd reuses it (default: a temporary folder)")
@@ -144,14 +147,14 @@ def main(argv=None):
     mem.start()
     print(f"bench/pipe.py: {a.mesh}, {a.dem} DEM + {a.cfd} CFD ranks, runs of {A} and {B} exchanges in {case}", flush=True)
     t0 = time.time()
-    marker = case / f"prepared_for_{a.cfd}_cfd_ranks"
+    marker = case / f"prepared_for_{a.cfd}_cfd_ranks_{a.solvers}"
     if a.keep and marker.exists():   # a kept case of the same decomposition: its mesh and field are reused
         p = json.loads((case / "params.json").read_text())["physical"]
         print("  reusing the prepared case", flush=True)
     else:
         if case.exists():
             shutil.rmtree(case)
-        p = prepare(case, groups, mesh, a.cfd, spinup, env)
+        p = prepare(case, groups, mesh, a.cfd, spinup, env, a.solvers)
         marker.touch()
     runs = {}
     for n in (A, B):
@@ -171,9 +174,9 @@ def main(argv=None):
         f"# Coupled pipe, {a.mesh} mesh, measured ({datetime.date.today()}; {a.dem} DEM + {a.cfd} CFD ranks on this "
         f"machine's {os.cpu_count()} cores)\n\n"
         f"{mesh.cells} cells, {p['n_p']} particles; from runs of {A} and {B} exchanges ({steps} DEM steps + 1 CFD step "
-        f"each), the difference divided by {B - A}; spin-up t+ {spinup}.\n"
+        f"each), the difference divided by {B - A}; spin-up t+ {spinup}; CFD solvers '{a.solvers}'.\n"
         f"`PYTHONPATH=python /usr/bin/python3 bench/pipe.py --mesh {a.mesh} --dem {a.dem} --cfd {a.cfd} "
-        f"--exchanges {A} {B}`\n\n"
+        f"--exchanges {A} {B} --solvers {a.solvers}`\n\n"
         "| per | total | DEM steps | CFD solve | coupling |\n|---|---|---|---|---|\n"
         f"| interval [s] | {d['loop']:.2f} | {dem:.2f} | {d['solve']:.2f} | {coupling:.2f} |\n"
         f"| t+ [s] | {per_tplus['total']:.0f} | {per_tplus['DEM']:.0f} | {per_tplus['CFD']:.0f} | {per_tplus['coupling']:.0f} |\n\n"
@@ -185,10 +188,10 @@ def main(argv=None):
         f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
         f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
         f"{time.time() - t0:.0f} s.\n")
-    name = a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}.md"
+    name = a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}_{a.solvers}.md"
     name.write_text(text)
-    (a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}.json").write_text(json.dumps(
-        {"mesh": a.mesh, "cells": mesh.cells, "particles": p["n_p"], "dem_ranks": a.dem, "cfd_ranks": a.cfd,
+    (a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}_{a.solvers}.json").write_text(json.dumps(
+        {"mesh": a.mesh, "solvers": a.solvers, "cells": mesh.cells, "particles": p["n_p"], "dem_ranks": a.dem, "cfd_ranks": a.cfd,
          "exchanges": [A, B], "runs": runs, "per_interval": d, "per_tplus": per_tplus, "days_to_tplus_100": days,
          "peak_memory_bytes": mem.peak}, indent=1) + "\n")
     print(text)

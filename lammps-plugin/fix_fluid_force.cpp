@@ -48,7 +48,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
+    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), keep_restored_coefficients(false), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
     re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -380,27 +380,44 @@ template <int DRAG> void FixFluidForce::eval()
     }
     const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
     if (any_lift) {
-      // The coefficients of the fits (exp, log, sqrt) are recomputed only when the magnitudes
-      // they depend on have moved by more than coeff_tol (models/lift.h).
+      // The coefficients of the fits (exp, log, sqrt) are recomputed only when what they depend on
+      // has moved by more than coeff_tol (models/lift.h).
       lift::Coefficients &lc = cache[i];
-      const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
-      const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
-      if (!lift::coefficients_hold(lc, w2, om2, Om2, d, tol)) {
-        const double wm = std::sqrt(w2), Omm = std::sqrt(Om2);
-        lc.w2 = w2;
-        lc.om2 = om2;
-        lc.Om2 = Om2;
-        lc.d = d;
-        lc.shear = do_shear ? lift::shear_coefficient(wm, std::sqrt(om2), d, rho, nu_f) : 0.0;
-        lc.rotation = do_rotation ? lift::rotation_coefficient(wm, Omm, d, rho, nu_f) : 0.0;
-        lc.torque = do_torque ? lift::torque_coefficient(Omm, d, mu_f, nu_f) : 0.0;
-        refreshed++;
+      bool refresh = false;
+      double cs = 0.0;
+      if (do_shear) {
+        const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
+        const double low = lift::low_branch(w2, om2, d, nu_f);
+        if (!lift::shear_holds(lc, w2, om2, d, low, tol)) {
+          lc.d_s = d;
+          lc.w2_s = w2;
+          lc.om2 = om2;
+          lc.low = low;
+          lc.shear = lift::shear_coefficient(std::sqrt(w2), std::sqrt(om2), d, rho, nu_f);
+          refresh = true;
+        }
+        cs = lc.shear;
       }
-      const double cs = lc.shear, cr = lc.rotation;
+      double cr = 0.0, ct = 0.0;
+      if (do_rotation || do_torque) {
+        const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
+        if (!lift::spin_holds(lc, w2, Om2, d, tol)) {
+          const double Omm = std::sqrt(Om2);
+          lc.d_r = d;
+          lc.w2_r = w2;
+          lc.Om2 = Om2;
+          lc.rotation = do_rotation ? lift::rotation_coefficient(std::sqrt(w2), Omm, d, rho, nu_f) : 0.0;
+          lc.torque = do_torque ? lift::torque_coefficient(Omm, d, mu_f, nu_f) : 0.0;
+          refresh = true;
+        }
+        cr = lc.rotation;
+        ct = lc.torque;
+      }
       F[0] += cs * (w[1] * om[2] - w[2] * om[1]) + cr * (Om[1] * w[2] - Om[2] * w[1]);
       F[1] += cs * (w[2] * om[0] - w[0] * om[2]) + cr * (Om[2] * w[0] - Om[0] * w[2]);
       F[2] += cs * (w[0] * om[1] - w[1] * om[0]) + cr * (Om[0] * w[1] - Om[1] * w[0]);
-      for (int c = 0; c < 3; c++) T[c] = lc.torque * Om[c];
+      for (int c = 0; c < 3; c++) T[c] = ct * Om[c];
+      if (refresh) refreshed++;
       lifted++;
     }
     if (buoyancy) {
@@ -504,20 +521,15 @@ void FixFluidForce::set_arrays(int i)
 void FixFluidForce::pack_cache(int i, double *buf) const
 {
   const lift::Coefficients &c = lift_cache[i];
-  const double v[NCACHE] = {c.w2, c.om2, c.Om2, c.d, c.shear, c.rotation, c.torque};
+  const double v[NCACHE] = {c.d_s, c.w2_s, c.om2, c.low, c.d_r, c.w2_r, c.Om2, c.shear, c.rotation, c.torque};
   for (int m = 0; m < NCACHE; m++) buf[m] = v[m];
 }
 
 void FixFluidForce::unpack_cache(int i, const double *buf)
 {
   lift::Coefficients &c = lift_cache[i];
-  c.w2 = buf[0];
-  c.om2 = buf[1];
-  c.Om2 = buf[2];
-  c.d = buf[3];
-  c.shear = buf[4];
-  c.rotation = buf[5];
-  c.torque = buf[6];
+  double *v[NCACHE] = {&c.d_s, &c.w2_s, &c.om2, &c.low, &c.d_r, &c.w2_r, &c.Om2, &c.shear, &c.rotation, &c.torque};
+  for (int m = 0; m < NCACHE; m++) *v[m] = buf[m];
 }
 
 // The running sum travels with its atom, so the interval average survives a move to another rank.
@@ -541,23 +553,39 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 // Restart: the interval's step count (global) and, per atom, the last force, torque and drag
 // coefficient and the interval sums, so that a run split by write_restart/read_restart hands the
 // particles and the fluid the same impulses as the unsplit run.
+// The global record: a marker, the step count (as -(count + 1) when no force was ever computed:
+// then the file holds none to reuse), and what the kept coefficients were computed with (rho, mu,
+// the terms). A file without the marker (one value) is of the version before the coefficients.
+static constexpr double RESTART_MARKER = 7.0e300;
+
+double FixFluidForce::terms_code() const
+{
+  return (lift_shear ? 1.0 : 0.0) + (lift_rotation ? 2.0 : 0.0) + (fluid_torque ? 4.0 : 0.0);
+}
+
 void FixFluidForce::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  // One value: the step count, as -(count + 1) when no force was ever computed (then the file
-  // holds none to reuse).
-  const int n = sizeof(double);   // in bytes
-  const double v = computed ? double(nsum) : -double(nsum + 1);
+  const double v[5] = {RESTART_MARKER, computed ? double(nsum) : -double(nsum + 1), rho_f, mu, terms_code()};
+  const int n = sizeof(v);   // in bytes
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(&v, sizeof(double), 1, fp);
+  fwrite(v, sizeof(double), 5, fp);
 }
 
+// Called before the per-atom records are read (unpack_restart): the kept coefficients are used only
+// if this fix computes them as the one that wrote the file did.
 void FixFluidForce::restart(char *buf)
 {
-  const double v = reinterpret_cast<double *>(buf)[0];
+  const double *b = reinterpret_cast<double *>(buf);
+  const bool marked = b[0] == RESTART_MARKER;
+  const double v = marked ? b[1] : b[0];
   restored = v >= 0.0;
   computed = restored;
   nsum = static_cast<int>(restored ? v : -v - 1.0);
+  keep_restored_coefficients = marked && b[2] == rho_f && b[3] == mu && b[4] == terms_code();
+  if (marked && !keep_restored_coefficients && comm->me == 0)
+    error->warning(FLERR, "fix fluid/force: rho, mu or the lift and torque terms differ from the restart file's: "
+                   "the lift and torque coefficients are recomputed");
 }
 
 int FixFluidForce::pack_restart(int i, double *buf)
@@ -586,9 +614,13 @@ void FixFluidForce::unpack_restart(int nlocal, int nth)
   }
   array_atom[nlocal][K] = b[6];
   for (int k = 0; k < NSUM; k++) fsum[nlocal][k] = b[7 + k];
-  // A file of an earlier version holds no coefficients: they are computed at the first step.
+  // A file of the version before the coefficients were kept holds none; those of another fix's
+  // settings are not used: either way they are computed at the first step.
   const int nvalues = static_cast<int>(extra[nlocal][m]) - 1;
-  if (nvalues >= NRESTART) unpack_cache(nlocal, b + 7 + NSUM);
+  if (nvalues != NRESTART && nvalues != NRESTART_OLD)
+    error->one(FLERR, "fix fluid/force: the restart file holds {} values per atom for this fix, expected {} "
+               "(this version) or {} (the version before)", nvalues, (int) NRESTART, (int) NRESTART_OLD);
+  if (nvalues == NRESTART && keep_restored_coefficients) unpack_cache(nlocal, b + 7 + NSUM);
   else lift_cache[nlocal] = lift::Coefficients();
 }
 

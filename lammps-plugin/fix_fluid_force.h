@@ -70,14 +70,15 @@ class FixFluidForce : public Fix {
 
   double **fsum;                   // per atom: sums of the fluid force (3) and of k since the last reset
   static constexpr int NSUM = 4;
-  static constexpr int NCACHE = 7;  // a Coefficients as doubles (exchange and restart)
+  static constexpr int NCACHE = 10;  // a Coefficients as doubles (exchange and restart)
   static constexpr int NRESTART = 3 + 3 + 1 + NSUM + NCACHE;   // per atom in restart files: F, T, k, the sums, the coefficients
   static constexpr int NRESTART_OLD = 3 + 3 + 1 + NSUM;        // files written before the coefficients were kept
   bool restored;                   // read from a restart file: the first setup reuses the stored force
   bool computed;                   // a force has been computed (what a restart file stores is valid)
   jkrflow::drag::BSO *bso_cache;   // per atom, source fix + BSO: the coefficients of its last phi
   jkrflow::lift::Coefficients *lift_cache;   // per atom: lift and torque coefficients, kept within coeff_tol
-  double coeff_tol;                // relative tolerance on the squared magnitudes (0: every step)
+  double coeff_tol;                // relative tolerance on the squared magnitudes (0: every change)
+  bool keep_restored_coefficients; // the restart file's coefficients were computed with this fix's settings
   double nrefresh, nlift;          // this rank's coefficient evaluations and lift/torque particle-steps
   int nsum;
   double total[3];                 // fluid force on the group this step (this rank)
@@ -89,6 +90,7 @@ class FixFluidForce : public Fix {
   template <int DRAG> void eval();
   void check_time_step();
   void pack_cache(int i, double *buf) const;
+  double terms_code() const;
   void unpack_cache(int i, const double *buf);
 };
 

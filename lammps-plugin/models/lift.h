@@ -121,22 +121,41 @@ inline void torque(const double *Omega, double d, double mu, double nu, double *
 
 
 /// The lift and torque coefficients of one particle (F = c_s (w x omega_f) + c_r (Omega x w),
-/// T = c_t Omega) with the squared magnitudes and the diameter they were computed at. They depend on
-/// those magnitudes only, which change slowly between collisions (by dt/tau_p per step), so a
-/// particle may keep them while the magnitudes stay close: the force directions are always the
-/// current ones.
+/// T = c_t Omega), each with what it was computed at: c_s with |w|^2, |omega_f|^2, the diameter and
+/// the branch of J* (below or above eps = 0.1, where the fit jumps by a factor of 3); c_r and c_t
+/// with |w|^2, |Omega|^2 and the diameter. They depend on those only, which change slowly between
+/// collisions (by about 2 dt/tau_p a step, and |Omega|^2 by 2 dt/tau_r = 6.7 dt/tau_p), so a particle
+/// may keep them while they stay close: the force directions are always the current ones.
 struct Coefficients {
-  double w2 = -1.0, om2 = -1.0, Om2 = -1.0, d = -1.0;   // -1: never computed
+  double d_s = -1.0, w2_s = -1.0, om2 = -1.0, low = -1.0;   // the shear lift's (-1: never computed)
+  double d_r = -1.0, w2_r = -1.0, Om2 = -1.0;               // the rotational lift's and the torque's
   double shear = 0.0, rotation = 0.0, torque = 0.0;
 };
 
-/// Whether coefficients computed at (c.w2, c.om2, c.Om2, c.d) still serve |w|^2 = w2, |omega_f|^2 = om2,
-/// |Omega|^2 = Om2 and the diameter d: each square within the relative tolerance tol of the stored one
-/// (so each magnitude within about tol/2), the same diameter. tol = 0 asks for equal values.
-inline bool coefficients_hold(const Coefficients &c, double w2, double om2, double Om2, double d, double tol)
+/// Whether eps = sqrt(omega*/Re_p) is below 0.1, J*'s low branch, for |w|^2 = w2, |omega_f|^2 = om2
+/// (Re_p capped at Re_max as in shear_coefficient): nu^2 |omega_f|^2 < 1e-4 |w|^4 below the cap,
+/// |omega_f|^2 d^2 < 1e-4 Re_max^2 |w|^2 above it (no square root); 1 or 0.
+inline double low_branch(double w2, double om2, double d, double nu)
 {
-  return d == c.d && std::fabs(w2 - c.w2) <= tol * c.w2 && std::fabs(om2 - c.om2) <= tol * c.om2 &&
-         std::fabs(Om2 - c.Om2) <= tol * c.Om2;
+  if (d * d * w2 < Re_max * Re_max * nu * nu) return nu * nu * om2 < 1e-4 * w2 * w2 ? 1.0 : 0.0;
+  return om2 * d * d < 1e-4 * Re_max * Re_max * w2 ? 1.0 : 0.0;
+}
+
+/// x within the relative tolerance tol of ref (false for a NaN, and for ref < 0: never computed).
+inline bool near(double x, double ref, double tol) { return std::fabs(x - ref) <= tol * ref; }
+
+/// Whether the kept c_s still serves |w|^2 = w2, |omega_f|^2 = om2, diameter d, J* branch low: each
+/// square within the relative tol of the stored one (each magnitude within about tol/2), the same
+/// diameter and branch. tol = 0 asks for equal values (then the fits' numbers exactly).
+inline bool shear_holds(const Coefficients &c, double w2, double om2, double d, double low, double tol)
+{
+  return d == c.d_s && low == c.low && near(w2, c.w2_s, tol) && near(om2, c.om2, tol);
+}
+
+/// Whether the kept c_r and c_t still serve |w|^2 = w2, |Omega|^2 = Om2, diameter d.
+inline bool spin_holds(const Coefficients &c, double w2, double Om2, double d, double tol)
+{
+  return d == c.d_r && near(w2, c.w2_r, tol) && near(Om2, c.Om2, tol);
 }
 
 }  // namespace lift

@@ -35,12 +35,13 @@ import time
 from jkrflow import foam, lammps, pipe_case, pipe_dns, pipe_flow, pipe_mesh
 
 DEFAULTS = {"cells": [48, 12, 42], "expansion": 1.2, "length": 2.0, "scheme": "LUST", "sgs": "WALE",
-            "steps_per_tplus": 160, "spinup": 20.0, "average": 30.0, "Re": 1.0e4, "ncfd": 1, "series": ""}
+            "steps_per_tplus": 160, "spinup": 20.0, "average": 30.0, "Re": 1.0e4, "ncfd": 1, "series": "",
+            "solvers": "study"}   # pipe_case.SOLVERS: the summaries before the key existed ran "study"
 SCHEMES = {"LUST": "Gauss LUST grad(U)", "linear": "Gauss linear", "limitedLinear": "Gauss limitedLinearV 1"}
 SGS = ("WALE", "none")
 SERIES = ("", "mesh")
 # What the cases of one mesh series share (the trend is over the mesh alone)
-SERIES_SAME = ("scheme", "sgs", "steps_per_tplus", "spinup", "average", "length", "Re")
+SERIES_SAME = ("scheme", "sgs", "steps_per_tplus", "spinup", "average", "length", "Re", "solvers")
 
 
 def settings(matrix):
@@ -71,6 +72,8 @@ def settings(matrix):
             raise ValueError(f"case {s['name']}: scheme '{s['scheme']}' is not one of {sorted(SCHEMES)}")
         if s["sgs"] not in SGS:
             raise ValueError(f"case {s['name']}: sgs '{s['sgs']}' is not one of {SGS}")
+        if s["solvers"] not in pipe_case.SOLVERS:
+            raise ValueError(f"case {s['name']}: solvers '{s['solvers']}' is not one of {sorted(pipe_case.SOLVERS)}")
         if not (s["steps_per_tplus"] > 0 and s["average"] > 0 and s["spinup"] >= 0):
             raise ValueError(f"case {s['name']}: steps_per_tplus and average must be > 0, spinup >= 0")
         pipe_mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])   # checks the mesh
@@ -98,7 +101,8 @@ def write_case(folder, s):
     time step (the particles are not used)."""
     g = pipe_case.Groups(Re=s["Re"], phi=1e-5, length_over_d=s["length"])
     mesh = pipe_mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])
-    p, _ = pipe_case.write_case(folder, g, mesh, ncfd=s["ncfd"], spinup_plus=s["spinup"], average_plus=s["average"])
+    p, _ = pipe_case.write_case(folder, g, mesh, ncfd=s["ncfd"], spinup_plus=s["spinup"], average_plus=s["average"],
+                                solvers=s["solvers"])
     cfd = folder / "cfd"
     dt = p["D"] / (p["U"] * s["steps_per_tplus"])
     control = cfd / "system" / "controlDict"

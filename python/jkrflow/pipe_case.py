@@ -215,7 +215,33 @@ def foam_header(cls, obj):
     return f"FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
 
 
-def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus):
+# The CFD step's linear solvers, by name (bench/cfd_settings.py measures each against a reference
+# solved to 1e-10, on the pipe's own LES): the fvSolution solvers block, and whether the mesh's
+# cells are renumbered (renumberMesh, after blockMesh) so that GAMG's agglomeration follows the
+# bandwidth-reduced order (half the p iterations on these O-grids).
+#   "fast" (default): renumbered; p GAMG GaussSeidel, relTol 0.05 on the first corrector and 0.01
+#       on the final one (tolerance 1e-6 either way); U symGaussSeidel 1e-6.
+#   "study": what the LES study (bench/les_study) ran: not renumbered, the final corrector solved
+#       to 1e-6 absolute (relTol 0).
+SOLVERS = {
+    "fast": ("""solvers
+{
+    p      { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }
+    pFinal { $p; relTol 0.01; }
+    "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
+}
+""", True),
+    "study": ("""solvers
+{
+    p      { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }
+    pFinal { $p; relTol 0; }
+    "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
+}
+""", False),
+}
+
+
+def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast"):
     """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
     correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step; a
     standalone run (the spin-up) ends at t+ = spinup + average, and the field average of U and
@@ -308,13 +334,7 @@ laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes   { default corrected; }
 """
-    f["system/fvSolution"] = foam_header("dictionary", "fvSolution") + """solvers
-{
-    p      { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }
-    pFinal { $p; relTol 0; }
-    "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
-}
-PIMPLE
+    f["system/fvSolution"] = foam_header("dictionary", "fvSolution") + SOLVERS[solvers][0] + """PIMPLE
 {
     momentumPredictor yes;
     nOuterCorrectors 1;
@@ -387,9 +407,11 @@ def tool_paths():
 
 
 def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2018, lift=True,
-               title="custom", spinup_plus=40.0, average_plus=0.0):
+               title="custom", spinup_plus=40.0, average_plus=0.0, solvers="fast"):
     """Write the case folder `out` and return (physical values, summary text)."""
     out = pathlib.Path(out)
+    if solvers not in SOLVERS:
+        raise ValueError(f"solvers '{solvers}' is not one of {sorted(SOLVERS)}")
     p = physical(g, fluid, D)
     if abs(mesh.length_over_d - g.length_over_d) > 1e-12:
         mesh = dataclasses.replace(mesh, length_over_d=g.length_over_d)
@@ -412,14 +434,15 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
         snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
         d_p=p["d_p"], seed=seed, seed1=seed + 1, seed2=seed + 2)
     (out / "pipe.in").write_text(text)
-    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0).items():
+    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0, solvers).items():
         path = out / "cfd" / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(body)
     text = summary(g, p, mesh, re_tau)
     params = {"title": title, "groups": dataclasses.asdict(g), "physical": p, "reproduced": groups_of(p),
               "mesh": dataclasses.asdict(mesh), "cells": mesh.cells, "R_wall": R_wall, "re_tau_blasius": re_tau,
-              "fluid": dataclasses.asdict(fluid), "seed": seed}
+              "fluid": dataclasses.asdict(fluid), "seed": seed,
+              "cfd_solvers": solvers, "renumber_mesh": SOLVERS[solvers][1]}
     (out / "params.json").write_text(json.dumps(params, indent=1) + "\n")
     (out / "summary.txt").write_text(text + "\n")
     return p, text
@@ -450,6 +473,9 @@ def main(argv=None):
                     help="then average U (fieldAverage, centreline probe) over this many t+ (default 0)")
     ap.add_argument("--seed", type=int, default=2018)
     ap.add_argument("--no-lift", action="store_true", help="drag and torque only")
+    ap.add_argument("--solvers", choices=sorted(SOLVERS), default="fast",
+                    help="the CFD linear solver settings (default fast: renumbered mesh, final p corrector to relTol "
+                         "0.01; study: the LES study's, final corrector to 1e-6 absolute)")
     a = ap.parse_args(argv)
     base, mesh_name, title = Groups(), DEFAULT_MESH, "custom"
     if a.row is not None:
@@ -467,7 +493,7 @@ def main(argv=None):
         mesh = dataclasses.replace(mesh, expansion=a.expansion)
     try:
         _, text = write_case(a.output, g, mesh, Fluid(a.rho_f, a.mu_f), a.D, a.ncfd, a.tplus, a.seed,
-                             not a.no_lift, title, a.spinup, a.average)
+                             not a.no_lift, title, a.spinup, a.average, a.solvers)
     except ValueError as err:
         raise SystemExit(f"jkrflow.pipe_case: {err}")
     print(f"{title} -> {a.output}\n{text}")

@@ -60,8 +60,10 @@ def write_initial_field(case, amplitude=0.2, seed=2018):
     p = params["physical"]
     cfd = case / "cfd"
     if not (cfd / "constant" / "polyMesh" / "owner").exists():
-        foam.run("blockMesh", cfd, log=cfd / "log.blockMesh")
-    foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", "0"], log=cfd / "log.writeCellCentres")
+        foam.run("blockMesh", cfd, log=cfd / "log.blockMesh", timeout=3600)
+        if params.get("renumber_mesh"):   # the bandwidth-reduced cell order GAMG agglomerates better
+            foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh", timeout=3600)
+    foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", "0"], log=cfd / "log.writeCellCentres", timeout=3600)
     x = foam.read_vector_field(cfd / "0" / "C")
     for name in ("C", "Cx", "Cy", "Cz", "V"):
         (cfd / "0" / name).unlink(missing_ok=True)

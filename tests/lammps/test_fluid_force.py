@@ -222,38 +222,84 @@ def test_source_fix_with_bso_matches_the_prescribed_field(tmp_path):
     assert src[-1][2] > 1.0 - math.exp(-0.5)   # t = tau/2: BSO at alpha 0.9 relaxes faster than Stokes
 
 
-def _lagging_in_shear(tmp_path, tol):
-    # u_x = G y, G = 1000/s; a particle at y = 0 lagging by 0.12 m/s (eps = sqrt(nu G)/|w| = 1, the
-    # middle branch of J*, Re_p = 0.08) relaxes by Stokes drag over one tau_p: |w| falls by e, so
-    # the shear-lift coefficient changes by ~50 % and must be recomputed as it goes. dt = tau_p/10^4
-    # (the main job's is tau_p/80 000).
+def _lagging_in_shear(tmp_path, tol, vx=-0.12, terms="lift_shear yes lift_rotation yes torque yes"):
+    # u_x = G y, G = 1000/s; a particle at y = 0 lagging by |vx| relaxes by Stokes drag over one
+    # tau_p (|w| falls by e), so the lift coefficients change and must be recomputed as it goes.
+    # dt = tau_p/10^4 (the main job's is tau_p/80 000).
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
-    text = ONE.replace("${extra}", "").replace(
+    # The lift alone: the fluid force's y minus the drag's, k (u_y - v_y) with u_y = 0 (column 7).
+    text = ONE.replace("${extra}", "variable lift equal f_ff[1][2]+f_ff[1][10]*vy[1]").replace(
         "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
-        "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3] f_ff[4]")
-    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=-0.12, wx=100.0, rho_f=1.2, mu=1.8e-5, dt=tau / 10000,
-             nsteps=10000, every=500, field="shear 1000 0.0",
-             terms=f"drag stokes lift_shear yes lift_rotation yes torque yes coeff_tol {tol}")
+        "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] v_lift f_ff[3] f_ff[4]")
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=vx, wx=100.0, rho_f=1.2, mu=1.8e-5, dt=tau / 10000,
+             nsteps=10000, every=500, field="shear 1000 0.0", terms=f"drag stokes {terms} coeff_tol {tol}")
     out = lammps.run(text, tmp_path, p)
     rows = [[float(x) for x in l.split()] for l in out.split("Loop time")[0].splitlines()
             if len(l.split()) == 10 and l.split()[0].isdigit()]
     return rows
 
 
-def test_kept_lift_coefficients_stay_within_their_tolerance_of_the_fits(tmp_path):
-    # coeff_tol t keeps a coefficient while |w|^2, |omega_f|^2, |Omega|^2 stay within t: the
-    # magnitudes within t/2, and the lift coefficients, whose log-slope in them is below 2 here
-    # (J* at eps ~ 1-3: 2.17 (1 - a/2) <= 1.6), within t of the fits'. The lift (F_y, the global
-    # vector's y) against coeff_tol 0 at every output: within t = 1e-2; and the coefficients are
-    # recomputed on a small share of the steps (f_ff[4]) but on every step at 0.
-    exact, kept = _lagging_in_shear(tmp_path / "exact", 0.0), _lagging_in_shear(tmp_path / "kept", 1e-2)
+@pytest.mark.parametrize("terms,rel", [("lift_shear yes lift_rotation no torque no", 5e-3),
+                                       ("lift_shear no lift_rotation yes torque yes", 1e-4)])
+def test_kept_lift_coefficients_stay_within_their_tolerance_of_the_fits(tmp_path, terms, rel):
+    # Slip 0.12 m/s: eps = sqrt(nu G)/|w| = 1 -> 2.7 (J*'s middle branch, Re_p = 0.08). coeff_tol t
+    # keeps a coefficient while the squares it depends on stay within t (the magnitudes within
+    # t/2). The shear coefficient's log-slope in |w| here is J*'s, 2.17 (1 - a/2) <= 0.6 at eps >= 1,
+    # the rotational one's below 0.02 (g = 1 - O(Re_p^1/2)): each lift (the y force less the drag's;
+    # one term at a time, as their sum can cancel) at every output within t/2 (shear) and t/100
+    # (rotation) of the every-step fits, t = 1e-2 (measured 2.2e-3 and 2e-5; t = 0.1 gives 2.8e-2
+    # and 2.4e-4: the bounds tell them apart); the coefficients are recomputed on a small share of
+    # the steps (f_ff[4]), at 0 on all.
+    exact, kept = _lagging_in_shear(tmp_path / "exact", 0.0, terms=terms), _lagging_in_shear(tmp_path / "kept", 1e-2, terms=terms)
     assert len(exact) == len(kept) == 21
     for e, k in zip(exact[1:], kept[1:]):
-        assert k[7] == pytest.approx(e[7], rel=1e-2, abs=0)
-    assert exact[0][7] / exact[-1][7] > 1.5          # the lift changed over the run
+        assert k[7] == pytest.approx(e[7], rel=rel, abs=0)
+    assert abs(exact[0][7] / exact[-1][7]) > 1.5          # the lift changed over the run
     assert exact[-1][9] == 1.0
-    # |Omega|^2 changes by up to 2 dt/tau_r = 0.07 % a step (the spin-up), |w|^2 by 0.02 %
+    # |w|^2 changes by 0.02 % a step, |Omega|^2 by up to 2 dt/tau_r = 0.07 % (the spin-up)
     assert 0.0 < kept[-1][9] < 0.2
+
+
+def test_kept_shear_lift_across_the_low_branch_of_j_star(tmp_path):
+    # Slip 2.4 m/s relaxing to 0.9 m/s: eps = 0.05 -> 0.14, across 0.1 where the J* fit jumps by a
+    # factor of 3 (a coefficient kept across it would be 3x off). There the relative slope of J* is
+    # ~5, but J* itself is ~1e-3: the kept shear lift is within t/2 of Saffman's scale (J* = 1,
+    # 1.615 mu d |w| sqrt(G d^2/nu)) of the fits' at every output, t = 1e-2.
+    terms = "lift_shear yes lift_rotation no torque no"
+    exact = _lagging_in_shear(tmp_path / "exact", 0.0, vx=-2.4, terms=terms)
+    kept = _lagging_in_shear(tmp_path / "kept", 1e-2, vx=-2.4, terms=terms)
+    d, mu, nu, G = 1e-5, 1.8e-5, 1.5e-5, 1000.0
+    eps = [math.sqrt(nu * G) / math.hypot(e[2], e[3]) for e in exact]
+    assert eps[0] < 0.1 < eps[-1]
+    for e, k in zip(exact[1:], kept[1:]):
+        saffman = 1.615 * mu * d * math.hypot(e[2], e[3]) * math.sqrt(G * d * d / nu)
+        assert abs(k[7] - e[7]) <= 0.5e-2 * saffman
+    assert kept[-1][9] < 0.2
+
+
+def test_restart_with_other_lift_settings_recomputes_the_coefficients(tmp_path):
+    # The kept coefficients go into the restart file; a run that reads it with other lift terms (or
+    # rho, mu) must not use them: its lift equals that of the fits computed afresh (coeff_tol 0).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    head = ONE.split("${extra}")[0].replace("${dt}", repr(tau / 10000))
+    first = (head + "fix ff all fluid/force rho 1.2 mu 1.8e-5 drag stokes lift_shear no field shear 1000 0.0\n"
+             "run 200\nwrite_restart ${dir}/state.restart\n")
+    text = first.replace("${y0}", "0.0").replace("${d}", "1e-5").replace("${rho_p}", "2500.0").replace(
+        "${vx}", "-0.12").replace("${wx}", "100.0")
+    after = ("plugin load ${plugin}\nread_restart ${dir}/state.restart\ntimestep " + repr(tau / 10000) + "\n"
+             "fix integrate all nve/sphere\n"
+             "fix ff all fluid/force rho 1.2 mu 1.8e-5 drag stokes lift_shear yes coeff_tol ${tol} field shear 1000 0.0\n"
+             "thermo_style custom step f_ff[2] f_ff[4]\nthermo_modify format float %.15g\nthermo 10\nrun 10\n")
+    outs = {}
+    for tol in ("0", "1e-2"):
+        d = tmp_path / tol
+        d.mkdir()
+        lammps.run(text, d, {"dir": str(d)})
+        outs[tol] = lammps.run(after, d, {"dir": str(d), "tol": tol})
+    rows = {t: [l.split() for l in o.split("Loop time")[0].splitlines() if l.split()[:1] == ["210"]] for t, o in outs.items()}
+    assert "differ from the restart file's" in outs["1e-2"]
+    assert float(rows["1e-2"][-1][1]) == pytest.approx(float(rows["0"][-1][1]), rel=5e-3, abs=0)   # kept since step 201
+    assert float(rows["0"][-1][1]) != 0.0
 
 
 def test_coeff_tol_out_of_range_is_named(tmp_path):

@@ -121,22 +121,43 @@ TEST(Lift, EveryTermVanishesSmoothlyAtZero)
 
 TEST(Lift, KeptCoefficientsHoldWithinTheirToleranceOnly)
 {
-  // coefficients_hold: never-computed coefficients do not hold; at tol 0 only equal magnitudes;
-  // each squared magnitude within tol (relative) and the same diameter otherwise.
+  // Never-computed coefficients do not hold; at tol 0 only equal values; each squared magnitude
+  // within tol (relative), the same diameter and J* branch otherwise; a NaN never holds. The shear
+  // lift's key ignores |Omega|, the spin's ignores |omega_f|.
   lift::Coefficients c;
-  EXPECT_FALSE(lift::coefficients_hold(c, 0.0, 0.0, 0.0, 1e-5, 0.1));
-  c.w2 = 4.0;
+  EXPECT_FALSE(lift::shear_holds(c, 0.0, 0.0, 1e-5, 0.0, 0.1));
+  EXPECT_FALSE(lift::spin_holds(c, 0.0, 0.0, 1e-5, 0.1));
+  c.d_s = c.d_r = 1e-5;
+  c.w2_s = c.w2_r = 4.0;
   c.om2 = 9.0;
   c.Om2 = 1.0;
-  c.d = 1e-5;
-  EXPECT_TRUE(lift::coefficients_hold(c, 4.0, 9.0, 1.0, 1e-5, 0.0));
-  EXPECT_FALSE(lift::coefficients_hold(c, 4.0 * (1 + 1e-15), 9.0, 1.0, 1e-5, 0.0));
-  EXPECT_TRUE(lift::coefficients_hold(c, 4.0 * 1.0099, 9.0 * 0.9901, 1.0 * 1.0099, 1e-5, 0.01));
-  EXPECT_FALSE(lift::coefficients_hold(c, 4.0 * 1.0101, 9.0, 1.0, 1e-5, 0.01));
-  EXPECT_FALSE(lift::coefficients_hold(c, 4.0, 9.0 * 0.9899, 1.0, 1e-5, 0.01));
-  EXPECT_FALSE(lift::coefficients_hold(c, 4.0, 9.0, 1.0101, 1e-5, 0.01));
-  EXPECT_FALSE(lift::coefficients_hold(c, 4.0, 9.0, 1.0, 1.1e-5, 0.01));
-  EXPECT_FALSE(lift::coefficients_hold(c, NAN, 9.0, 1.0, 1e-5, 0.01));   // a NaN never holds
+  c.low = 0.0;
+  EXPECT_TRUE(lift::shear_holds(c, 4.0, 9.0, 1e-5, 0.0, 0.0));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0 * (1 + 1e-15), 9.0, 1e-5, 0.0, 0.0));
+  EXPECT_TRUE(lift::shear_holds(c, 4.0 * 1.0099, 9.0 * 0.9901, 1e-5, 0.0, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0 * 1.0101, 9.0, 1e-5, 0.0, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0 * 0.9899, 1e-5, 0.0, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0, 1.1e-5, 0.0, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0, 1e-5, 1.0, 0.01));   // crossed into J*'s low branch
+  EXPECT_FALSE(lift::shear_holds(c, NAN, 9.0, 1e-5, 0.0, 0.01));
+  EXPECT_TRUE(lift::spin_holds(c, 4.0 * 1.0099, 1.0 * 1.0099, 1e-5, 0.01));
+  EXPECT_FALSE(lift::spin_holds(c, 4.0, 1.0101, 1e-5, 0.01));
+  EXPECT_FALSE(lift::spin_holds(c, 4.0, 1.0, 1.1e-5, 0.01));
+}
+
+TEST(Lift, LowBranchIsEpsBelowOneTenthOnBothSidesOfTheReCap)
+{
+  // low_branch(w2, om2, d, nu) against eps computed as shear_coefficient does (with and without
+  // the Re_p cap at 50).
+  const double d = 2e-5, nu = 1.5e-5;
+  for (double wm : {1e-3, 0.1, 10.0, 30.0, 37.4, 37.6, 60.0, 500.0}) {
+    for (double om : {1.0, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7}) {
+      const double Re = d * wm / nu;
+      const double eps = Re < lift::Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * lift::Re_max));
+      if (std::fabs(eps - 0.1) < 1e-9) continue;
+      EXPECT_EQ(lift::low_branch(wm * wm, om * om, d, nu), eps < 0.1 ? 1.0 : 0.0) << wm << " " << om;
+    }
+  }
 }
 
 TEST(Lift, ForcesAreTheirCoefficientsTimesTheCrossProducts)
