@@ -7,7 +7,7 @@ from the same spun-up turbulent field as a reference with tight tolerances, and 
          difference relative to the fluctuations; cells matched by their centres, so a renumbered
          mesh compares too); the floor is the reference rerun at a tenth of its tolerances;
   cost:  solver seconds per step (ExecutionTime, steps 3..N; one rank unless --ncfd), and the
-         speed-up against today's pipe_case settings.
+         speed-up against the LES study's settings (pipe_case --solvers study).
 
     PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py [--mesh demo|m177k|medium] [--spinup 2]
         [--steps 40] [--ncfd 1] [--only NAME ...] [--keep DIR] [-o OUT]
@@ -36,7 +36,7 @@ MESHES = {"demo": (pipe_demo.DEMO_GROUPS, pipe_demo.DEMO_MESH),
           "m177k": (pipe_demo.DEMO_GROUPS, pipe_mesh.PRESETS["m177k"]),
           "medium": (pipe_case.table2()[11][0], pipe_mesh.PRESETS["medium"])}
 
-TODAY = {   # pipe_case's fvSolution solvers today
+STUDY = {   # pipe_case.SOLVERS["study"]: the LES study's settings, the base of the comparison
     "p": "solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05;",
     "pFinal": "$p; relTol 0;",
     "U": "solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;",
@@ -44,9 +44,9 @@ TODAY = {   # pipe_case's fvSolution solvers today
 
 
 def solvers(p=None, pFinal=None, U=None, UFinal=None):
-    """An fvSolution solvers block: today's entries with the given ones replaced."""
-    e = dict(TODAY, **{k: v for k, v in (("p", p), ("pFinal", pFinal)) if v})
-    u, uf = U or TODAY["U"], UFinal or U or TODAY["U"]
+    """An fvSolution solvers block: the study's entries with the given ones replaced."""
+    e = dict(STUDY, **{k: v for k, v in (("p", p), ("pFinal", pFinal)) if v})
+    u, uf = U or STUDY["U"], UFinal or U or STUDY["U"]
     return (f"solvers\n{{\n    p      {{ {e['p']} }}\n    pFinal {{ {e['pFinal']} }}\n"
             f"    U      {{ {u} }}\n    UFinal {{ {uf} }}\n}}\n")
 
@@ -57,7 +57,7 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
                                                                    U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0;"), False),
     "floor": ("the reference at a tenth of its tolerances", solvers(p=GAMG + "tolerance 1e-11;", pFinal="$p;",
                                                                     U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-13; relTol 0;"), False),
-    "today": ("pipe_case today: p GAMG GaussSeidel 1e-6 relTol 0.05, pFinal relTol 0, U 1e-6", solvers(), False),
+    "study": ("pipe_case --solvers study: p GAMG GaussSeidel 1e-6 relTol 0.05, pFinal relTol 0, U 1e-6", solvers(), False),
     "p_rel0.2": ("p relTol 0.2 (first corrector)", solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.2;"), False),
     "pFinal_1e-5": ("pFinal tolerance 1e-5", solvers(pFinal="$p; tolerance 1e-5; relTol 0;"), False),
     "pFinal_rel0.01": ("pFinal relTol 0.01 (tolerance 1e-6)", solvers(pFinal="$p; relTol 0.01;"), False),
@@ -76,8 +76,9 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
     "U_rel0.1": ("U relTol 0.1, UFinal relTol 0 (tolerance 1e-6)",
                  solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0.1;",
                          UFinal="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;"), False),
-    "renumber": ("renumberMesh (cell order by bandwidth) with today's solvers", solvers(), True),
-    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01", solvers(pFinal="$p; relTol 0.01;"), True),
+    "renumber": ("renumberMesh (cell order by bandwidth) with the study's solvers", solvers(), True),
+    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01 (pipe_case's default, 'fast')",
+                                solvers(pFinal="$p; relTol 0.01;"), True),
     "renumber+pFinal_rel0.05": ("renumberMesh, pFinal relTol 0.05", solvers(pFinal="$p; relTol 0.05;"), True),
     "renumber+pcg_gamg": ("renumberMesh, p PCG preconditioned by GAMG",
                           solvers(p="solver PCG; preconditioner { preconditioner GAMG; smoother GaussSeidel; } tolerance 1e-6; relTol 0.05;"), True),
@@ -200,15 +201,15 @@ def main(argv=None):
         err = np.linalg.norm(U - ref) / np.linalg.norm(ref - ref.mean(axis=0))
         rows.append((name, what, per_step, err, np.mean(iters) if iters else float("nan")))
         print(f"  {name:18s} {per_step:7.3f} s/step  error {err:.2e}  p iterations {rows[-1][4]:.1f}", flush=True)
-    today = next((r[2] for r in rows if r[0] == "today"), None)
+    base = next((r[2] for r in rows if r[0] == "study"), None)
     text = (f"# CFD solver settings: cost against error ({datetime.date.today()}; {a.mesh} mesh, {mesh.cells} cells, "
             f"{a.ncfd} rank(s))\n\n"
             f"{a.steps} PISO steps from a field spun up for t+ = {a.spinup}; error = ||U - U_ref|| / ||U_ref - <U_ref>|| "
             f"after them.\n`PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py --mesh {a.mesh} --spinup {a.spinup} "
             f"--steps {a.steps} --ncfd {a.ncfd} --repeat {a.repeat}` (the fastest of {a.repeat} runs each)\n\n"
-            "| variant | change | s per step | speed-up vs today | mean p iterations per solve | error |\n|---|---|---|---|---|---|\n")
+            "| variant | change | s per step | speed-up vs study | mean p iterations per solve | error |\n|---|---|---|---|---|---|\n")
     for name, what, per_step, err, it in rows:
-        speed = f"{today / per_step:.2f}" if today else "-"
+        speed = f"{base / per_step:.2f}" if base else "-"
         text += f"| {name} | {what} | {per_step:.3f} | {speed} | {it:.1f} | {err:.1e} |\n"
     a.out.mkdir(parents=True, exist_ok=True)
     (a.out / f"cfd_settings_{a.mesh}.md").write_text(text)

@@ -9,7 +9,7 @@ set -euo pipefail
 source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 median() { sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}'; }
-section() { awk -v s="$1" '$1==s && $2=="|" {print (s=="Other" ? $3 : $5)}' "$2"; }
+section() { awk -v s="$1" '$1==s && $2=="|" {print (s=="Other" ? $4 : $5)}' "$2"; }
 declare -A loops
 for r in $(seq "$REPS"); do
   for v in off all; do

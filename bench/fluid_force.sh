@@ -13,7 +13,7 @@
 # Writes OUT/fluid_force.md.
 set -euo pipefail
 source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
-TOLS=${TOLS:-0 1e-3 1e-2}
+TOLS=${TOLS:-0 1e-3 1e-2}; NTAU=${NTAU:-1}
 
 median() { sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}'; }
 section() { awk -v s="$1" '$1==s && $2=="|" {print $5}' "$2"; }   # avg column of the timing breakdown

@@ -125,7 +125,8 @@ def main(argv=None):
     ap.add_argument("--mesh", choices=sorted(CASES), default="demo")
     ap.add_argument("--dem", type=int, default=1, help="DEM (LAMMPS) ranks")
     ap.add_argument("--cfd", type=int, default=1, help="CFD (lesDemFoam) ranks")
-    ap.add_argument("--exchanges", type=int, nargs=2, default=(2, 6), metavar=("A", "B"))
+    ap.add_argument("--exchanges", type=int, nargs=2, metavar=("A", "B"),
+                    help="the two runs' exchanges (default: demo 4 24, else 2 6)")
     ap.add_argument("--solvers", choices=sorted(pipe_case.SOLVERS), default="fast",
                     help="the CFD linear solver settings (pipe_case.SOLVERS; default fast)")
     ap.add_argument("--spinup", type=float, help="single-phase spin-up t+ before the runs (demo 0.3, else 0)")
@@ -133,7 +134,7 @@ def main(argv=None):
                     "same --cfd reuses it (default: a temporary folder)")
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
     a = ap.parse_args(argv)
-    A, B = a.exchanges
+    A, B = a.exchanges or ((4, 24) if a.mesh == "demo" else (2, 6))
     if not 1 <= A < B:
         ap.error("--exchanges A B needs 1 <= A < B")
     groups, mesh, spinup = CASES[a.mesh]

@@ -387,13 +387,14 @@ template <int DRAG> void FixFluidForce::eval()
       double cs = 0.0;
       if (do_shear) {
         const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
-        const double low = lift::low_branch(w2, om2, d, nu_f);
-        if (!lift::shear_holds(lc, w2, om2, d, low, tol)) {
+        if (!lift::shear_holds(lc, w2, om2, d, nu_f, tol)) {
+          const double wm = std::sqrt(w2), omm = std::sqrt(om2);
           lc.d_s = d;
           lc.w2_s = w2;
           lc.om2 = om2;
-          lc.low = low;
-          lc.shear = lift::shear_coefficient(std::sqrt(w2), std::sqrt(om2), d, rho, nu_f);
+          lc.low = lift::low_branch(w2, om2, d, nu_f);
+          lc.near_jump = wm > 0.0 ? lift::near_jump(lift::shear_eps(wm, omm, d, nu_f), tol) : 0.0;
+          lc.shear = lift::shear_coefficient(wm, omm, d, rho, nu_f);
           refresh = true;
         }
         cs = lc.shear;
@@ -521,14 +522,15 @@ void FixFluidForce::set_arrays(int i)
 void FixFluidForce::pack_cache(int i, double *buf) const
 {
   const lift::Coefficients &c = lift_cache[i];
-  const double v[NCACHE] = {c.d_s, c.w2_s, c.om2, c.low, c.d_r, c.w2_r, c.Om2, c.shear, c.rotation, c.torque};
+  const double v[NCACHE] = {c.d_s, c.w2_s, c.om2, c.low, c.near_jump, c.d_r, c.w2_r, c.Om2, c.shear, c.rotation, c.torque};
   for (int m = 0; m < NCACHE; m++) buf[m] = v[m];
 }
 
 void FixFluidForce::unpack_cache(int i, const double *buf)
 {
   lift::Coefficients &c = lift_cache[i];
-  double *v[NCACHE] = {&c.d_s, &c.w2_s, &c.om2, &c.low, &c.d_r, &c.w2_r, &c.Om2, &c.shear, &c.rotation, &c.torque};
+  double *v[NCACHE] = {&c.d_s, &c.w2_s, &c.om2, &c.low, &c.near_jump, &c.d_r, &c.w2_r, &c.Om2, &c.shear, &c.rotation,
+                       &c.torque};
   for (int m = 0; m < NCACHE; m++) *v[m] = buf[m];
 }
 

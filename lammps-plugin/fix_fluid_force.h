@@ -70,7 +70,7 @@ class FixFluidForce : public Fix {
 
   double **fsum;                   // per atom: sums of the fluid force (3) and of k since the last reset
   static constexpr int NSUM = 4;
-  static constexpr int NCACHE = 10;  // a Coefficients as doubles (exchange and restart)
+  static constexpr int NCACHE = 11;  // a Coefficients as doubles (exchange and restart)
   static constexpr int NRESTART = 3 + 3 + 1 + NSUM + NCACHE;   // per atom in restart files: F, T, k, the sums, the coefficients
   static constexpr int NRESTART_OLD = 3 + 3 + 1 + NSUM;        // files written before the coefficients were kept
   bool restored;                   // read from a restart file: the first setup reuses the stored force

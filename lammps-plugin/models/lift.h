@@ -128,6 +128,7 @@ inline void torque(const double *Omega, double d, double mu, double nu, double *
 /// may keep them while they stay close: the force directions are always the current ones.
 struct Coefficients {
   double d_s = -1.0, w2_s = -1.0, om2 = -1.0, low = -1.0;   // the shear lift's (-1: never computed)
+  double near_jump = 0.0;   // 1: eps was close enough to 0.1 to cross it within the tolerance
   double d_r = -1.0, w2_r = -1.0, Om2 = -1.0;               // the rotational lift's and the torque's
   double shear = 0.0, rotation = 0.0, torque = 0.0;
 };
@@ -144,12 +145,24 @@ inline double low_branch(double w2, double om2, double d, double nu)
 /// x within the relative tolerance tol of ref (false for a NaN, and for ref < 0: never computed).
 inline bool near(double x, double ref, double tol) { return std::fabs(x - ref) <= tol * ref; }
 
-/// Whether the kept c_s still serves |w|^2 = w2, |omega_f|^2 = om2, diameter d, J* branch low: each
-/// square within the relative tol of the stored one (each magnitude within about tol/2), the same
-/// diameter and branch. tol = 0 asks for equal values (then the fits' numbers exactly).
-inline bool shear_holds(const Coefficients &c, double w2, double om2, double d, double low, double tol)
+/// eps of shear_coefficient (Re_p capped at Re_max) for |w| = wm, |omega_f| = om.
+inline double shear_eps(double wm, double om, double d, double nu)
 {
-  return d == c.d_s && low == c.low && near(w2, c.w2_s, tol) && near(om2, c.om2, tol);
+  return d * wm / nu < Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * Re_max));
+}
+
+/// Whether squares within tol of those at eps could put eps on the other side of 0.1: eps moves by
+/// less than about 3 tol/4 relative (|w| and |omega_f| within tol/2), so a window of 2 tol is safe.
+inline double near_jump(double eps, double tol) { return std::fabs(eps / 0.1 - 1.0) <= 2.0 * tol ? 1.0 : 0.0; }
+
+/// Whether the kept c_s still serves |w|^2 = w2, |omega_f|^2 = om2, diameter d: each square within
+/// the relative tol of the stored one (each magnitude within about tol/2), the same diameter and,
+/// when eps was near 0.1, the same J* branch. tol = 0 asks for equal values (then the fits' numbers
+/// exactly).
+inline bool shear_holds(const Coefficients &c, double w2, double om2, double d, double nu, double tol)
+{
+  if (!(d == c.d_s && near(w2, c.w2_s, tol) && near(om2, c.om2, tol))) return false;
+  return c.near_jump == 0.0 || low_branch(w2, om2, d, nu) == c.low;
 }
 
 /// Whether the kept c_r and c_t still serve |w|^2 = w2, |Omega|^2 = Om2, diameter d.

@@ -125,21 +125,33 @@ TEST(Lift, KeptCoefficientsHoldWithinTheirToleranceOnly)
   // within tol (relative), the same diameter and J* branch otherwise; a NaN never holds. The shear
   // lift's key ignores |Omega|, the spin's ignores |omega_f|.
   lift::Coefficients c;
-  EXPECT_FALSE(lift::shear_holds(c, 0.0, 0.0, 1e-5, 0.0, 0.1));
+  const double nu = 1.5e-5;
+  EXPECT_FALSE(lift::shear_holds(c, 0.0, 0.0, 1e-5, nu, 0.1));
   EXPECT_FALSE(lift::spin_holds(c, 0.0, 0.0, 1e-5, 0.1));
   c.d_s = c.d_r = 1e-5;
   c.w2_s = c.w2_r = 4.0;
   c.om2 = 9.0;
   c.Om2 = 1.0;
   c.low = 0.0;
-  EXPECT_TRUE(lift::shear_holds(c, 4.0, 9.0, 1e-5, 0.0, 0.0));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0 * (1 + 1e-15), 9.0, 1e-5, 0.0, 0.0));
-  EXPECT_TRUE(lift::shear_holds(c, 4.0 * 1.0099, 9.0 * 0.9901, 1e-5, 0.0, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0 * 1.0101, 9.0, 1e-5, 0.0, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0 * 0.9899, 1e-5, 0.0, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0, 1.1e-5, 0.0, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0, 1e-5, 1.0, 0.01));   // crossed into J*'s low branch
-  EXPECT_FALSE(lift::shear_holds(c, NAN, 9.0, 1e-5, 0.0, 0.01));
+  EXPECT_TRUE(lift::shear_holds(c, 4.0, 9.0, 1e-5, nu, 0.0));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0 * (1 + 1e-15), 9.0, 1e-5, nu, 0.0));
+  EXPECT_TRUE(lift::shear_holds(c, 4.0 * 1.0099, 9.0 * 0.9901, 1e-5, nu, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0 * 1.0101, 9.0, 1e-5, nu, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0 * 0.9899, 1e-5, nu, 0.01));
+  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0, 1.1e-5, nu, 0.01));
+  // Near eps = 0.1 the branch is checked too: |w|^2 = 4, eps = sqrt(nu |omega_f|)/|w| = 0.1 at
+  // |omega_f| = 0.04/nu (below the Re cap for d = 1e-5).
+  lift::Coefficients j = c;
+  j.om2 = std::pow(0.04 / nu * 0.999, 2);   // eps just below 0.1: the low branch
+  j.low = 1.0;
+  j.near_jump = 1.0;
+  EXPECT_TRUE(lift::shear_holds(j, 4.0, j.om2, 1e-5, nu, 0.01));
+  EXPECT_FALSE(lift::shear_holds(j, 4.0, std::pow(0.04 / nu * 1.001, 2), 1e-5, nu, 0.01));   // crossed it
+  j.near_jump = 0.0;
+  EXPECT_TRUE(lift::shear_holds(j, 4.0, std::pow(0.04 / nu * 1.001, 2), 1e-5, nu, 0.01));    // not looked at
+  EXPECT_EQ(lift::near_jump(0.1 * (1 + 0.019), 0.01), 1.0);
+  EXPECT_EQ(lift::near_jump(0.1 * (1 - 0.021), 0.01), 0.0);
+  EXPECT_FALSE(lift::shear_holds(c, NAN, 9.0, 1e-5, nu, 0.01));
   EXPECT_TRUE(lift::spin_holds(c, 4.0 * 1.0099, 1.0 * 1.0099, 1e-5, 0.01));
   EXPECT_FALSE(lift::spin_holds(c, 4.0, 1.0101, 1e-5, 0.01));
   EXPECT_FALSE(lift::spin_holds(c, 4.0, 1.0, 1.1e-5, 0.01));
