@@ -53,16 +53,26 @@ def perturbation(x, R, L, amplitude_rms, nmodes=24, seed=2018):
     return u * (amplitude_rms / rms if rms > 0 else 0.0)
 
 
+def make_mesh(case):
+    """The mesh of a pipe case (blockMesh, then renumberMesh when its solver settings ask for it:
+    params.json's renumber_mesh, pipe_case.SOLVERS), unless it has one."""
+    case = pathlib.Path(case)
+    params = json.loads((case / "params.json").read_text())
+    cfd = case / "cfd"
+    if (cfd / "constant" / "polyMesh" / "owner").exists():
+        return
+    foam.run("blockMesh", cfd, log=cfd / "log.blockMesh", timeout=3600)
+    if params.get("renumber_mesh"):   # the bandwidth-reduced cell order GAMG agglomerates better
+        foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh", timeout=3600)
+
+
 def write_initial_field(case, amplitude=0.2, seed=2018):
     """Write cfd/0/U of a pipe case: mean profile + perturbation of rms amplitude x U."""
     case = pathlib.Path(case)
     params = json.loads((case / "params.json").read_text())
     p = params["physical"]
     cfd = case / "cfd"
-    if not (cfd / "constant" / "polyMesh" / "owner").exists():
-        foam.run("blockMesh", cfd, log=cfd / "log.blockMesh", timeout=3600)
-        if params.get("renumber_mesh"):   # the bandwidth-reduced cell order GAMG agglomerates better
-            foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh", timeout=3600)
+    make_mesh(case)
     foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", "0"], log=cfd / "log.writeCellCentres", timeout=3600)
     x = foam.read_vector_field(cfd / "0" / "C")
     for name in ("C", "Cx", "Cy", "Cz", "V"):

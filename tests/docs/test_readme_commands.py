@@ -61,8 +61,9 @@ SUBSTITUTIONS = [
      "/usr/bin/python3 -m jkrflow.pipe_flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe_stats runs/les",
      "/usr/bin/python3 -m jkrflow.pipe_flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe_stats runs/les",
      "long: as written, on the tiny pipe"),
-    ("examples/pipe/README.md", "/usr/bin/python3 bench/pipe.py runs/bench",
-     "TPLUS=0.07 /usr/bin/python3 bench/pipe.py runs/bench", "long: a 0.07-t+ coupled run instead of 0.5"),
+    ("examples/pipe/README.md", "/usr/bin/python3 bench/pipe.py --mesh demo --dem 1 --cfd 2 -o runs/bench",
+     "/usr/bin/python3 bench/pipe.py --mesh demo --dem 1 --cfd 2 --spinup 0.05 --exchanges 1 2 -o runs/bench",
+     "long: runs of 1 and 2 exchanges after 0.05 t+ of spin-up instead of 4 and 24 after 0.3"),
 ]
 
 # ---- What the READMEs say the commands write (relative to the copy's root) ----------------------------
@@ -73,7 +74,7 @@ OUTPUTS = [
     "results/collision/restitution.txt", "results/collision/restitution.png",
     "CASE/pipe.in", "CASE/params.json", "CASE/pipe.h5", "CASE/log.run", "CASE/flow_stats.json",
     "CASE/fraction.png", "CASE/velocity_profile.png",
-    "runs/row29/pipe.h5", "runs/row29/flow_stats.json", "runs/les/flow_stats.json", "runs/bench/pipe.md",
+    "runs/row29/pipe.h5", "runs/row29/flow_stats.json", "runs/les/flow_stats.json", "runs/bench/pipe_demo_1x2_fast.md",
 ]
 
 

@@ -1,6 +1,7 @@
 """The wall shear stress the pipe case measures u_tau from (wallShearStress + surfaceFieldValue,
 read by jkrflow.pipe_stats), checked on laminar Poiseuille flow in the same O-grid at the pipe
-case's own settings (backward, LUST, PISO 2 correctors, WALE, meanVelocityForce): a steady flow
+case's own settings (backward, LUST, PISO 2 correctors, WALE, meanVelocityForce, the default
+'fast' solvers on the renumbered mesh): a steady flow
 whose wall stress is known, tau_w = 4 mu U_b / R (kinematic: 4 nu U_b / R), and whose driving
 gradient is g = 8 nu U_b / R^2 (Hagen-Poiseuille). WALE's eddy viscosity vanishes in this pure
 shear, so the LES model does not disturb it.
@@ -14,7 +15,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from jkrflow import foam, pipe_case, pipe_mesh, pipe_stats
+from jkrflow import foam, pipe_case, pipe_flow, pipe_mesh, pipe_stats
 
 SOLVER = os.environ.get("JKRFLOW_LESDEMFOAM", "")
 pytestmark = pytest.mark.skipif(not SOLVER, reason="JKRFLOW_LESDEMFOAM not set")
@@ -27,7 +28,8 @@ def test_wall_shear_stress_of_poiseuille_flow_in_the_o_grid(tmp_path):
     p, _ = pipe_case.write_case(tmp_path, groups, mesh, spinup_plus=0.0,
                                 average_plus=steps / pipe_case.CFD_PER_D_OVER_U)
     cfd = tmp_path / "cfd"
-    foam.run("blockMesh", cfd)
+    pipe_flow.make_mesh(tmp_path)   # blockMesh and renumberMesh, as the pipe case's own solvers ask
+    assert (cfd / "log.renumberMesh").exists()
     foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", "0"])
     x = foam.read_vector_field(cfd / "0" / "C")
     R, U, nu = p["R"], p["U"], p["nu_f"]
