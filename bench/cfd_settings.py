@@ -36,11 +36,13 @@ MESHES = {"demo": (pipe_demo.DEMO_GROUPS, pipe_demo.DEMO_MESH),
           "m177k": (pipe_demo.DEMO_GROUPS, pipe_mesh.PRESETS["m177k"]),
           "medium": (pipe_case.table2()[11][0], pipe_mesh.PRESETS["medium"])}
 
-STUDY = {   # pipe_case.SOLVERS["study"]: the LES study's settings, the base of the comparison
-    "p": "solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05;",
-    "pFinal": "$p; relTol 0;",
-    "U": "solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;",
-}
+def _entries(block):
+    """The p, pFinal and U entries of a pipe_case.SOLVERS solvers block."""
+    e = dict(re.findall(r"^\s*(\w+|\"\(U\|UFinal\)\")\s*\{ (.*) \}\s*$", block, re.M))
+    return {"p": e["p"], "pFinal": e["pFinal"], "U": e['"(U|UFinal)"']}
+
+
+STUDY = _entries(pipe_case.SOLVERS["study"][0])   # the LES study's settings, the base of the comparison
 
 
 def solvers(p=None, pFinal=None, U=None, UFinal=None):
@@ -73,9 +75,8 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
                  solvers(p="solver PCG; preconditioner { preconditioner GAMG; smoother GaussSeidel; } tolerance 1e-6; relTol 0.05;"), False),
     "pcg_DIC": ("p PCG with DIC instead of GAMG", solvers(p="solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0.05;"), False),
     "U_1e-5": ("U tolerance 1e-5", solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-5; relTol 0;"), False),
-    "U_rel0.1": ("U relTol 0.1, UFinal relTol 0 (tolerance 1e-6)",
-                 solvers(U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0.1;",
-                         UFinal="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0;"), False),
+    "p_rel0_first": ("p relTol 0 on the first corrector too (tolerance 1e-6)",
+                     solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0;"), False),
     "renumber": ("renumberMesh (cell order by bandwidth) with the study's solvers", solvers(), True),
     "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01 (pipe_case's default, 'fast')",
                                 solvers(pFinal="$p; relTol 0.01;"), True),
@@ -121,10 +122,11 @@ def latest(cfd):
 
 
 def cell_order(cfd, time):
-    """Cell centres at `time` (written by postProcess), and the order that sorts them."""
+    """Cell centres at `time` (written by postProcess) in sorted order, and the order that sorts them."""
     foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", time], log=cfd / "log.C")
     c = foam.read_vector_field(cfd / time / "C")
-    return np.lexsort(np.round(c / np.abs(c).max(), 9).T[::-1])
+    order = np.lexsort(np.round(c / np.abs(c).max(), 9).T[::-1])
+    return c[order], order
 
 
 def main(argv=None):
@@ -147,8 +149,12 @@ def main(argv=None):
     if not (base / "done").exists():
         if base.exists():
             shutil.rmtree(base)
-        pipe_case.write_case(base, groups, mesh, ncfd=a.ncfd, spinup_plus=a.spinup, average_plus=0.0)
+        # The base is in blockMesh's cell order (the study's settings): the renumber variants
+        # renumber their copies.
+        pipe_case.write_case(base, groups, mesh, ncfd=a.ncfd, spinup_plus=a.spinup, average_plus=0.0, solvers="study")
         pipe_flow.write_initial_field(base)
+        if (base / "cfd" / "log.renumberMesh").exists():
+            raise SystemExit("bench/cfd_settings.py: the base case was renumbered (it must keep blockMesh's order)")
         cfd = base / "cfd"
         set_control(cfd, writeInterval=repr(a.spinup * p["tau_e"]))
         if a.ncfd > 1:
@@ -195,9 +201,13 @@ def main(argv=None):
             foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
         iters = [int(x) for x in re.findall(r"Solving for p, .*No Iterations (\d+)", log)]
         final = latest(cfd)
-        U = foam.read_vector_field(cfd / final / "U")[cell_order(cfd, final)]
+        centres, order = cell_order(cfd, final)
+        U = foam.read_vector_field(cfd / final / "U")[order]
         if ref is None:
-            ref = U
+            ref, ref_centres = U, centres
+        mismatch = np.abs(centres - ref_centres).max() / np.abs(ref_centres).max()
+        if mismatch > 1e-9:   # the sorted cells of a variant must be the reference's
+            raise SystemExit(f"bench/cfd_settings.py: {name}: its cells do not match the reference's ({mismatch:.1e})")
         err = np.linalg.norm(U - ref) / np.linalg.norm(ref - ref.mean(axis=0))
         rows.append((name, what, per_step, err, np.mean(iters) if iters else float("nan")))
         print(f"  {name:18s} {per_step:7.3f} s/step  error {err:.2e}  p iterations {rows[-1][4]:.1f}", flush=True)

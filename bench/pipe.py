@@ -3,8 +3,10 @@ cells, 3 000 particles), or the paper's coarse (2.56M cells) or medium (4.9M cel
 48 000 particles of its Table 2 (row 4 / row 11: St_e 3.2, eps 0.005, phi 1e-3, L = 4D).
 
 Two coupled runs of A and B exchanges (each exchange: 500 DEM steps, then one CFD step) start from
-the same field; their difference is the cost of B - A steady intervals, free of the start (mesh
-read, decomposition, GAMG set-up, the first exchange) and of the final write. It is split by
+the same prepared field (the time folders a run writes are removed before the next); their
+difference is the cost of intervals A+1..B, free of the start (mesh read, GAMG set-up, the first
+exchange) and of the final write. The big meshes start from the perturbed mean profile: their
+first steps are a start-up transient (the pressure iterations fall over them), so take A past it. It is split by
 phase: DEM steps, CFD solve, coupling (pack/route, locate, alpha_f + source, sampling, messages),
 and projected to t+ = 100 (160 CFD steps per t+). Peak memory is the largest sum of the resident
 sizes of lmp and lesDemFoam seen during the runs.
@@ -97,8 +99,18 @@ def prepare(case, groups, mesh, ncfd, spinup, env, solvers):
     return p
 
 
-def coupled(case, exchanges, ndem, env):
-    """One coupled run of `exchanges` exchanges; returns its totals (s)."""
+def reset(cfd, start):
+    """Back to the prepared field: remove the time folders after `start` (the solver starts from the
+    latest one), in the case and in its processor folders."""
+    for folder in [cfd] + sorted(cfd.glob("processor*")):
+        for t in foam.time_folders(folder):
+            if float(t.name) > float(start):
+                shutil.rmtree(t)
+
+
+def coupled(case, exchanges, ndem, env, start):
+    """One coupled run of `exchanges` exchanges from the prepared field; returns its totals (s)."""
+    reset(case / "cfd", start)
     tplus = exchanges / STEPS_PER_TPLUS
     cmd = lammps.command("pipe.in", {"plugin": os.environ["JKRFLOW_PLUGIN"], "solver": os.environ["JKRFLOW_LESDEMFOAM"],
                                      "tplus": tplus}, nprocs=ndem)
@@ -131,10 +143,10 @@ def main(argv=None):
                     help="the CFD linear solver settings (pipe_case.SOLVERS; default fast)")
     ap.add_argument("--spinup", type=float, help="single-phase spin-up t+ before the runs (demo 0.3, else 0)")
     ap.add_argument("--keep", type=pathlib.Path, help="build the case in DIR/MESH and keep it; a later run with the "
-                    "same --cfd reuses it (default: a temporary folder)")
+                    "same --cfd and --solvers reuses it (default: a temporary folder)")
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
     a = ap.parse_args(argv)
-    A, B = a.exchanges or ((4, 24) if a.mesh == "demo" else (2, 6))
+    A, B = a.exchanges or ((4, 24) if a.mesh == "demo" else (3, 8))
     if not 1 <= A < B:
         ap.error("--exchanges A B needs 1 <= A < B")
     groups, mesh, spinup = CASES[a.mesh]
@@ -148,18 +160,19 @@ def main(argv=None):
     mem.start()
     print(f"bench/pipe.py: {a.mesh}, {a.dem} DEM + {a.cfd} CFD ranks, runs of {A} and {B} exchanges in {case}", flush=True)
     t0 = time.time()
-    marker = case / f"prepared_for_{a.cfd}_cfd_ranks_{a.solvers}"
-    if a.keep and marker.exists():   # a kept case of the same decomposition: its mesh and field are reused
+    marker = case / f"prepared_for_{a.cfd}_cfd_ranks_{a.solvers}"   # holds the prepared field's time
+    if a.keep and marker.exists():   # a kept case of the same decomposition and solvers: reused
         p = json.loads((case / "params.json").read_text())["physical"]
         print("  reusing the prepared case", flush=True)
     else:
         if case.exists():
             shutil.rmtree(case)
         p = prepare(case, groups, mesh, a.cfd, spinup, env, a.solvers)
-        marker.touch()
+        marker.write_text(foam.time_folders(case / "cfd")[-1].name + "\n")
+    start = marker.read_text().split()[0]
     runs = {}
     for n in (A, B):
-        runs[n] = coupled(case, n, a.dem, env)
+        runs[n] = coupled(case, n, a.dem, env, start)
         print(f"  {n} exchanges: loop {runs[n]['loop']:.1f} s (wall {runs[n]['wall']:.0f} s)", flush=True)
     mem.stop.set()
     mem.join()
@@ -175,7 +188,8 @@ def main(argv=None):
         f"# Coupled pipe, {a.mesh} mesh, measured ({datetime.date.today()}; {a.dem} DEM + {a.cfd} CFD ranks on this "
         f"machine's {os.cpu_count()} cores)\n\n"
         f"{mesh.cells} cells, {p['n_p']} particles; from runs of {A} and {B} exchanges ({steps} DEM steps + 1 CFD step "
-        f"each), the difference divided by {B - A}; spin-up t+ {spinup}; CFD solvers '{a.solvers}'.\n"
+        f"each) from the same field, the difference divided by {B - A}; spin-up t+ {spinup}; CFD solvers "
+        f"'{a.solvers}'.\n"
         f"`PYTHONPATH=python /usr/bin/python3 bench/pipe.py --mesh {a.mesh} --dem {a.dem} --cfd {a.cfd} "
         f"--exchanges {A} {B} --solvers {a.solvers}`\n\n"
         "| per | total | DEM steps | CFD solve | coupling |\n|---|---|---|---|---|\n"
@@ -185,7 +199,7 @@ def main(argv=None):
         f"DEM {dem / (steps * p['n_p']) * 1e9:.0f} ns per particle-step; CFD solve {d['solve'] / mesh.cells * 1e6:.2f} us "
         f"per cell-step ({d['solve'] * a.cfd / mesh.cells * 1e6:.2f} core-us); coupling per interval: pack/route "
         f"{d['pack']:.3f} s, locate {d['locate']:.3f} s, alpha_f + source {d['alpha']:.3f} s, sampling {d['sample']:.3f} s, "
-        f"messages {msgs:.3f} s; the DEM side waits {d['wait'] / d['loop'] * 100:.0f} % of the interval, the CFD side "
+        f"other CFD-side work and messages {msgs:.3f} s; the DEM side waits {d['wait'] / d['loop'] * 100:.0f} % of the interval, the CFD side "
         f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
         f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
         f"{time.time() - t0:.0f} s.\n")

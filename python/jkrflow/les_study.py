@@ -7,8 +7,10 @@ window, with one table of accuracy against cost and the profiles overlaid.
 MATRIX.json: {"defaults": {...}, "cases": [{"name": ..., ...}, ...]}; a case's keys override the
 defaults: cells [N_theta, N_r, N_x], expansion (radial grading), length (L/D), scheme (LUST,
 linear, limitedLinear: a TVD-bounded central scheme), sgs (WALE, none), steps_per_tplus (CFD steps
-per D/U: 160 is the paper's time step), spinup and average (t+), Re, ncfd (CFD ranks), series
-("mesh" marks the cases of one refinement path: the table fits and extrapolates the error over them).
+per D/U: 160 is the paper's time step), spinup and average (t+), Re, ncfd (CFD ranks), solvers
+(pipe_case.SOLVERS: "study", the default here, which every summary before the key ran, or "fast",
+pipe_case's default), series ("mesh" marks the cases of one refinement path: the table fits and
+extrapolates the error over them).
 
 Each case runs in OUT/runs/NAME and leaves OUT/summaries/NAME.json: its settings, the flow
 statistics of jkrflow.pipe_stats (Re_tau from the wall shear stress with its correlated error,

@@ -53,17 +53,23 @@ def perturbation(x, R, L, amplitude_rms, nmodes=24, seed=2018):
     return u * (amplitude_rms / rms if rms > 0 else 0.0)
 
 
+RENUMBERED = "renumbered"   # the marker (in cfd/) of a mesh renumberMesh has reordered
+
+
 def make_mesh(case):
-    """The mesh of a pipe case (blockMesh, then renumberMesh when its solver settings ask for it:
-    params.json's renumber_mesh, pipe_case.SOLVERS), unless it has one."""
+    """The mesh of a pipe case: blockMesh unless it has one, then renumberMesh when its solver
+    settings ask for it (params.json's renumber_mesh, pipe_case.SOLVERS) and it has not been
+    renumbered yet (the marker cfd/renumbered, written once renumberMesh has succeeded)."""
     case = pathlib.Path(case)
     params = json.loads((case / "params.json").read_text())
     cfd = case / "cfd"
-    if (cfd / "constant" / "polyMesh" / "owner").exists():
-        return
-    foam.run("blockMesh", cfd, log=cfd / "log.blockMesh", timeout=3600)
-    if params.get("renumber_mesh"):   # the bandwidth-reduced cell order GAMG agglomerates better
+    if not (cfd / "constant" / "polyMesh" / "owner").exists():
+        (cfd / RENUMBERED).unlink(missing_ok=True)
+        foam.run("blockMesh", cfd, log=cfd / "log.blockMesh", timeout=3600)
+    if params.get("renumber_mesh") and not (cfd / RENUMBERED).exists():
+        # the bandwidth-reduced cell order, which GAMG's agglomeration follows
         foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh", timeout=3600)
+        (cfd / RENUMBERED).write_text("renumberMesh -overwrite\n")
 
 
 def write_initial_field(case, amplitude=0.2, seed=2018):

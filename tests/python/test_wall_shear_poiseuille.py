@@ -29,7 +29,7 @@ def test_wall_shear_stress_of_poiseuille_flow_in_the_o_grid(tmp_path):
                                 average_plus=steps / pipe_case.CFD_PER_D_OVER_U)
     cfd = tmp_path / "cfd"
     pipe_flow.make_mesh(tmp_path)   # blockMesh and renumberMesh, as the pipe case's own solvers ask
-    assert (cfd / "log.renumberMesh").exists()
+    assert (cfd / pipe_flow.RENUMBERED).exists()
     foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", "0"])
     x = foam.read_vector_field(cfd / "0" / "C")
     R, U, nu = p["R"], p["U"], p["nu_f"]
