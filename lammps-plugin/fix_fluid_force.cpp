@@ -10,7 +10,7 @@
      alpha A            (fluid volume fraction of a prescribed field; default 1)
      dt_fraction f      (warn when dt > f * the shortest response time; default 0.1)
      coeff_tol t        (keep a particle's lift and torque coefficients while |w|^2, |omega_f|^2,
-                         |Omega|^2 stay within a relative t of those they were computed at; default 1e-2, 0: every step)
+                         |Omega|^2 stay within a relative t of those they were computed at; default 1e-2, 0: at every change)
      buoyancy gx gy gz  (add the Archimedes force -rho_f V_p g; default none)
 ------------------------------------------------------------------------- */
 
@@ -92,7 +92,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
       coeff_tol = num(iarg + 1);
       if (!(coeff_tol >= 0.0 && coeff_tol <= 0.1))
         error->all(FLERR, "fix fluid/force: coeff_tol = {} must be in [0, 0.1] (a relative change of the squared "
-                   "slip, vorticity and relative spin; 0 computes the lift and torque coefficients every step)", coeff_tol);
+                   "slip, vorticity and relative spin; 0 recomputes the lift and torque coefficients at every change)", coeff_tol);
       iarg += 2;
     } else if (strcmp(key, "buoyancy") == 0) {
       need(iarg, 3);

@@ -29,6 +29,13 @@ inline double J_star(double eps)
   return 0.3 * a * b;
 }
 
+/// eps = sqrt(omega*/Re_p), omega* = |omega_f| d/|w|, for |w| = wm, |omega_f| = om: sqrt(nu |omega_f|)/|w|,
+/// with Re_p capped at Re_max.
+inline double shear_eps(double wm, double om, double d, double nu)
+{
+  return d * wm / nu < Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * Re_max));
+}
+
 /// Shear-lift force on a sphere of diameter d in slip w and vorticity omega_f (fluid rho, nu):
 /// F = (pi/8) rho d^2 |w|^2 C_L along w x omega_f, C_L = J*(eps) (12.92/pi) eps, eps = sqrt(nu |omega_f|)/|w|
 /// (= sqrt(omega*/Re_p)). Written as F = c_s (w x omega_f), c_s = (pi/8) rho d^2 |w| C_L/|omega_f|, which is the
@@ -37,9 +44,7 @@ inline double J_star(double eps)
 inline double shear_coefficient(double wm, double om, double d, double rho, double nu)
 {
   if (!(wm > 0.0) || !(om > 0.0)) return 0.0;
-  const double Re = d * wm / nu;
-  // eps = sqrt(omega*/Re_p), omega* = |omega_f| d/|w|: sqrt(nu |omega_f|)/|w| below the cap.
-  const double eps = Re < Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * Re_max));
+  const double eps = shear_eps(wm, om, d, nu);
   const double CL = J_star(eps) * (12.92 / pi) * eps;
   return pi / 8.0 * rho * d * d * wm * CL / om;
 }
@@ -144,12 +149,6 @@ inline double low_branch(double w2, double om2, double d, double nu)
 
 /// x within the relative tolerance tol of ref (false for a NaN, and for ref < 0: never computed).
 inline bool near(double x, double ref, double tol) { return std::fabs(x - ref) <= tol * ref; }
-
-/// eps of shear_coefficient (Re_p capped at Re_max) for |w| = wm, |omega_f| = om.
-inline double shear_eps(double wm, double om, double d, double nu)
-{
-  return d * wm / nu < Re_max ? std::sqrt(nu * om) / wm : std::sqrt(om * d / (wm * Re_max));
-}
 
 /// Whether squares within tol of those at eps could put eps on the other side of 0.1: eps moves by
 /// less than about 3 tol/4 relative (|w| and |omega_f| within tol/2), so a window of 2 tol is safe.
