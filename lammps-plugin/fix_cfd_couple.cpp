@@ -2,7 +2,8 @@
    jkrflow: fix cfd/couple (see fix_cfd_couple.h and doc/fix_cfd_couple.rst).
 
    fix ID group cfd/couple every N solver CMD [args n a1 .. an] [nprocs P] [case DIR] force FLUID-FIX-ID
-                                [two_way yes|no] [timeout T] [margin M] [environment FILE]
+                                [two_way yes|no] [scheme sequential|lagged] [timeout T] [margin M]
+                                [environment FILE]
    (solver "CMD A1 A2" in quotes works too; LAMMPS substitutes no variables inside quotes)
 ------------------------------------------------------------------------- */
 #include "fix_cfd_couple.h"
@@ -50,7 +51,7 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
 }  // namespace
 
 FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
+    Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), lagged(false), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
     any_unsampled(false), last_exchange(-1), restored(false), keyval(MPI_KEYVAL_INVALID), dt_started(0.0),
     t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0), base_wait(0.0), base_pack(0.0)
 {
@@ -83,6 +84,11 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
       const std::string s = v;
       if (s != "yes" && s != "no") error->all(FLERR, "fix cfd/couple: two_way must be yes or no, not '{}'", s);
       two_way = s == "yes";
+    } else if (key == "scheme") {
+      const std::string s = v;
+      if (s != "sequential" && s != "lagged")
+        error->all(FLERR, "fix cfd/couple: scheme must be sequential or lagged, not '{}'", s);
+      lagged = s == "lagged";
     } else if (key == "timeout") {
       timeout = utils::numeric(FLERR, v, false, lmp);
       if (!(timeout > 0.0)) error->all(FLERR, "fix cfd/couple: timeout = {} must be > 0 (seconds)", timeout);
@@ -101,7 +107,7 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
       if (!(margin >= 0.0)) error->all(FLERR, "fix cfd/couple: margin = {} must be >= 0", margin);
     } else {
       error->all(FLERR, "fix cfd/couple: unknown keyword '{}' (expected every, solver, nprocs, case, force, "
-                        "two_way, timeout, margin or environment)", key);
+                        "two_way, scheme, timeout, margin or environment)", key);
     }
     iarg += 2;
   }
@@ -229,6 +235,7 @@ void FixCfdCouple::start()
   s.dt_dem = update->dt;
   s.steps_per_exchange = nevery;
   s.two_way = two_way ? 1 : 0;
+  s.lagged = lagged ? 1 : 0;
   for (int d = 0; d < 3; d++) {
     s.lo[d] = domain->boxlo[d];
     s.hi[d] = domain->boxhi[d];
@@ -247,9 +254,10 @@ void FixCfdCouple::start()
     session = std::make_unique<cpl::DemSession>(inter, world, timeout);
     const cpl::Domain &dom = session->setup(s);
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix cfd/couple: solver '{}' on {} rank(s), CFD step {:.6g} s = {} DEM steps, {}\n",
+      utils::logmesg(lmp, "fix cfd/couple: solver '{}' on {} rank(s), CFD step {:.6g} s = {} DEM steps, {}, {}\n",
                      req.command, int(dom.boxes.size()), nevery * update->dt, nevery,
-                     two_way ? "two-way" : "one-way (the fluid ignores the particles)");
+                     two_way ? "two-way" : "one-way (the fluid ignores the particles)",
+                     lagged ? "lagged (each interval sees the field one CFD step old)" : "sequential");
   } catch (const cpl::CouplingError &e) {
     coupling_error(e.what());
   }

@@ -55,6 +55,7 @@ class FixCfdCouple : public Fix {
   std::string force_id;
   class FixFluidForce *fluid;
   bool two_way;
+  bool lagged;   // scheme lagged: the CFD side samples before its step and steps while the DEM side runs
   double timeout, margin;
   MPI_Comm inter;
   std::unique_ptr<jkrflow::coupler::DemSession> session;

@@ -92,13 +92,15 @@ boundaryField   { ".*" { type cyclic; } }
 
 
 def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple=None, les=False, nut=True,
-              ddt="backward", props=""):
+              ddt="backward", props="", grad=None):
     # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors); ddt: the time
     # scheme (the case's, the pipe's, is backward)
     case = d / "case"
     shutil.copytree(CASE, case)
     fv = case / "system" / "fvSchemes"
     fv.write_text(fv.read_text().replace("default backward;", f"default {ddt};"))
+    if grad:
+        fv.write_text(re.sub(r"gradSchemes\s*\{[^}]*\}", f"gradSchemes {{ default {grad}; }}", fv.read_text()))
     if channel:
         to_channel(case)
     if pimple:
@@ -108,7 +110,9 @@ def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple
         tp = case / "constant" / "turbulenceProperties"
         tp.write_text(tp.read_text().replace("simulationType  laminar;\n", WALE))
         if nut:
-            (case / "0" / "nut").write_text(NUT)
+            # zeroGradient at walls, as the pipe case has it
+            (case / "0" / "nut").write_text(NUT if not channel else NUT.replace(
+                '".*" { type cyclic; }', '"y.*" { type zeroGradient; } "(x|z).*" { type cyclic; }'))
     (case / "constant" / "demCouplingProperties").write_text(
         'FoamFile { version 2.0; format ascii; class dictionary; object demCouplingProperties; }\n'
         f"momentumCoupling {coupling};\n{props}")
@@ -129,14 +133,17 @@ def atoms(spheres):
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
         prescribed=False, coupling="implicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True,
-        ddt="backward", props="", forces=None):
+        ddt="backward", props="", forces=None, grad=None, extra="", scheme=None):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt, props)
+        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt, props, grad)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
     if forces:
         text = text.replace("drag stokes lift_shear no lift_rotation no torque no", forces)
+    if scheme:
+        text = text.replace("two_way ${two_way}", "two_way ${two_way} scheme " + scheme)
+    text += extra
     if channel:
         text = text.replace("boundary    p p p", "boundary    p f p")
     v = dict(px=nprocs, dt=dt, every=every, nsteps=nsteps, solver=LESDEMFOAM, ncfd=ncfd, two_way=two_way,
@@ -188,6 +195,68 @@ def test_volume_fraction_next_to_walls_keeps_the_sub_volumes_beyond_the_wall(tmp
     assert np.all(fin[:2, 4] < fin[2, 4])   # slower next to the walls
 
 
+ALL_FORCES = "drag schiller_naumann lift_shear yes lift_rotation yes torque yes coeff_tol 0"
+
+
+@pytest.mark.parametrize("ncfd", [1, 2])
+def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
+    # The default sampling (local: point values only at the particles' tet vertices and at the
+    # coupled points, the vorticity only at the cells they read) against sampling full (every
+    # point, fvc::curl(U) on the whole mesh): the same sums in the same order, so the same
+    # trajectories to round-off (1e-13 relative). A two-way WALE channel (walls at y = 0 and 1 mm:
+    # the wall vorticity from the patch's snGrad), cyclics in x and z, the processor boundary at
+    # x = 0.5 mm with 2 CFD ranks, spheres straddling all of them; all fluid forces on (the shear
+    # lift, rotation lift and torque read the vorticity).
+    spheres = STRADDLING[:3] + [(7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (2.5e-4, 3e-5, 5e-4, 1e-4)]
+    kw = dict(ncfd=ncfd, U=(1, 0, 0), nsteps=100, velocity="velocity all set 0.2 0 0.1", channel=True,
+              les=True, forces=ALL_FORCES)
+    sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
+        " modify sort id format float %.17g\n"
+    out_local, local, _ = run(tmp_path / "local", spheres, extra=sample, **kw)
+    out_full, full, _ = run(tmp_path / "full", spheres, props="sampling full;\n", extra=sample, **kw)
+    assert "sampling local" in out_local and "sampling full" in out_full
+    s_local, s_full = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("local", "full"))
+    np.testing.assert_allclose(s_local, s_full, rtol=1e-13, atol=1e-13 * np.abs(s_full[:, 4:7]).max())
+    np.testing.assert_allclose(local[:, 1:7], full[:, 1:7], rtol=1e-13, atol=1e-18)
+    assert np.abs(s_full[:, 4:7]).max() > 100.0   # a vorticity to compare (1/s: the wall's shear)
+
+
+def test_local_sampling_refuses_a_gradient_scheme_it_does_not_compute(tmp_path):
+    # sampling local evaluates the Gauss linear gradient: another curl(U) scheme is an error
+    # naming it and the way out, not a silently different vorticity.
+    with pytest.raises(RuntimeError) as err:
+        run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], U=(1, 0, 0), nsteps=20, forces=ALL_FORCES,
+            grad="leastSquares")
+    msg = str(err.value)
+    assert "curl(U) the gradient scheme leastSquares" in msg and "use sampling full" in msg
+
+
+def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
+    # One-way, so the fluid's history is the same in both schemes: a WALE channel flow slowing
+    # at its walls (U = 1 m/s at the start, no-slip at y = 0 and 1 mm), spheres at rest that feel
+    # no force. The lagged scheme's sample at the exchange of step 100 is the field of CFD step 9,
+    # which the sequential scheme gives at step 90: the same numbers (1e-14), and not those of
+    # step 100 (the field did change).
+    spheres = [(2.5e-4, 3e-5, 5e-4, 1e-4), (7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (5e-4, 5e-4, 5e-4, 1e-4)]
+    sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
+        " modify sort id format float %.17g\n"
+    kw = dict(U=(1, 0, 0), two_way="no", channel=True, les=True, extra=sample,
+              forces="drag none lift_shear no lift_rotation no torque no")
+    out, _, _ = run(tmp_path / "lagged", spheres, nsteps=100, scheme="lagged", **kw)
+    run(tmp_path / "seq90", spheres, nsteps=90, scheme="sequential", **kw)
+    run(tmp_path / "seq100", spheres, nsteps=100, **kw)
+    assert "lagged (each interval sees the field one CFD step old)" in out
+    lag, s90, s100 = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("lagged", "seq90", "seq100"))
+    np.testing.assert_allclose(lag, s90, rtol=1e-14, atol=1e-14)
+    assert np.abs(s100[:, 1] - s90[:, 1]).max() > 1e-4 * np.abs(s90[:, 1]).max()
+
+
+def test_unknown_coupling_scheme_is_an_error_naming_it(tmp_path):
+    with pytest.raises(RuntimeError) as err:
+        run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], nsteps=10, scheme="overlapped")
+    assert "scheme must be sequential or lagged, not 'overlapped'" in str(err.value)
+
+
 def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
     # A sphere at rest in the uniform stream U = 1 m/s of the mesh: the cell-point interpolation
     # of a uniform field is exact, so the trajectory equals the prescribed-field one (1e-10).
@@ -215,8 +284,8 @@ def test_two_way_single_particle_follows_the_prescribed_field_history(tmp_path):
     assert fp[0, 4] > 0.99
 
 
-@pytest.mark.parametrize("ncfd", [1, 2])
-def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
+@pytest.mark.parametrize("ncfd,scheme", [(1, "sequential"), (2, "sequential"), (2, "lagged")])
+def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd, scheme):
     # Spheres moving through fluid at rest in the closed periodic box, PIMPLE converged in each
     # step: the particles' momentum plus the fluid's rho_f sum(alpha_f U V) changes at every
     # exchange by exactly the logged pressure impulse on the particles' volume, to 1e-10 of the
@@ -225,9 +294,10 @@ def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd):
     # and no pressure force to the particles: that impulse, dt rho_f sum((1 - alpha_f) grad p V),
     # is the only momentum not conserved, and here it is 0.1 % of the total, so the check fails
     # if alpha_f were left out of any term. Euler in time: backward conserves
-    # 1.5 P^n+1 - 2 P^n + 0.5 P^n-1, not the momentum P of one time level.
+    # 1.5 P^n+1 - 2 P^n + 0.5 P^n-1, not the momentum P of one time level. The lagged scheme
+    # (samples one CFD step old) hands over the same interval impulses: it conserves as exactly.
     _, _, dat = run(tmp_path, STRADDLING, ncfd=ncfd, nsteps=500, velocity="velocity all set 0.5 0.2 0",
-                    pimple=CONVERGED, coupling="explicit", ddt="Euler")
+                    pimple=CONVERGED, coupling="explicit", ddt="Euler", scheme=scheme)
     p = thermo(tmp_path)
     P0 = p[0]
     n = 0

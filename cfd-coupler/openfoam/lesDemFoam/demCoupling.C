@@ -116,7 +116,8 @@ Foam::demCoupling::demCoupling
     ),
     implicit_(true),
     continuityCorrection_(true),
-    alphaMin_(0.05)
+    alphaMin_(0.05),
+    localSampling_(true)
 {
     IOdictionary props
     (
@@ -131,8 +132,34 @@ Foam::demCoupling::demCoupling
     implicit_ = coupling == "implicit";
     alphaMin_ = props.lookupOrDefault<scalar>("alphaMin", 0.05);
     continuityCorrection_ = props.lookupOrDefault<Switch>("continuityCorrection", true);
+    const word sampling = props.lookupOrDefault<word>("sampling", "local");
+    if (sampling != "local" && sampling != "full")
+    {
+        FatalIOErrorInFunction(props) << "sampling " << sampling
+            << " is not one of: local full" << exit(FatalIOError);
+    }
+    localSampling_ = sampling == "local";
+    if (localSampling_)
+    {
+        // The local vorticity is the Gauss linear gradient's (the pipe's); others need the whole field.
+        ITstream& is = mesh.gradScheme("curl(U)");
+        std::string scheme;
+        for (const token& tok : static_cast<const tokenList&>(is))
+        {
+            OStringStream os;
+            os << tok;
+            scheme += (scheme.empty() ? "" : " ") + os.str();
+        }
+        is.rewind();
+        if (scheme != "Gauss linear")
+        {
+            FatalIOErrorInFunction(props) << "sampling local computes the vorticity with the Gauss linear"
+                << " gradient, but system/fvSchemes gives curl(U) the gradient scheme " << scheme.c_str()
+                << ": use sampling full" << exit(FatalIOError);
+        }
+    }
     Info<< "demCouplingProperties: momentumCoupling " << coupling << "; alphaMin " << alphaMin_
-        << "; continuityCorrection " << Switch(continuityCorrection_) << nl << endl;
+        << "; continuityCorrection " << Switch(continuityCorrection_) << "; sampling " << sampling << nl << endl;
 
     // The case must be the DEM side's: its viscosity, and a mesh that fills the DEM box along the
     // periodic directions (the cyclic patches are the box's periodic faces).
@@ -168,7 +195,9 @@ Foam::demCoupling::demCoupling
         FatalErrorInFunction << "jkrflow coupling refused: " << error.c_str() << exit(FatalError);
     }
     Info<< "jkrflow coupling: CFD step " << setup_.steps_per_exchange*setup_.dt_dem << " s = "
-        << setup_.steps_per_exchange << " DEM steps, " << (setup_.two_way ? "two-way" : "one-way") << nl << endl;
+        << setup_.steps_per_exchange << " DEM steps, " << (setup_.two_way ? "two-way" : "one-way")
+        << (setup_.lagged ? ", lagged (the particles get the field before each step and move on while it steps)" : "")
+        << nl << endl;
 }
 
 
@@ -516,6 +545,24 @@ void Foam::demCoupling::buildPointWeights() const
         for (const scalar x : w[p]) wsum[p] += x;
     }
     syncTools::syncPointList(mesh_, wsum, plusEqOp<scalar>(), scalar(0));
+    // Local sampling: the points of coupled patches (each rank adds its part of their values),
+    // the point values (zero outside a sampling) and the marks it uses
+    std::vector<bool> coupled(P.size(), false);
+    forAll(patches, patchi)
+    {
+        if (!patches[patchi].coupled()) continue;
+        for (const label p : patches[patchi].meshPoints()) coupled[p] = true;
+    }
+    DynamicList<label> onCoupled;
+    forAll(P, p)
+    {
+        if (coupled[p]) onCoupled.append(p);
+    }
+    coupledPoints_.transfer(onCoupled);
+    pointU_.setSize(P.size(), Foam::vector::zero);
+    pointW_.setSize(P.size(), Foam::vector::zero);
+    pointNeeded_.setSize(P.size(), false);
+    cellSlot_.setSize(nCells, -1);
     pointFrom_.setSize(P.size());
     pointWeight_.setSize(P.size());
     forAll(P, p)
@@ -560,15 +607,142 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
 }
 
 
+namespace
+{
+
+// The vorticity 2 *skew(grad U) with the Gauss linear gradient at chosen cells and wall faces:
+// what fvc::curl(U) gives there with gradSchemes' default Gauss linear, the same face sums in the
+// same order (gaussGrad: owner +Sf U_f, neighbour -Sf U_f in face order, then / V; wall faces:
+// the owner's gradient with its normal part from the patch's snGrad), so the same numbers.
+class gaussVorticity
+{
+    const Foam::fvMesh& mesh_;
+    const Foam::volVectorField& U_;
+    Foam::List<Foam::vectorField> neighbour_;   // coupled patches: patchNeighbourField
+    Foam::List<Foam::vectorField> snGrad_;      // other patches: snGrad
+    Foam::labelList faces_;
+
+public:
+    gaussVorticity(const Foam::fvMesh& mesh, const Foam::volVectorField& U)
+    :
+        mesh_(mesh), U_(U), neighbour_(mesh.boundary().size()), snGrad_(mesh.boundary().size())
+    {
+        forAll(U.boundaryField(), patchi)
+        {
+            const Foam::fvPatchVectorField& pf = U.boundaryField()[patchi];
+            if (pf.coupled()) neighbour_[patchi] = pf.patchNeighbourField();
+            else if (pf.size()) snGrad_[patchi] = pf.snGrad();
+        }
+    }
+
+    Foam::tensor gradient(const Foam::label c)
+    {
+        using namespace Foam;
+        faces_ = mesh_.cells()[c];
+        Foam::sort(faces_);
+        const surfaceScalarField& lambda = mesh_.weights();
+        const labelUList& own = mesh_.owner();
+        const labelUList& nei = mesh_.neighbour();
+        tensor g(Zero);
+        for (const label f : faces_)
+        {
+            if (f < mesh_.nInternalFaces())
+            {
+                const Foam::vector Uf = lambda[f]*(U_[own[f]] - U_[nei[f]]) + U_[nei[f]];
+                const tensor SfUf = mesh_.Sf()[f]*Uf;
+                if (own[f] == c) g += SfUf;
+                else g -= SfUf;
+                continue;
+            }
+            const label patchi = mesh_.boundaryMesh().whichPatch(f);
+            const fvPatchVectorField& pf = U_.boundaryField()[patchi];
+            if (!pf.size()) continue;   // empty
+            const label i = f - mesh_.boundaryMesh()[patchi].start();
+            const scalar w = lambda.boundaryField()[patchi][i];
+            const Foam::vector Uf = pf.coupled() ? w*U_[c] + (1.0 - w)*neighbour_[patchi][i] : pf[i];
+            g += mesh_.Sf().boundaryField()[patchi][i]*Uf;
+        }
+        return g/mesh_.V()[c];
+    }
+
+    Foam::vector cell(const Foam::label c) { return 2.0*(*Foam::skew(gradient(c))); }
+
+    //- At face i of the non-coupled patch patchi
+    Foam::vector face(const Foam::label patchi, const Foam::label i)
+    {
+        using namespace Foam;
+        tensor g = gradient(mesh_.boundary()[patchi].faceCells()[i]);
+        const Foam::vector n = mesh_.Sf().boundaryField()[patchi][i]/mesh_.magSf().boundaryField()[patchi][i];
+        g += n*(snGrad_[patchi][i] - (n & g));
+        return 2.0*(*skew(g));
+    }
+};
+
+} // namespace
+
+
+template<class Evaluator>
+const Foam::vector& Foam::demCoupling::cellVorticity(Evaluator& vorticity, const label c) const
+{
+    if (cellSlot_[c] < 0)
+    {
+        cellSlot_[c] = cellW_.size();
+        cellW_.append(vorticity.cell(c));
+        cellsTouched_.append(c);
+    }
+    return cellW_[cellSlot_[c]];
+}
+
+
+template<class Evaluator>
+void Foam::demCoupling::localPointValues
+(
+    const volVectorField& U,
+    Evaluator& vorticity,
+    const std::vector<label>& needed
+) const
+{
+    // Each point's sources: its cells, or the wall faces for points on a wall.
+    const label nCells = mesh_.nCells();
+    const label nInternal = mesh_.nInternalFaces();
+    for (const label p : needed)
+    {
+        const labelList& from = pointFrom_[p];
+        const scalarList& w = pointWeight_[p];
+        Foam::vector su(Zero), sw(Zero);
+        forAll(from, k)
+        {
+            const label s = from[k];
+            if (s < nCells)
+            {
+                su += w[k]*U[s];
+                sw += w[k]*cellVorticity(vorticity, s);
+                continue;
+            }
+            const label patchi = mesh_.boundaryMesh().whichPatch(nInternal + s - nCells);
+            const label i = nInternal + s - nCells - mesh_.boundaryMesh()[patchi].start();
+            su += w[k]*U.boundaryField()[patchi][i];
+            sw += w[k]*vorticity.face(patchi, i);
+        }
+        pointU_[p] = su;
+        pointW_[p] = sw;
+    }
+    // Every coupled copy of a point gets the sum of all: each rank has summed all its coupled
+    // points (they are always in `needed`), whether or not its own particles use them.
+    syncTools::syncPointList(mesh_, pointU_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
+    syncTools::syncPointList(mesh_, pointW_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
+}
+
+
 void Foam::demCoupling::send(const volVectorField& U)
 {
     const double t0 = MPI_Wtime();
-    // Point values on every rank first: they communicate (syncTools).
-    const volVectorField vorticity(fvc::curl(U));
-    const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
-    const vectorField& pU = tpU(), &pW = tpW();
+    if (pointFrom_.size() != mesh_.nPoints()) buildPointWeights();
     const int W = cpl::particle_width, S = cpl::sample_width;
-    std::vector<double> out(std::size_t(cells_.size())*S, 0.0);
+    // Each particle's tet (the cell centre and three vertices) and its weights
+    const label n = cells_.size();
+    std::vector<scalar> w4(std::size_t(4)*n, 0.0);
+    std::vector<label> v3(std::size_t(3)*n, -1);
     forAll(cells_, k)
     {
         const label c = cells_[k];
@@ -581,11 +755,12 @@ void Foam::demCoupling::send(const volVectorField& U)
             const double L = setup_.hi[d] - setup_.lo[d];
             x[d] -= L*std::floor((x[d] - setup_.lo[d])/L);
         }
-        scalar w4[4];
-        label v[3];
-        planes_.tetWeights(x, c, w4, v);   // the tet and weights, once for both fields
-        const Foam::vector u = w4[0]*U[c] + w4[1]*pU[v[0]] + w4[2]*pU[v[1]] + w4[3]*pU[v[2]];
-        const Foam::vector w = w4[0]*vorticity[c] + w4[1]*pW[v[0]] + w4[2]*pW[v[1]] + w4[3]*pW[v[2]];
+        planes_.tetWeights(x, c, &w4[std::size_t(4)*k], &v3[std::size_t(3)*k]);
+    }
+
+    std::vector<double> out(std::size_t(n)*S, 0.0);
+    auto put = [&](const label k, const Foam::vector& u, const Foam::vector& w, const label c)
+    {
         double* s = &out[std::size_t(k)*S];
         s[cpl::s_found] = 1.0;
         for (int d = 0; d < 3; d++)
@@ -594,6 +769,68 @@ void Foam::demCoupling::send(const volVectorField& U)
             s[cpl::s_wx + d] = w[d];
         }
         s[cpl::s_alpha] = alpha_[c];
+    };
+    if (localSampling_)
+    {
+        // Point values at the tets' vertices and at every coupled point only, and the vorticity
+        // of the cells they read: the work scales with the particles, not with the mesh.
+        std::vector<label> needed;
+        needed.reserve(coupledPoints_.size() + v3.size());
+        auto need = [&](const label p)
+        {
+            if (pointNeeded_[p]) return;
+            pointNeeded_[p] = true;
+            needed.push_back(p);
+        };
+        for (const label p : coupledPoints_) need(p);
+        for (const label p : v3) if (p >= 0) need(p);
+        gaussVorticity vorticity(mesh_, U);
+        localPointValues(U, vorticity, needed);
+        forAll(cells_, k)
+        {
+            const label c = cells_[k];
+            if (c < 0) continue;
+            const scalar* w = &w4[std::size_t(4)*k];
+            const label* v = &v3[std::size_t(3)*k];
+            put
+            (
+                k,
+                w[0]*U[c] + w[1]*pointU_[v[0]] + w[2]*pointU_[v[1]] + w[3]*pointU_[v[2]],
+                w[0]*cellVorticity(vorticity, c) + w[1]*pointW_[v[0]] + w[2]*pointW_[v[1]] + w[3]*pointW_[v[2]],
+                c
+            );
+        }
+        // Back to zero for the next exchange (syncPointList sums whatever the fields hold)
+        for (const label p : needed)
+        {
+            pointNeeded_[p] = false;
+            pointU_[p] = Zero;
+            pointW_[p] = Zero;
+        }
+        for (const label c : cellsTouched_) cellSlot_[c] = -1;
+        cellsTouched_.clear();
+        cellW_.clear();
+    }
+    else
+    {
+        // The whole mesh's point values (they communicate: syncTools) and fvc::curl(U)
+        const volVectorField vorticity(fvc::curl(U));
+        const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
+        const vectorField& pU = tpU(), &pW = tpW();
+        forAll(cells_, k)
+        {
+            const label c = cells_[k];
+            if (c < 0) continue;
+            const scalar* w = &w4[std::size_t(4)*k];
+            const label* v = &v3[std::size_t(3)*k];
+            put
+            (
+                k,
+                w[0]*U[c] + w[1]*pU[v[0]] + w[2]*pU[v[1]] + w[3]*pU[v[2]],
+                w[0]*vorticity[c] + w[1]*pW[v[0]] + w[2]*pW[v[1]] + w[3]*pW[v[2]],
+                c
+            );
+        }
     }
     tSample_ += MPI_Wtime() - t0;
     session_.send_samples(out);

@@ -99,6 +99,24 @@ class demCoupling
     mutable List<scalarList> pointWeight_;
     void buildPointWeights() const;
 
+    //- Sampling (constant/demCouplingProperties, sampling): local, the point values only at the
+    //  particles' tet vertices and the coupled points, and the vorticity only at the cells they
+    //  read (the work scales with the particles); full, every point and fvc::curl(U) on the whole
+    //  mesh (the reference: the same numbers, tested)
+    bool localSampling_;
+    mutable labelList coupledPoints_;
+    mutable vectorField pointU_, pointW_;
+    mutable boolList pointNeeded_;
+    mutable labelList cellSlot_;
+    mutable DynamicList<Foam::vector> cellW_;
+    mutable DynamicList<label> cellsTouched_;
+    //- The vorticity of cell c, evaluated once per sampling
+    template<class Evaluator>
+    const Foam::vector& cellVorticity(Evaluator& vorticity, label c) const;
+    //- pointU_ and pointW_ at the points `needed` (which hold every coupled point), synchronised
+    template<class Evaluator>
+    void localPointValues(const volVectorField& U, Evaluator& vorticity, const std::vector<label>& needed) const;
+
 public:
 
     //- Check the setup (received by the caller) against this case and answer it; `error`: a

@@ -33,16 +33,41 @@ Description
 
 #include "jkrflow/coupler/intercomm.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <malloc.h>
 #include <memory>
 #include <regex>
 #include <sstream>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+namespace
+{
+
+// A field of a big mesh is tens of MB (a vector field of 2.45M cells: 59 MB). glibc serves each
+// block above 32 MB with its own mmap and unmaps it when freed, so every temporary field of every
+// step is page-faulted in and zeroed again by the kernel: on the paper's 4.9M-cell mesh, 2 ranks,
+// a step took 37-42 s instead of 9 (cfd-coupler/openfoam/README.md). Kept in the heap, never
+// trimmed and grown 256 MB at a time, the blocks are reused; the numbers are the same.
+// JKRFLOW_SYSTEM_MALLOC=1 keeps glibc's defaults (or whatever MALLOC_* variables say).
+void reuseHeapBlocks()
+{
+    const char* keep = std::getenv("JKRFLOW_SYSTEM_MALLOC");
+    if (keep && *keep && std::strcmp(keep, "0") != 0) return;
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    mallopt(M_TOP_PAD, 256 << 20);
+}
+
+} // namespace
+
 int main(int argc, char *argv[])
 {
+    reuseHeapBlocks();
+
     argList::addNote
     (
         "LES of the carrier flow of a jkrflow CFD-DEM run"
@@ -197,6 +222,10 @@ int main(int argc, char *argv[])
                         alphaHistory = true;
                     }
                 }
+                // Lagged scheme: the particles get the field they find now, before this step, and the
+                // DEM side runs its next interval while the fluid steps (one CFD step of lag).
+                const bool sendFirst = setup.lagged && advance;
+                if (sendFirst) coupling.send(U);
                 // jkrflow.dat's columns after demCoupling::log's: sum(ddt(alpha) V), p at pRefCell,
                 // the particles' source at U^n (3), CFD steps of this start, max K dt, the source
                 // at U^n+1 (3: what the momentum equation took)
@@ -244,7 +273,7 @@ int main(int argc, char *argv[])
                 const label refCell = p.needReference() ? pRefCell : -1;
                 extra[1] = returnReduce(refCell >= 0 && refCell < mesh.nCells() ? p[refCell] : 0.0, sumOp<scalar>());
                 extra[5] = steps;
-                coupling.send(U);
+                if (!sendFirst) coupling.send(U);
                 coupling.log(step, U, extra);
             }
             runTime.functionObjects().end();

@@ -49,7 +49,7 @@ struct Setup {
   std::int64_t step = 0;                 // the DEM step at the setup
   double time = 0.0;                     // the DEM time there
   std::int32_t restarted = 0;            // 1: the DEM side continues a coupled run from its restart
-  std::int32_t pad = 0;
+  std::int32_t lagged = 0;               // 1: the CFD side samples before its step (fix cfd/couple scheme lagged)
   double cfd_time = -1.0;                // then: the CFD time written with that restart
 };
 
