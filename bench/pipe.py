@@ -12,7 +12,7 @@ and projected to t+ = 100 (160 CFD steps per t+). Peak memory is the largest sum
 sizes of lmp and lesDemFoam seen during the runs.
 
     PYTHONPATH=python /usr/bin/python3 bench/pipe.py [--mesh demo|coarse|medium] [--dem N] [--cfd M]
-        [--exchanges A B] [--solvers fast|study] [--spinup T] [--keep DIR] [-o OUT]
+        [--exchanges A B] [--solvers fast|study] [--scheme sequential|lagged] [--spinup T] [--keep DIR] [-o OUT]
 
 The demo is spun up for T = 0.3 t+ on 2 CFD ranks first (single phase); the big meshes start
 from the perturbed mean profile (jkrflow.pipe_flow), T = 0 (a spin-up of them is hours). Writes
@@ -108,12 +108,12 @@ def reset(cfd, start):
                 shutil.rmtree(t)
 
 
-def coupled(case, exchanges, ndem, env, start):
+def coupled(case, exchanges, ndem, env, start, scheme="sequential"):
     """One coupled run of `exchanges` exchanges from the prepared field; returns its totals (s)."""
     reset(case / "cfd", start)
     tplus = exchanges / STEPS_PER_TPLUS
     cmd = lammps.command("pipe.in", {"plugin": os.environ["JKRFLOW_PLUGIN"], "solver": os.environ["JKRFLOW_LESDEMFOAM"],
-                                     "tplus": tplus}, nprocs=ndem)
+                                     "tplus": tplus, "scheme": scheme}, nprocs=ndem)
     t0 = time.time()
     proc = subprocess.run(cmd, cwd=case, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - t0
@@ -141,6 +141,8 @@ def main(argv=None):
                     help="the two runs' exchanges (default: demo 4 24, else 2 6)")
     ap.add_argument("--solvers", choices=sorted(pipe_case.SOLVERS), default="fast",
                     help="the CFD linear solver settings (pipe_case.SOLVERS; default fast)")
+    ap.add_argument("--scheme", choices=("sequential", "lagged"), default="sequential",
+                    help="fix cfd/couple's coupling scheme (default sequential, the paper's)")
     ap.add_argument("--spinup", type=float, help="single-phase spin-up t+ before the runs (demo 0.3, else 0)")
     ap.add_argument("--keep", type=pathlib.Path, help="build the case in DIR/MESH and keep it; a later run with the "
                     "same --cfd and --solvers reuses it (default: a temporary folder)")
@@ -172,7 +174,7 @@ def main(argv=None):
     start = marker.read_text().split()[0]
     runs = {}
     for n in (A, B):
-        runs[n] = coupled(case, n, a.dem, env, start)
+        runs[n] = coupled(case, n, a.dem, env, start, a.scheme)
         print(f"  {n} exchanges: loop {runs[n]['loop']:.1f} s (wall {runs[n]['wall']:.0f} s)", flush=True)
     mem.stop.set()
     mem.join()
@@ -189,9 +191,9 @@ def main(argv=None):
         f"machine's {os.cpu_count()} cores)\n\n"
         f"{mesh.cells} cells, {p['n_p']} particles; from runs of {A} and {B} exchanges ({steps} DEM steps + 1 CFD step "
         f"each) from the same field, the difference divided by {B - A}; spin-up t+ {spinup}; CFD solvers "
-        f"'{a.solvers}'.\n"
+        f"'{a.solvers}'; scheme {a.scheme}.\n"
         f"`PYTHONPATH=python /usr/bin/python3 bench/pipe.py --mesh {a.mesh} --dem {a.dem} --cfd {a.cfd} "
-        f"--exchanges {A} {B} --solvers {a.solvers}`\n\n"
+        f"--exchanges {A} {B} --solvers {a.solvers}" + (" --scheme lagged" if a.scheme == "lagged" else "") + "`\n\n"
         "| per | total | DEM steps | CFD solve | coupling |\n|---|---|---|---|---|\n"
         f"| interval [s] | {d['loop']:.2f} | {dem:.2f} | {d['solve']:.2f} | {coupling:.2f} |\n"
         f"| t+ [s] | {per_tplus['total']:.0f} | {per_tplus['DEM']:.0f} | {per_tplus['CFD']:.0f} | {per_tplus['coupling']:.0f} |\n\n"
@@ -202,11 +204,14 @@ def main(argv=None):
         f"other CFD-side work and messages {msgs:.3f} s; the DEM side waits {d['wait'] / d['loop'] * 100:.0f} % of the interval, the CFD side "
         f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
         f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
-        f"{time.time() - t0:.0f} s.\n")
-    name = a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}_{a.solvers}.md"
+        f"{time.time() - t0:.0f} s.\n"
+        + ("Scheme lagged: the DEM steps and the CFD step overlap, so the split by phase does not add up (only the "
+           "total is the cost).\n" if a.scheme == "lagged" else ""))
+    tag = f"pipe_{a.mesh}_{a.dem}x{a.cfd}_{a.solvers}" + ("_lagged" if a.scheme == "lagged" else "")
+    name = a.out / f"{tag}.md"
     name.write_text(text)
-    (a.out / f"pipe_{a.mesh}_{a.dem}x{a.cfd}_{a.solvers}.json").write_text(json.dumps(
-        {"mesh": a.mesh, "solvers": a.solvers, "cells": mesh.cells, "particles": p["n_p"], "dem_ranks": a.dem, "cfd_ranks": a.cfd,
+    (a.out / f"{tag}.json").write_text(json.dumps(
+        {"mesh": a.mesh, "solvers": a.solvers, "scheme": a.scheme, "cells": mesh.cells, "particles": p["n_p"], "dem_ranks": a.dem, "cfd_ranks": a.cfd,
          "exchanges": [A, B], "runs": runs, "per_interval": d, "per_tplus": per_tplus, "days_to_tplus_100": days,
          "peak_memory_bytes": mem.peak}, indent=1) + "\n")
     print(text)

@@ -221,14 +221,13 @@ def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
     assert np.abs(s_full[:, 4:7]).max() > 100.0   # a vorticity to compare (1/s: the wall's shear)
 
 
-def test_local_sampling_refuses_a_gradient_scheme_it_does_not_compute(tmp_path):
-    # sampling local evaluates the Gauss linear gradient: another curl(U) scheme is an error
-    # naming it and the way out, not a silently different vorticity.
-    with pytest.raises(RuntimeError) as err:
-        run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], U=(1, 0, 0), nsteps=20, forces=ALL_FORCES,
-            grad="leastSquares")
-    msg = str(err.value)
-    assert "curl(U) the gradient scheme leastSquares" in msg and "use sampling full" in msg
+def test_local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme(tmp_path):
+    # sampling local evaluates the Gauss linear gradient: with another curl(U) scheme the solver
+    # samples the whole mesh instead, with a warning naming the scheme, and says so.
+    out, _, _ = run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], U=(1, 0, 0), nsteps=20, forces=ALL_FORCES,
+                    grad="leastSquares")
+    assert "curl(U) the gradient scheme leastSquares" in out and "sampling the whole mesh" in out
+    assert "sampling full" in out
 
 
 def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
@@ -249,6 +248,24 @@ def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
     lag, s90, s100 = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("lagged", "seq90", "seq100"))
     np.testing.assert_allclose(lag, s90, rtol=1e-14, atol=1e-14)
     assert np.abs(s100[:, 1] - s90[:, 1]).max() > 1e-4 * np.abs(s90[:, 1]).max()
+
+
+def test_lagged_sample_at_a_second_run_start_is_the_field_before_the_last_step(tmp_path):
+    # A LAMMPS run after another starts with a sample (no fluid step). Lagged, it must be the
+    # field the unsplit run's interval gets, the one before the last step: after run 50 (5 CFD
+    # steps) the start of the next run samples the field of CFD step 4, which the sequential scheme
+    # gives at step 40 (1e-14), not that of step 5. The flow of the lagged test above.
+    spheres = [(2.5e-4, 3e-5, 5e-4, 1e-4), (7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (5e-4, 5e-4, 5e-4, 1e-4)]
+    sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
+        " modify sort id format float %.17g\n"
+    kw = dict(U=(1, 0, 0), two_way="no", channel=True, les=True,
+              forces="drag none lift_shear no lift_rotation no torque no")
+    run(tmp_path / "lagged", spheres, nsteps=50, scheme="lagged", extra="run 0\n" + sample, **kw)
+    run(tmp_path / "seq40", spheres, nsteps=40, extra=sample, **kw)
+    run(tmp_path / "seq50", spheres, nsteps=50, extra=sample, **kw)
+    lag, s40, s50 = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("lagged", "seq40", "seq50"))
+    np.testing.assert_allclose(lag, s40, rtol=1e-14, atol=1e-14)
+    assert np.abs(s50[:, 1] - s40[:, 1]).max() > 1e-4 * np.abs(s40[:, 1]).max()
 
 
 def test_unknown_coupling_scheme_is_an_error_naming_it(tmp_path):

@@ -139,9 +139,12 @@ Foam::demCoupling::demCoupling
             << " is not one of: local full" << exit(FatalIOError);
     }
     localSampling_ = sampling == "local";
+    std::string whyFull;
     if (localSampling_)
     {
-        // The local vorticity is the Gauss linear gradient's (the pipe's); others need the whole field.
+        // The local vorticity is the Gauss linear gradient's, with the wall correction of a plain
+        // (extrapolated) boundary gradient: the pipe's. Another scheme, or a constraint patch
+        // (symmetry, wedge: their gradient is transformed first), takes the whole-mesh path.
         ITstream& is = mesh.gradScheme("curl(U)");
         std::string scheme;
         for (const token& tok : static_cast<const tokenList&>(is))
@@ -153,13 +156,27 @@ Foam::demCoupling::demCoupling
         is.rewind();
         if (scheme != "Gauss linear")
         {
-            FatalIOErrorInFunction(props) << "sampling local computes the vorticity with the Gauss linear"
-                << " gradient, but system/fvSchemes gives curl(U) the gradient scheme " << scheme.c_str()
-                << ": use sampling full" << exit(FatalIOError);
+            whyFull = "system/fvSchemes gives curl(U) the gradient scheme " + scheme
+                + " (local sampling computes Gauss linear)";
+        }
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            if (whyFull.empty() && !pp.coupled() && !isA<emptyPolyPatch>(pp) && polyPatch::constraintType(pp.type()))
+            {
+                whyFull = "patch " + pp.name() + " is of the constraint type " + pp.type()
+                    + " (local sampling handles walls, patches and coupled patches)";
+            }
         }
     }
+    if (!whyFull.empty())
+    {
+        localSampling_ = false;
+        WarningInFunction << "sampling local: " << whyFull.c_str() << ": sampling the whole mesh (sampling full)"
+            << endl;
+    }
     Info<< "demCouplingProperties: momentumCoupling " << coupling << "; alphaMin " << alphaMin_
-        << "; continuityCorrection " << Switch(continuityCorrection_) << "; sampling " << sampling << nl << endl;
+        << "; continuityCorrection " << Switch(continuityCorrection_) << "; sampling "
+        << (localSampling_ ? "local" : "full") << nl << endl;
 
     // The case must be the DEM side's: its viscosity, and a mesh that fills the DEM box along the
     // periodic directions (the cyclic patches are the box's periodic faces).
@@ -773,7 +790,8 @@ void Foam::demCoupling::send(const volVectorField& U)
     if (localSampling_)
     {
         // Point values at the tets' vertices and at every coupled point only, and the vorticity
-        // of the cells they read: the work scales with the particles, not with the mesh.
+        // of the cells they read: the work scales with the particles and the coupled points, not
+        // with the mesh.
         std::vector<label> needed;
         needed.reserve(coupledPoints_.size() + v3.size());
         auto need = [&](const label p)

@@ -273,7 +273,21 @@ int main(int argc, char *argv[])
                 const label refCell = p.needReference() ? pRefCell : -1;
                 extra[1] = returnReduce(refCell >= 0 && refCell < mesh.nCells() ? p[refCell] : 0.0, sumOp<scalar>());
                 extra[5] = steps;
-                if (!sendFirst) coupling.send(U);
+                if (!sendFirst)
+                {
+                    // Lagged, an interval's field is the one before the last step, also for a sample
+                    // between steps (a LAMMPS run after another, or from a restart file, with U's old
+                    // level read back): a split or continued run gets what the unsplit one did.
+                    const bool previous = setup.lagged && (steps > 0 || (setup.restarted && U.nOldTimes() > 0));
+                    if (setup.lagged && setup.restarted && steps == 0 && !previous)
+                    {
+                        WarningInFunction
+                            << "scheme lagged: the restart time has no old level of U (U_0; the ddt scheme keeps"
+                            << " none): the first interval sees the field of the restart time, not the one before"
+                            << " (the continued run differs from the unsplit one by one CFD step of lag)" << endl;
+                    }
+                    coupling.send(previous ? U.oldTime() : U);
+                }
                 coupling.log(step, U, extra);
             }
             runTime.functionObjects().end();

@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace jkrflow {
@@ -52,6 +53,9 @@ struct Setup {
   std::int32_t lagged = 0;               // 1: the CFD side samples before its step (fix cfd/couple scheme lagged)
   double cfd_time = -1.0;                // then: the CFD time written with that restart
 };
+// Sent as bytes: plain data of a fixed layout (a change of it is a protocol_version change).
+static_assert(std::is_trivially_copyable<Setup>::value, "Setup is sent as bytes");
+static_assert(sizeof(Setup) == 144, "Setup's layout changed: bump protocol_version and update this size");
 
 /// The CFD side's answer to write and stop: the time (and its DEM step) now on disk.
 struct Ack {
