@@ -744,8 +744,8 @@ void Foam::demCoupling::localPointValues
         pointU_[p] = su;
         pointW_[p] = sw;
     }
-    // Every coupled copy of a point gets the sum of all: each rank has summed all its coupled
-    // points (they are always in `needed`), whether or not its own particles use them.
+    // Every coupled copy of a point gets the sum of all: each rank has summed its part of every
+    // coupled point that any rank needs (the others stay zero and unused).
     syncTools::syncPointList(mesh_, pointU_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
     syncTools::syncPointList(mesh_, pointW_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
 }
@@ -789,19 +789,25 @@ void Foam::demCoupling::send(const volVectorField& U)
     };
     if (localSampling_)
     {
-        // Point values at the tets' vertices and at every coupled point only, and the vorticity
-        // of the cells they read: the work scales with the particles and the coupled points, not
-        // with the mesh.
+        // Point values at the tets' vertices only, and the vorticity of the cells they read: the
+        // work scales with the particles, not with the mesh. A coupled point's value is the sum
+        // of every copy's part, so a coupled point that any rank needs is needed on all of them:
+        // the marks are synchronised first (an or over the coupled points).
         std::vector<label> needed;
-        needed.reserve(coupledPoints_.size() + v3.size());
-        auto need = [&](const label p)
+        needed.reserve(v3.size());
+        for (const label p : v3)
         {
-            if (pointNeeded_[p]) return;
+            if (p < 0 || pointNeeded_[p]) continue;
             pointNeeded_[p] = true;
             needed.push_back(p);
-        };
-        for (const label p : coupledPoints_) need(p);
-        for (const label p : v3) if (p >= 0) need(p);
+        }
+        std::vector<char> mine(coupledPoints_.size());
+        forAll(coupledPoints_, i) mine[i] = pointNeeded_[coupledPoints_[i]];
+        syncTools::syncPointList(mesh_, pointNeeded_, orEqOp<bool>(), false);
+        forAll(coupledPoints_, i)
+        {
+            if (pointNeeded_[coupledPoints_[i]] && !mine[i]) needed.push_back(coupledPoints_[i]);
+        }
         gaussVorticity vorticity(mesh_, U);
         localPointValues(U, vorticity, needed);
         forAll(cells_, k)

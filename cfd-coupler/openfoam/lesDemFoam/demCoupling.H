@@ -113,7 +113,8 @@ class demCoupling
     //- The vorticity of cell c, evaluated once per sampling
     template<class Evaluator>
     const Foam::vector& cellVorticity(Evaluator& vorticity, label c) const;
-    //- pointU_ and pointW_ at the points `needed` (which hold every coupled point), synchronised
+    //- pointU_ and pointW_ at the points `needed` (which hold every coupled point any rank
+    //  needs), synchronised
     template<class Evaluator>
     void localPointValues(const volVectorField& U, Evaluator& vorticity, const std::vector<label>& needed) const;
 
