@@ -61,17 +61,19 @@ PRESCRIBED = ("fix ff all fluid/force rho 1.2 mu 1.8e-5 field uniform 1.0 0 0 dr
               "lift_rotation no torque no")
 
 
-def to_channel(case):
-    # Walls at y = 0 and 1 mm instead of the y cyclics (a channel, periodic in x and z).
+def to_channel(case, kind="wall"):
+    # Walls (or symmetry planes: kind symmetryPlane) at y = 0 and 1 mm instead of the y cyclics (a
+    # channel, periodic in x and z).
     bm = case / "system" / "blockMeshDict"
     t = bm.read_text()
-    t = t.replace("ylo { type cyclic; neighbourPatch yhi; faces ((0 1 5 4)); }", "ylo { type wall; faces ((0 1 5 4)); }")
-    t = t.replace("yhi { type cyclic; neighbourPatch ylo; faces ((3 7 6 2)); }", "yhi { type wall; faces ((3 7 6 2)); }")
+    t = t.replace("ylo { type cyclic; neighbourPatch yhi; faces ((0 1 5 4)); }", f"ylo {{ type {kind}; faces ((0 1 5 4)); }}")
+    t = t.replace("yhi { type cyclic; neighbourPatch ylo; faces ((3 7 6 2)); }", f"yhi {{ type {kind}; faces ((3 7 6 2)); }}")
     bm.write_text(t)
     for name, wall in (("U", "noSlip"), ("p", "zeroGradient")):
         f = case / "0" / name
+        bc = wall if kind == "wall" else kind
         f.write_text(f.read_text().replace('boundaryField   { ".*" { type cyclic; } }',
-                                           f'boundaryField   {{ "y.*" {{ type {wall}; }} "(x|z).*" {{ type cyclic; }} }}'))
+                                           f'boundaryField   {{ "y.*" {{ type {bc}; }} "(x|z).*" {{ type cyclic; }} }}'))
 
 
 # PIMPLE iterated to convergence within each step: the momentum budget is then exact to round-off
@@ -102,7 +104,7 @@ def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple
     if grad:
         fv.write_text(re.sub(r"gradSchemes\s*\{[^}]*\}", f"gradSchemes {{ default {grad}; }}", fv.read_text()))
     if channel:
-        to_channel(case)
+        to_channel(case, channel if isinstance(channel, str) else "wall")
     if pimple:
         fs = case / "system" / "fvSolution"
         fs.write_text(re.sub(r"PIMPLE\s*\{[^}]*\}", pimple, fs.read_text()))
@@ -111,8 +113,9 @@ def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple
         tp.write_text(tp.read_text().replace("simulationType  laminar;\n", WALE))
         if nut:
             # zeroGradient at walls, as the pipe case has it
+            nut_y = channel if isinstance(channel, str) else "zeroGradient"
             (case / "0" / "nut").write_text(NUT if not channel else NUT.replace(
-                '".*" { type cyclic; }', '"y.*" { type zeroGradient; } "(x|z).*" { type cyclic; }'))
+                '".*" { type cyclic; }', f'"y.*" {{ type {nut_y}; }} "(x|z).*" {{ type cyclic; }}'))
     (case / "constant" / "demCouplingProperties").write_text(
         'FoamFile { version 2.0; format ascii; class dictionary; object demCouplingProperties; }\n'
         f"momentumCoupling {coupling};\n{props}")
@@ -214,7 +217,8 @@ def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
         " modify sort id format float %.17g\n"
     out_local, local, _ = run(tmp_path / "local", spheres, extra=sample, **kw)
     out_full, full, _ = run(tmp_path / "full", spheres, props="sampling full;\n", extra=sample, **kw)
-    assert "sampling local" in out_local and "sampling full" in out_full
+    assert "; sampling local" in out_local and "sampling the whole mesh" not in out_local   # local did run
+    assert "; sampling full" in out_full
     s_local, s_full = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("local", "full"))
     np.testing.assert_allclose(s_local, s_full, rtol=1e-13, atol=1e-13 * np.abs(s_full[:, 4:7]).max())
     np.testing.assert_allclose(local[:, 1:7], full[:, 1:7], rtol=1e-13, atol=1e-18)
@@ -223,11 +227,29 @@ def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
 
 def test_local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme(tmp_path):
     # sampling local evaluates the Gauss linear gradient: with another curl(U) scheme the solver
-    # samples the whole mesh instead, with a warning naming the scheme, and says so.
-    out, _, _ = run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], U=(1, 0, 0), nsteps=20, forces=ALL_FORCES,
-                    grad="leastSquares")
+    # samples the whole mesh instead, with a warning naming the scheme, and gives what sampling
+    # full gives (bit for bit) in a WALE channel, where the vorticity is not zero.
+    spheres = [(2.5e-4, 3e-5, 5e-4, 1e-4), (5e-4, 5e-4, 5e-4, 1e-4)]
+    sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
+        " modify sort id format float %.17g\n"
+    kw = dict(U=(1, 0, 0), nsteps=20, forces=ALL_FORCES, grad="leastSquares", channel=True, les=True, extra=sample)
+    out, _, _ = run(tmp_path / "default", spheres, **kw)
     assert "curl(U) the gradient scheme leastSquares" in out and "sampling the whole mesh" in out
-    assert "sampling full" in out
+    assert "; sampling full" in out
+    out_full, _, _ = run(tmp_path / "full", spheres, props="sampling full;\n", **kw)
+    assert "sampling the whole mesh" not in out_full
+    fallback, full = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("default", "full"))
+    np.testing.assert_array_equal(fallback, full)
+    assert np.abs(full[:, 4:7]).max() > 100.0
+
+
+def test_local_sampling_falls_back_to_the_whole_mesh_at_constraint_patches(tmp_path):
+    # At a symmetry plane (or a wedge) the boundary gradient is transformed before its normal
+    # part is corrected, which the local vorticity does not do: the whole mesh is sampled, with
+    # a warning naming the patch.
+    out, _, _ = run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], U=(1, 0, 0), nsteps=20, forces=ALL_FORCES,
+                    channel="symmetryPlane", les=True)
+    assert "patch ylo is of the constraint type symmetryPlane" in out and "; sampling full" in out
 
 
 def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):

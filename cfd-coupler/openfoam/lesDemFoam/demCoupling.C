@@ -837,8 +837,9 @@ void Foam::demCoupling::send(const volVectorField& U)
     }
     else
     {
-        // The whole mesh's point values (they communicate: syncTools) and fvc::curl(U)
-        const volVectorField vorticity(fvc::curl(U));
+        // The whole mesh's point values (they communicate: syncTools) and fvc::curl(U), its
+        // gradient scheme looked up as curl(U) also when U is U's old level (U_0, lagged)
+        const volVectorField vorticity(2.0*(*skew(fvc::grad(U, "curl(U)"))));
         const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
         const vectorField& pU = tpU(), &pW = tpW();
         forAll(cells_, k)

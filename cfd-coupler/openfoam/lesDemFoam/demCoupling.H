@@ -100,7 +100,7 @@ class demCoupling
     void buildPointWeights() const;
 
     //- Sampling (constant/demCouplingProperties, sampling): local, the point values only at the
-    //  particles' tet vertices and the coupled points, and the vorticity only at the cells they
+    //  particles' tet vertices (and the coupled points some rank needs), and the vorticity only at the cells they
     //  read (the work scales with the particles); full, every point and fvc::curl(U) on the whole
     //  mesh (the reference: the same numbers, tested)
     bool localSampling_;

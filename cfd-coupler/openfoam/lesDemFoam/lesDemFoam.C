@@ -157,6 +157,7 @@ int main(int argc, char *argv[])
         label steps = 0;
         scalar CoWarned = 0;
         label lastWritten = -1;   // the time index last written
+        bool laggedWarned = false;
 
         Info<< "\nStarting the coupled time loop\n" << endl;
         // The loop does not go through Time::run(), which drives the function objects (field
@@ -279,10 +280,11 @@ int main(int argc, char *argv[])
                     // between steps (a LAMMPS run after another, or from a restart file, with U's old
                     // level read back): a split or continued run gets what the unsplit one did.
                     const bool previous = setup.lagged && (steps > 0 || (setup.restarted && U.nOldTimes() > 0));
-                    if (setup.lagged && setup.restarted && steps == 0 && !previous)
+                    if (setup.lagged && setup.restarted && steps == 0 && !previous && !laggedWarned)
                     {
+                        laggedWarned = true;
                         WarningInFunction
-                            << "scheme lagged: the restart time has no old level of U (U_0; the ddt scheme keeps"
+                            << "scheme lagged: no U_0 (U's old level) in the restart time's folder (Euler keeps"
                             << " none): the first interval sees the field of the restart time, not the one before"
                             << " (the continued run differs from the unsplit one by one CFD step of lag)" << endl;
                     }
