@@ -60,12 +60,24 @@ def test_tiny_matrix_writes_the_table_and_resumes(tmp_path):
     second = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ))
     assert second.returncode == 0 and "2 cases, 2 done (skipped), 0 to run" in second.stdout
     assert (out / "summaries" / "lust_wale.json").stat().st_mtime_ns == stamp
-    # --restat recomputes the statistics from the run folders: the same numbers again
+    # --restat recomputes the statistics from the run folders: the same numbers again (to 1e-12:
+    # numpy's sums may round the last bit differently with the arrays' alignment; seen once in CI)
     before = json.loads((out / "summaries" / "lust_wale.json").read_text())
     third = subprocess.run(cmd + ["--restat"], capture_output=True, text=True, env=dict(os.environ))
     assert third.returncode == 0 and "lust_wale: statistics recomputed" in third.stdout, third.stdout + third.stderr
     after = json.loads((out / "summaries" / "lust_wale.json").read_text())
-    assert after["stats"] == before["stats"] and len(after["stats"]["re_tau_halves"]) == 2
+    assert same_numbers(after["stats"], before["stats"]) and len(after["stats"]["re_tau_halves"]) == 2
+
+
+def same_numbers(a, b, rel=1e-12):
+    """a equals b, floats to `rel` relative (nested dicts and lists)."""
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() == b.keys() and all(same_numbers(a[k], b[k], rel) for k in a)
+    if isinstance(a, list):
+        return isinstance(b, list) and len(a) == len(b) and all(same_numbers(x, y, rel) for x, y in zip(a, b))
+    if isinstance(a, float) or isinstance(b, float):
+        return a == pytest.approx(b, rel=rel, abs=0)
+    return a == b
 
 
 def _summary(name, cells, re_tau_factor, u_factor, seconds, courant=0.4, series="mesh"):
