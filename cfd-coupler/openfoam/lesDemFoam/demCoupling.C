@@ -775,25 +775,16 @@ void Foam::demCoupling::send(const volVectorField& U)
         planes_.tetWeights(x, c, &w4[std::size_t(4)*k], &v3[std::size_t(3)*k]);
     }
 
-    std::vector<double> out(std::size_t(n)*S, 0.0);
-    auto put = [&](const label k, const Foam::vector& u, const Foam::vector& w, const label c)
-    {
-        double* s = &out[std::size_t(k)*S];
-        s[cpl::s_found] = 1.0;
-        for (int d = 0; d < 3; d++)
-        {
-            s[cpl::s_ux + d] = u[d];
-            s[cpl::s_wx + d] = w[d];
-        }
-        s[cpl::s_alpha] = alpha_[c];
-    };
+    // The vorticity of each particle's cell, and the point values its tet reads
+    std::vector<Foam::vector> cellW(n, Foam::vector::zero);
+    std::vector<label> needed;
+    tmp<vectorField> tpU, tpW;   // sampling full: the whole mesh's
     if (localSampling_)
     {
         // Point values at the tets' vertices only, and the vorticity of the cells they read: the
         // work scales with the particles, not with the mesh. A coupled point's value is the sum
         // of every copy's part, so a coupled point that any rank needs is needed on all of them:
         // the marks are synchronised first (an or over the coupled points).
-        std::vector<label> needed;
         needed.reserve(v3.size());
         for (const label p : v3)
         {
@@ -812,18 +803,43 @@ void Foam::demCoupling::send(const volVectorField& U)
         localPointValues(U, vorticity, needed);
         forAll(cells_, k)
         {
-            const label c = cells_[k];
-            if (c < 0) continue;
-            const scalar* w = &w4[std::size_t(4)*k];
-            const label* v = &v3[std::size_t(3)*k];
-            put
-            (
-                k,
-                w[0]*U[c] + w[1]*pointU_[v[0]] + w[2]*pointU_[v[1]] + w[3]*pointU_[v[2]],
-                w[0]*cellVorticity(vorticity, c) + w[1]*pointW_[v[0]] + w[2]*pointW_[v[1]] + w[3]*pointW_[v[2]],
-                c
-            );
+            if (cells_[k] >= 0) cellW[k] = cellVorticity(vorticity, cells_[k]);
         }
+    }
+    else
+    {
+        // The whole mesh's point values (they communicate: syncTools) and fvc::curl(U), its
+        // gradient scheme looked up as curl(U) also when U is U's old level (U_0, lagged)
+        const volVectorField vorticity(2.0*(*skew(fvc::grad(U, "curl(U)"))));
+        tpU = pointValues(U);
+        tpW = pointValues(vorticity);
+        forAll(cells_, k)
+        {
+            if (cells_[k] >= 0) cellW[k] = vorticity[cells_[k]];
+        }
+    }
+    const vectorField& pU = localSampling_ ? pointU_ : tpU();
+    const vectorField& pW = localSampling_ ? pointW_ : tpW();
+    std::vector<double> out(std::size_t(n)*S, 0.0);
+    forAll(cells_, k)
+    {
+        const label c = cells_[k];
+        if (c < 0) continue;
+        const scalar* w = &w4[std::size_t(4)*k];
+        const label* v = &v3[std::size_t(3)*k];
+        const Foam::vector u = w[0]*U[c] + w[1]*pU[v[0]] + w[2]*pU[v[1]] + w[3]*pU[v[2]];
+        const Foam::vector om = w[0]*cellW[k] + w[1]*pW[v[0]] + w[2]*pW[v[1]] + w[3]*pW[v[2]];
+        double* s = &out[std::size_t(k)*S];
+        s[cpl::s_found] = 1.0;
+        for (int d = 0; d < 3; d++)
+        {
+            s[cpl::s_ux + d] = u[d];
+            s[cpl::s_wx + d] = om[d];
+        }
+        s[cpl::s_alpha] = alpha_[c];
+    }
+    if (localSampling_)
+    {
         // Back to zero for the next exchange (syncPointList sums whatever the fields hold)
         for (const label p : needed)
         {
@@ -834,28 +850,6 @@ void Foam::demCoupling::send(const volVectorField& U)
         for (const label c : cellsTouched_) cellSlot_[c] = -1;
         cellsTouched_.clear();
         cellW_.clear();
-    }
-    else
-    {
-        // The whole mesh's point values (they communicate: syncTools) and fvc::curl(U), its
-        // gradient scheme looked up as curl(U) also when U is U's old level (U_0, lagged)
-        const volVectorField vorticity(2.0*(*skew(fvc::grad(U, "curl(U)"))));
-        const tmp<vectorField> tpU = pointValues(U), tpW = pointValues(vorticity);
-        const vectorField& pU = tpU(), &pW = tpW();
-        forAll(cells_, k)
-        {
-            const label c = cells_[k];
-            if (c < 0) continue;
-            const scalar* w = &w4[std::size_t(4)*k];
-            const label* v = &v3[std::size_t(3)*k];
-            put
-            (
-                k,
-                w[0]*U[c] + w[1]*pU[v[0]] + w[2]*pU[v[1]] + w[3]*pU[v[2]],
-                w[0]*vorticity[c] + w[1]*pW[v[0]] + w[2]*pW[v[1]] + w[3]*pW[v[2]],
-                c
-            );
-        }
     }
     tSample_ += MPI_Wtime() - t0;
     session_.send_samples(out);
