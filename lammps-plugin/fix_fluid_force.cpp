@@ -28,6 +28,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -222,7 +223,7 @@ void FixFluidForce::check_time_step()
   const double *radius = atom->radius, *rmass = atom->rmass;
   double tmin = HUGE_VAL;
   double factor = 1.0;   // drag relative to Stokes at zero slip
-  if (drag_law == BSO) factor = prescribed ? alpha_prescribed * alpha_prescribed * bso_prescribed.F0 : 1.0;
+  if (drag_law == BSO) factor = prescribed ? alpha_prescribed * alpha_prescribed * bso_prescribed.L0 : 1.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double d = 2.0 * radius[i];
@@ -282,10 +283,10 @@ void FixFluidForce::post_force(int)
 {
   computed = true;
   switch (drag_law) {
-    case NONE: eval<NONE>(); break;
-    case STOKES: eval<STOKES>(); break;
-    case SCHILLER_NAUMANN: eval<SCHILLER_NAUMANN>(); break;
-    default: eval<BSO>(); break;
+    case NONE: eval_drag<NONE>(); break;
+    case STOKES: eval_drag<STOKES>(); break;
+    case SCHILLER_NAUMANN: eval_drag<SCHILLER_NAUMANN>(); break;
+    default: eval_drag<BSO>(); break;
   }
   if (!in_setup) nsum++;
   // The largest Re_p since the last check against the lift fits' bound: one reduction every
@@ -305,71 +306,89 @@ void FixFluidForce::post_force(int)
   }
 }
 
-template <int DRAG> void FixFluidForce::eval()
+// One loop per combination of drag law, sample source, lift/torque on or off and step or setup:
+// the branches that do not vary within a step are resolved at compile time, so the loop body a
+// coupled run executes holds only its own work (fewer instructions and spills, more iterations in
+// flight).
+template <int DRAG, bool SRC, bool LIFT> void FixFluidForce::eval_in()
+{
+  if (in_setup) eval<DRAG, SRC, LIFT, false>();
+  else eval<DRAG, SRC, LIFT, true>();
+}
+
+template <int DRAG> void FixFluidForce::eval_drag()
+{
+  const bool any_lift = lift_shear || lift_rotation || fluid_torque;
+  if (prescribed) any_lift ? eval_in<DRAG, false, true>() : eval_in<DRAG, false, false>();
+  else any_lift ? eval_in<DRAG, true, true>() : eval_in<DRAG, true, false>();
+}
+
+template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  double **src = prescribed ? nullptr : source->array_atom;
+  double **src = SRC ? source->array_atom : nullptr;
+  double **out = array_atom, **sum = fsum;
   const double three_pi_mu = 3.0 * jkrflow::lift::pi * mu;
-  double tot[3] = {0.0, 0.0, 0.0}, w2max = 0.0, dmax = 0.0;
+  double tot[3] = {0.0, 0.0, 0.0}, ttot = 0.0, re2max = 0.0;
   // Members in locals: the stores into f[][] could alias them, which would make the compiler reload
   // them every iteration.
-  const bool any_lift = lift_shear || lift_rotation || fluid_torque;
-  const bool do_shear = lift_shear, do_rotation = lift_rotation, do_torque = fluid_torque;
+  const bool do_shear = lift_shear, do_rotation = lift_rotation, do_torque = fluid_torque, do_buoyancy = buoyancy;
   const double rho = rho_f, mu_f = mu, nu_f = nu, tol = coeff_tol, alpha_p = alpha_prescribed;
   const double re_factor = rho_f / (2.0 * mu);   // Re = rho alpha |w| d/(2 mu)
+  const double g[3] = {gravity[0], gravity[1], gravity[2]};
   lift::Coefficients *const cache = lift_cache;
   drag::BSO *const bso_c = bso_cache;
   const drag::BSO bso_p = bso_prescribed;
-  double refreshed = 0.0, lifted = 0.0;
-  // setup() of a fresh interval: the half of this force that kicks in the interval's first step;
-  // setup() within an interval: the force is the last one already counted; a step: add it.
-  const int open = in_setup ? (nsum == 0 ? 1 : 0) : 2;
-  const double inv_n = in_setup ? (nsum > 0 ? 1.0 / nsum : 0.0) : 1.0 / (nsum + 1);
+  const int groupbit_ = groupbit;
+  long refreshed = 0, lifted = 0;
+  // A step adds its force to the interval sums. setup() of a fresh interval (open 1): the half of
+  // this force that kicks in the interval's first step; setup() within an interval (open 0): the
+  // force is the last one already counted.
+  const int open = STEP ? 2 : (nsum == 0 ? 1 : 0);
+  const double inv_n = STEP ? 1.0 / (nsum + 1) : (nsum > 0 ? 1.0 / nsum : 0.0);
 
   for (int i = 0; i < nlocal; i++) {
-    double *out = array_atom[i];
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit_)) continue;
     double u[3], om[3], alpha;
-    if (prescribed) {
+    if (SRC) {
+      const double *s = src[i];
+      for (int c = 0; c < 3; c++) {
+        u[c] = s[SRC_U + c];
+        om[c] = s[SRC_W + c];
+      }
+      alpha = s[SRC_ALPHA];
+      // BSO checks alpha when its coefficients change; the other laws do not use it.
+      if (DRAG != BSO && !(alpha > 0.0 && alpha <= 1.0)) bad_alpha(i, alpha);
+    } else {
       field::sample(field, x[i], u, om);
       alpha = alpha_p;
-    } else {
-      for (int c = 0; c < 3; c++) {
-        u[c] = src[i][SRC_U + c];
-        om[c] = src[i][SRC_W + c];
-      }
-      alpha = src[i][SRC_ALPHA];
-      if (!(alpha > 0.0 && alpha <= 1.0))
-        jkrflow::error_one(lmp, FLERR, "fix fluid/force: fluid volume fraction {} at atom {} from fix {} is outside (0, 1]",
-                   alpha, atom->tag[i], source_id);
     }
     const double d = 2.0 * radius[i];
     const double w[3] = {u[0] - v[i][0], u[1] - v[i][1], u[2] - v[i][2]};
     double F[3] = {0.0, 0.0, 0.0}, T[3] = {0.0, 0.0, 0.0};
     const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    if (w2 * d * d > w2max * dmax * dmax) {   // the largest Re_p = d|w|/nu of the step
-      w2max = w2;
-      dmax = d;
-    }
+    if (LIFT) re2max = std::max(re2max, w2 * d * d);   // the largest (Re_p nu)^2 of the step
 
     double k = 0.0;   // F_d = k (u - v)
     if (DRAG != NONE) {
       k = three_pi_mu * d;
       if (DRAG == BSO) {
-        const double wm = std::sqrt(w2);
-        const double Re = re_factor * alpha * wm * d;
+        const double Re = re_factor * alpha * std::sqrt(w2) * d;
         double Fb;
-        if (!src) {
+        if (!SRC) {
           Fb = drag::bso(bso_p, Re);
         } else {
           // The coefficients depend on phi only, which the source changes once per coupling
           // interval: recompute them (exp, log, pow) only when it has.
           drag::BSO &c = bso_c[i];
           const double phi = 1.0 - alpha;
-          if (c.phi != phi) c = drag::bso_coefficients(phi);
+          if (c.phi != phi) {
+            if (!(alpha > 0.0 && alpha <= 1.0)) bad_alpha(i, alpha);
+            c = drag::bso_coefficients(phi);
+          }
           Fb = drag::bso(c, Re);
         }
         k *= alpha * alpha * Fb;
@@ -378,81 +397,92 @@ template <int DRAG> void FixFluidForce::eval()
       }
       for (int c = 0; c < 3; c++) F[c] = k * w[c];
     }
-    const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
-    if (any_lift) {
+    if (LIFT) {
+      const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
       // The coefficients of the fits (exp, log, sqrt) are recomputed only when what they depend on
-      // has moved by more than coeff_tol (models/lift.h).
+      // has left the window of coeff_tol around the values they were computed at (models/lift.h).
+      // (A term switched off leaves its magnitude out of the window: both are tested as they are.)
+      const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
+      const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
       lift::Coefficients &lc = cache[i];
-      bool refresh = false;
-      double cs = 0.0;
-      if (do_shear) {
-        const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
-        if (!lift::shear_holds(lc, w2, om2, d, nu_f, tol)) {
-          const double wm = std::sqrt(w2), omm = std::sqrt(om2);
-          lc.d_s = d;
-          lc.w2_s = w2;
-          lc.om2 = om2;
-          lc.low = lift::low_branch(w2, om2, d, nu_f);
-          lc.near_jump = wm > 0.0 ? lift::near_jump(lift::shear_eps(wm, omm, d, nu_f), tol) : 0.0;
-          lc.shear = lift::shear_coefficient(wm, omm, d, rho, nu_f);
-          refresh = true;
-        }
-        cs = lc.shear;
+      if (!lift::holds(lc, w2, om2, Om2, d, nu_f)) {
+        lc = lift::coefficients(w2, om2, Om2, d, rho, mu_f, nu_f, tol, do_shear, do_rotation, do_torque);
+        refreshed++;
       }
-      double cr = 0.0, ct = 0.0;
-      if (do_rotation || do_torque) {
-        const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
-        if (!lift::spin_holds(lc, w2, Om2, d, tol)) {
-          const double Omm = std::sqrt(Om2);
-          lc.d_r = d;
-          lc.w2_r = w2;
-          lc.Om2 = Om2;
-          lc.rotation = do_rotation ? lift::rotation_coefficient(std::sqrt(w2), Omm, d, rho, nu_f) : 0.0;
-          lc.torque = do_torque ? lift::torque_coefficient(Omm, d, mu_f, nu_f) : 0.0;
-          refresh = true;
-        }
-        cr = lc.rotation;
-        ct = lc.torque;
-      }
-      F[0] += cs * (w[1] * om[2] - w[2] * om[1]) + cr * (Om[1] * w[2] - Om[2] * w[1]);
-      F[1] += cs * (w[2] * om[0] - w[0] * om[2]) + cr * (Om[2] * w[0] - Om[0] * w[2]);
-      F[2] += cs * (w[0] * om[1] - w[1] * om[0]) + cr * (Om[0] * w[1] - Om[1] * w[0]);
+      const double cs = lc.shear, cr = lc.rotation, ct = lc.torque;
+      // c_s (w x omega_f) + c_r (Omega x w) as one cross product: w x (c_s omega_f - c_r Omega).
+      const double q[3] = {cs * om[0] - cr * Om[0], cs * om[1] - cr * Om[1], cs * om[2] - cr * Om[2]};
+      F[0] += w[1] * q[2] - w[2] * q[1];
+      F[1] += w[2] * q[0] - w[0] * q[2];
+      F[2] += w[0] * q[1] - w[1] * q[0];
       for (int c = 0; c < 3; c++) T[c] = ct * Om[c];
-      if (refresh) refreshed++;
       lifted++;
     }
-    if (buoyancy) {
-      const double m_f = rho_f * jkrflow::lift::pi / 6.0 * d * d * d;   // displaced fluid
-      for (int c = 0; c < 3; c++) F[c] -= m_f * gravity[c];
+    if (do_buoyancy) {
+      const double m_f = rho * lift::pi / 6.0 * d * d * d;   // displaced fluid
+      for (int c = 0; c < 3; c++) F[c] -= m_f * g[c];
     }
 
-    if (!std::isfinite(F[0] + F[1] + F[2] + T[0] + T[1] + T[2]))
-      jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
-                 atom->tag[i], update->ntimestep, w[0], w[1], w[2]);
+    double *o = out[i], *sm = sum[i];
     for (int c = 0; c < 3; c++) {
       // A run that continues an interval: its setup force (at the full-step velocity) gives the
       // next step's first half kick instead of the last step's force: swap that half.
-      if (open == 0) fsum[i][c] += 0.5 * (F[c] - out[FX + c]);
+      if (open == 0) sm[c] += 0.5 * (F[c] - o[FX + c]);
+      else if (open == 1) sm[c] = 0.5 * F[c];
+      else sm[c] += F[c];
       f[i][c] += F[c];
-      torque[i][c] += T[c];
-      out[FX + c] = F[c];
-      out[TQ + c] = T[c];
-      if (open == 1) fsum[i][c] = 0.5 * F[c];
-      else if (open == 2) fsum[i][c] += F[c];
-      out[AVG + c] = (fsum[i][c] - 0.5 * F[c]) * inv_n;
+      o[FX + c] = F[c];
+      o[AVG + c] = (sm[c] - 0.5 * F[c]) * inv_n;
       tot[c] += F[c];
     }
+    if (LIFT) {
+      for (int c = 0; c < 3; c++) {
+        torque[i][c] += T[c];
+        o[TQ + c] = T[c];
+      }
+      ttot += T[0] + T[1] + T[2];
+    }
     // The drag coefficient is averaged with the same weights as the force.
-    if (open == 0) fsum[i][3] += 0.5 * (k - out[K]);
-    else if (open == 1) fsum[i][3] = 0.5 * k;
-    else fsum[i][3] += k;
-    out[K] = k;
-    out[KAVG] = (fsum[i][3] - 0.5 * k) * inv_n;
+    if (open == 0) sm[3] += 0.5 * (k - o[K]);
+    else if (open == 1) sm[3] = 0.5 * k;
+    else sm[3] += k;
+    o[K] = k;
+    o[KAVG] = (sm[3] - 0.5 * k) * inv_n;
   }
+  // One test of the sums instead of one per atom: a NaN or an infinity in any force or torque
+  // reaches them; then the atom is looked up.
+  if (!std::isfinite(tot[0] + tot[1] + tot[2] + ttot)) report_non_finite();
   for (int c = 0; c < 3; c++) total[c] = tot[c];
   nrefresh += refreshed;
   nlift += lifted;
-  re_max_local = MAX(re_max_local, dmax * std::sqrt(w2max) / nu);
+  if (LIFT) re_max_local = MAX(re_max_local, std::sqrt(re2max) / nu);
+}
+
+void FixFluidForce::bad_alpha(int i, double alpha)
+{
+  jkrflow::error_one(lmp, FLERR, "fix fluid/force: fluid volume fraction {} at atom {} from fix {} is outside (0, 1]",
+                     alpha, atom->tag[i], source_id);
+}
+
+// The first atom of the group whose force or torque this step is not finite, with its slip.
+void FixFluidForce::report_non_finite()
+{
+  double **out = array_atom;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double s = 0.0;
+    for (int c = 0; c < 3; c++) s += out[i][FX + c] + out[i][TQ + c];
+    if (std::isfinite(s)) continue;
+    double u[3], om[3];
+    if (prescribed) {
+      field::sample(field, atom->x[i], u, om);
+    } else {
+      for (int c = 0; c < 3; c++) u[c] = source->array_atom[i][SRC_U + c];
+    }
+    const double *vi = atom->v[i];
+    jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
+                       atom->tag[i], update->ntimestep, u[0] - vi[0], u[1] - vi[1], u[2] - vi[2]);
+  }
 }
 
 void FixFluidForce::reset_average()
@@ -522,15 +552,16 @@ void FixFluidForce::set_arrays(int i)
 void FixFluidForce::pack_cache(int i, double *buf) const
 {
   const lift::Coefficients &c = lift_cache[i];
-  const double v[NCACHE] = {c.d_s, c.w2_s, c.om2, c.low, c.near_jump, c.d_r, c.w2_r, c.Om2, c.shear, c.rotation, c.torque};
+  const double v[NCACHE] = {c.d,   c.w2_lo,     c.w2_hi, c.om2_lo,   c.om2_hi,   c.Om2_lo,
+                            c.Om2_hi, c.low, c.near_jump, c.shear, c.rotation, c.torque};
   for (int m = 0; m < NCACHE; m++) buf[m] = v[m];
 }
 
 void FixFluidForce::unpack_cache(int i, const double *buf)
 {
   lift::Coefficients &c = lift_cache[i];
-  double *v[NCACHE] = {&c.d_s, &c.w2_s, &c.om2, &c.low, &c.near_jump, &c.d_r, &c.w2_r, &c.Om2, &c.shear, &c.rotation,
-                       &c.torque};
+  double *v[NCACHE] = {&c.d,      &c.w2_lo, &c.w2_hi,      &c.om2_lo, &c.om2_hi,   &c.Om2_lo,
+                       &c.Om2_hi, &c.low,   &c.near_jump, &c.shear,  &c.rotation, &c.torque};
   for (int m = 0; m < NCACHE; m++) *v[m] = buf[m];
 }
 
@@ -557,8 +588,10 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 // particles and the fluid the same impulses as the unsplit run.
 // The global record: a marker, the step count (as -(count + 1) when no force was ever computed:
 // then the file holds none to reuse), and what the kept coefficients were computed with (rho, mu,
-// the terms). A file without the marker (one value) is of the version before the coefficients.
-static constexpr double RESTART_MARKER = 7.0e300;
+// the terms, coeff_tol). A file without a marker (one value) is of the version before the
+// coefficients were kept; one with RESTART_MARKER_V2 kept them without their window's bounds.
+static constexpr double RESTART_MARKER = 7.1e300;
+static constexpr double RESTART_MARKER_V2 = 7.0e300;
 
 double FixFluidForce::terms_code() const
 {
@@ -568,10 +601,10 @@ double FixFluidForce::terms_code() const
 void FixFluidForce::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double v[5] = {RESTART_MARKER, computed ? double(nsum) : -double(nsum + 1), rho_f, mu, terms_code()};
+  const double v[6] = {RESTART_MARKER, computed ? double(nsum) : -double(nsum + 1), rho_f, mu, terms_code(), coeff_tol};
   const int n = sizeof(v);   // in bytes
   fwrite(&n, sizeof(int), 1, fp);
-  fwrite(v, sizeof(double), 5, fp);
+  fwrite(v, sizeof(double), 6, fp);
 }
 
 // Called before the per-atom records are read (unpack_restart): the kept coefficients are used only
@@ -579,15 +612,17 @@ void FixFluidForce::write_restart(FILE *fp)
 void FixFluidForce::restart(char *buf)
 {
   const double *b = reinterpret_cast<double *>(buf);
-  const bool marked = b[0] == RESTART_MARKER;
+  const bool marked = b[0] == RESTART_MARKER || b[0] == RESTART_MARKER_V2;
   const double v = marked ? b[1] : b[0];
   restored = v >= 0.0;
   computed = restored;
   nsum = static_cast<int>(restored ? v : -v - 1.0);
-  keep_restored_coefficients = marked && b[2] == rho_f && b[3] == mu && b[4] == terms_code();
+  keep_restored_coefficients =
+      b[0] == RESTART_MARKER && b[2] == rho_f && b[3] == mu && b[4] == terms_code() && b[5] == coeff_tol;
   if (marked && !keep_restored_coefficients && comm->me == 0)
-    error->warning(FLERR, "fix fluid/force: rho, mu or the lift and torque terms differ from the restart file's: "
-                   "the lift and torque coefficients are recomputed");
+    error->warning(FLERR, "fix fluid/force: {}: the lift and torque coefficients are recomputed",
+                   b[0] == RESTART_MARKER ? "rho, mu, the lift and torque terms or coeff_tol differ from the restart file's"
+                                          : "the restart file keeps them in an older layout");
 }
 
 int FixFluidForce::pack_restart(int i, double *buf)
@@ -619,9 +654,9 @@ void FixFluidForce::unpack_restart(int nlocal, int nth)
   // A file of the version before the coefficients were kept holds none; those of another fix's
   // settings are not used: either way they are computed at the first step.
   const int nvalues = static_cast<int>(extra[nlocal][m]) - 1;
-  if (nvalues != NRESTART && nvalues != NRESTART_OLD)
+  if (nvalues != NRESTART && nvalues != NRESTART_V2 && nvalues != NRESTART_OLD)
     error->one(FLERR, "fix fluid/force: the restart file holds {} values per atom for this fix, expected {} "
-               "(this version) or {} (the version before)", nvalues, (int) NRESTART, (int) NRESTART_OLD);
+               "(this version), {} or {} (earlier ones)", nvalues, (int) NRESTART, (int) NRESTART_V2, (int) NRESTART_OLD);
   if (nvalues == NRESTART && keep_restored_coefficients) unpack_cache(nlocal, b + 7 + NSUM);
   else lift_cache[nlocal] = lift::Coefficients();
 }

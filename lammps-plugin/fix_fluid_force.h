@@ -70,8 +70,9 @@ class FixFluidForce : public Fix {
 
   double **fsum;                   // per atom: sums of the fluid force (3) and of k since the last reset
   static constexpr int NSUM = 4;
-  static constexpr int NCACHE = 11;  // a Coefficients as doubles (exchange and restart)
+  static constexpr int NCACHE = 12;  // a Coefficients as doubles (exchange and restart)
   static constexpr int NRESTART = 3 + 3 + 1 + NSUM + NCACHE;   // per atom in restart files: F, T, k, the sums, the coefficients
+  static constexpr int NRESTART_V2 = 3 + 3 + 1 + NSUM + 11;    // files whose coefficients were kept without bounds
   static constexpr int NRESTART_OLD = 3 + 3 + 1 + NSUM;        // files written before the coefficients were kept
   bool restored;                   // read from a restart file: the first setup reuses the stored force
   bool computed;                   // a force has been computed (what a restart file stores is valid)
@@ -87,7 +88,11 @@ class FixFluidForce : public Fix {
   double re_max_local;             // largest Re_p of this rank's particles since the last check
   static constexpr int RE_CHECK_EVERY = 100;
 
-  template <int DRAG> void eval();
+  template <int DRAG> void eval_drag();
+  template <int DRAG, bool SRC, bool LIFT> void eval_in();
+  template <int DRAG, bool SRC, bool LIFT, bool STEP> void eval();
+  void bad_alpha(int i, double alpha);
+  void report_non_finite();
   void check_time_step();
   void pack_cache(int i, double *buf) const;
   double terms_code() const;

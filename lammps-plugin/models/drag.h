@@ -22,10 +22,12 @@ inline double schiller_naumann(double Re_p)
 
 /// Coefficients of the Benyahia-Syamlal-O'Brien (2006) fit for one solid fraction phi: they depend
 /// on phi only, so a particle whose fluid sample is frozen over a coupling interval computes them
-/// once per interval.
+/// once per interval. Both regimes in one form: F = L0 + Re (L1 + Re L2) up to Re_switch, F2 + F3 Re
+/// above (dilute: L0 = 1, L1 = 3/8, L2 = 0, Re_switch = Re_T1; else L0 = F0, L1 = 0, L2 = F1,
+/// Re_switch = Re_T2; the same numbers as the fit's two forms, bit for bit).
 struct BSO {
   double phi = 0.0;
-  double F0 = 1.0, F1 = 0.0, F2 = 1.0, F3 = 0.375, ReT1 = HUGE_VAL, ReT2 = HUGE_VAL;
+  double L0 = 1.0, L1 = 0.375, L2 = 0.0, F2 = 1.0, F3 = 0.375, Re_switch = HUGE_VAL;
 };
 
 inline BSO bso_coefficients(double phi)
@@ -40,27 +42,27 @@ inline BSO bso_coefficients(double phi)
     c.F2 = (1.0 - w) * (1.0 + 3.0 * sp + 135.0 / 64.0 * lp + 17.89 * phi) /
                (1.0 + 0.681 * phi - 11.03 * phi * phi + 15.41 * phi * phi * phi) + w * dense;
     c.F3 = 0.9351 * phi + 0.03667;
-    c.ReT1 = (c.F2 - 1.0) / (3.0 / 8.0 - c.F3);
-    c.F0 = 1.0;
-    c.F1 = 0.0;
-    c.ReT2 = 0.0;
+    c.Re_switch = (c.F2 - 1.0) / (3.0 / 8.0 - c.F3);   // Re_T1
     return c;
   }
   const double w = phi < 0.4 ? std::exp(-10.0 * (0.4 - phi) / phi) : 1.0;
   const double dense = 10.0 * phi / std::pow(1.0 - phi, 3);
   const double sp = std::sqrt(phi / 2.0), lp = phi * std::log(phi);
+  double F0, F1;
   if (phi < 0.4) {
-    c.F0 = (1.0 - w) * (1.0 + 3.0 * sp + 135.0 / 64.0 * lp + 17.14 * phi) /
+    F0 = (1.0 - w) * (1.0 + 3.0 * sp + 135.0 / 64.0 * lp + 17.14 * phi) /
                (1.0 + 0.681 * phi - 8.48 * phi * phi + 8.16 * phi * phi * phi) + w * dense;
     c.F2 = (1.0 - w) * (1.0 + 3.0 * sp + 135.0 / 64.0 * lp + 17.89 * phi) /
                (1.0 + 0.681 * phi - 11.03 * phi * phi + 15.41 * phi * phi * phi) + w * dense;
   } else {
-    c.F0 = c.F2 = dense;
+    F0 = c.F2 = dense;
   }
-  c.F1 = phi <= 0.1 ? std::sqrt(2.0 / phi) / 40.0 : 0.11 + 5.1e-4 * std::exp(11.6 * phi);
+  F1 = phi <= 0.1 ? std::sqrt(2.0 / phi) / 40.0 : 0.11 + 5.1e-4 * std::exp(11.6 * phi);
   c.F3 = phi < 0.0953 ? 0.9351 * phi + 0.03667 : 0.0673 + 0.212 * phi + 0.0232 / std::pow(1.0 - phi, 5);
-  c.ReT1 = HUGE_VAL;
-  c.ReT2 = (c.F3 + std::sqrt(c.F3 * c.F3 - 4.0 * c.F1 * (c.F0 - c.F2))) / (2.0 * c.F1);
+  c.L0 = F0;
+  c.L1 = 0.0;
+  c.L2 = F1;
+  c.Re_switch = (c.F3 + std::sqrt(c.F3 * c.F3 - 4.0 * F1 * (F0 - c.F2))) / (2.0 * F1);   // Re_T2
   return c;
 }
 
@@ -71,9 +73,8 @@ inline double bso(const BSO &c, double Re)
   // Both branches are evaluated and one is selected (no jump): Re sits near the switch in dilute
   // flows, where a branch would be mispredicted half the time.
   const double high = c.F2 + c.F3 * Re;
-  const double low = !(c.phi > 0.01) ? 1.0 + 0.375 * Re : c.F0 + c.F1 * Re * Re;
-  const double switch_Re = !(c.phi > 0.01) ? c.ReT1 : c.ReT2;
-  return Re <= switch_Re ? low : high;
+  const double low = c.L0 + Re * (c.L1 + Re * c.L2);
+  return Re <= c.Re_switch ? low : high;
 }
 
 inline double bso(double phi, double Re) { return bso(bso_coefficients(phi), Re); }

@@ -125,19 +125,6 @@ inline void torque(const double *Omega, double d, double mu, double nu, double *
 }
 
 
-/// The lift and torque coefficients of one particle (F = c_s (w x omega_f) + c_r (Omega x w),
-/// T = c_t Omega), each with what it was computed at: c_s with |w|^2, |omega_f|^2, the diameter and
-/// the branch of J* (below or above eps = 0.1, where the fit jumps by a factor of 3); c_r and c_t
-/// with |w|^2, |Omega|^2 and the diameter. They depend on those only, which change slowly between
-/// collisions (by about 2 dt/tau_p a step, and |Omega|^2 by 2 dt/tau_r = 6.7 dt/tau_p), so a particle
-/// may keep them while they stay close: the force directions are always the current ones.
-struct Coefficients {
-  double d_s = -1.0, w2_s = -1.0, om2 = -1.0, low = -1.0;   // the shear lift's (-1: never computed)
-  double near_jump = 0.0;   // 1: eps was close enough to 0.1 to cross it within the tolerance
-  double d_r = -1.0, w2_r = -1.0, Om2 = -1.0;               // the rotational lift's and the torque's
-  double shear = 0.0, rotation = 0.0, torque = 0.0;
-};
-
 /// Whether eps = sqrt(omega*/Re_p) is below 0.1, J*'s low branch, for |w|^2 = w2, |omega_f|^2 = om2
 /// (Re_p capped at Re_max as in shear_coefficient): nu^2 |omega_f|^2 < 1e-4 |w|^4 below the cap,
 /// |omega_f|^2 d^2 < 1e-4 Re_max^2 |w|^2 above it (no square root); 1 or 0.
@@ -147,27 +134,70 @@ inline double low_branch(double w2, double om2, double d, double nu)
   return om2 * d * d < 1e-4 * Re_max * Re_max * w2 ? 1.0 : 0.0;
 }
 
-/// x within the relative tolerance tol of ref (false for a NaN, and for ref < 0: never computed).
-inline bool near(double x, double ref, double tol) { return std::fabs(x - ref) <= tol * ref; }
-
 /// Whether squares within tol of those at eps could put eps on the other side of 0.1: eps moves by
 /// less than about 3 tol/4 relative (|w| and |omega_f| within tol/2), so a window of 2 tol is safe.
 inline double near_jump(double eps, double tol) { return std::fabs(eps / 0.1 - 1.0) <= 2.0 * tol ? 1.0 : 0.0; }
 
-/// Whether the kept c_s still serves |w|^2 = w2, |omega_f|^2 = om2, diameter d: each square within
-/// the relative tol of the stored one (each magnitude within about tol/2), the same diameter and,
-/// when eps was near 0.1, the same J* branch. tol = 0 asks for equal values (then the fits' numbers
-/// exactly).
-inline bool shear_holds(const Coefficients &c, double w2, double om2, double d, double nu, double tol)
+/// The lift and torque coefficients of one particle (F = c_s (w x omega_f) + c_r (Omega x w),
+/// T = c_t Omega) with the window in which they are kept: |w|^2, |omega_f|^2, |Omega|^2 each within
+/// a relative tol of the values they were computed at, the same diameter and, when eps was near
+/// 0.1 (where J* jumps by a factor of 3), the same J* branch. They depend on those only, which
+/// change slowly between collisions (|w|^2 by about 2 dt/tau_p a step, |Omega|^2 by
+/// 2 dt/tau_r = 6.7 dt/tau_p), so a particle may keep them while they stay close: the force
+/// directions are always the current ones. The window is stored as bounds, so that the test a
+/// particle makes every step is a few comparisons.
+struct Coefficients {
+  double d = -1.0;                            // the diameter (-1: never computed)
+  double w2_lo = 0.0, w2_hi = -1.0, om2_lo = 0.0, om2_hi = -1.0, Om2_lo = 0.0, Om2_hi = -1.0;
+  double low = -1.0;                          // J*'s low branch (eps < 0.1): 1 or 0
+  double near_jump = 0.0;                     // 1: eps close enough to 0.1 to cross it within the window
+  double shear = 0.0, rotation = 0.0, torque = 0.0;
+};
+
+/// Whether the kept coefficients c still serve |w|^2 = w2, |omega_f|^2 = om2, |Omega|^2 = Om2 and
+/// diameter d (false for a NaN and for never-computed ones).
+inline bool holds(const Coefficients &c, double w2, double om2, double Om2, double d, double nu)
 {
-  if (!(d == c.d_s && near(w2, c.w2_s, tol) && near(om2, c.om2, tol))) return false;
+  if (!(d == c.d && w2 >= c.w2_lo && w2 <= c.w2_hi && Om2 >= c.Om2_lo && Om2 <= c.Om2_hi && om2 >= c.om2_lo &&
+        om2 <= c.om2_hi))
+    return false;
   return c.near_jump == 0.0 || low_branch(w2, om2, d, nu) == c.low;
 }
 
-/// Whether the kept c_r and c_t still serve |w|^2 = w2, |Omega|^2 = Om2, diameter d.
-inline bool spin_holds(const Coefficients &c, double w2, double Om2, double d, double tol)
+/// The coefficients for |w|^2 = w2, |omega_f|^2 = om2, |Omega|^2 = Om2, diameter d (fluid rho, mu,
+/// nu), kept within the relative tolerance tol of the squares (tol = 0: only equal values, i.e. the
+/// fits' numbers exactly). A term switched off gets 0, and what only it depends on does not narrow
+/// the window.
+inline Coefficients coefficients(double w2, double om2, double Om2, double d, double rho, double mu, double nu,
+                                 double tol, bool shear_on, bool rotation_on, bool torque_on)
 {
-  return d == c.d_r && near(w2, c.w2_r, tol) && near(Om2, c.Om2, tol);
+  Coefficients c;
+  c.d = d;
+  c.w2_lo = w2 - tol * w2;
+  c.w2_hi = w2 + tol * w2;
+  const double wm = std::sqrt(w2);
+  if (shear_on) {
+    const double omm = std::sqrt(om2);
+    c.om2_lo = om2 - tol * om2;
+    c.om2_hi = om2 + tol * om2;
+    c.low = low_branch(w2, om2, d, nu);
+    c.near_jump = wm > 0.0 ? near_jump(shear_eps(wm, omm, d, nu), tol) : 0.0;
+    c.shear = shear_coefficient(wm, omm, d, rho, nu);
+  } else {
+    c.om2_lo = -HUGE_VAL;
+    c.om2_hi = HUGE_VAL;
+  }
+  if (rotation_on || torque_on) {
+    const double Omm = std::sqrt(Om2);
+    c.Om2_lo = Om2 - tol * Om2;
+    c.Om2_hi = Om2 + tol * Om2;
+    c.rotation = rotation_on ? rotation_coefficient(wm, Omm, d, rho, nu) : 0.0;
+    c.torque = torque_on ? torque_coefficient(Omm, d, mu, nu) : 0.0;
+  } else {
+    c.Om2_lo = -HUGE_VAL;
+    c.Om2_hi = HUGE_VAL;
+  }
+  return c;
 }
 
 }  // namespace lift

@@ -137,6 +137,26 @@ def test_bad_input_is_named(tmp_path):
         run(tmp_path / "law", terms="drag wen_yu", dt=1e-6, nsteps=1, field="uniform 1 0 0")
 
 
+@pytest.mark.parametrize("law", ["bso", "stokes"])
+def test_bad_fluid_fraction_from_a_source_is_named(tmp_path, law):
+    # alpha_f outside (0, 1] from the sample fix: BSO tests it when its coefficients change, the
+    # other laws every step; either way the error names the value, the atom and the fix.
+    extra = "\n".join(["variable one atom 1.0", "variable zero atom 0.0", "variable al atom 1.5",
+                       "fix src all store/state 0 v_one v_zero v_zero v_zero v_zero v_zero v_al"])
+    with pytest.raises(RuntimeError, match=r"fluid volume fraction 1.5 at atom 1 from fix src is outside \(0, 1\]"):
+        run(tmp_path, dt=1e-6, nsteps=2, field="fix src", extra=extra, terms=f"drag {law}")
+
+
+@pytest.mark.parametrize("terms", ["drag bso", "drag stokes lift_shear yes lift_rotation yes torque yes"])
+def test_non_finite_force_names_its_atom(tmp_path, terms):
+    # An infinite fluid velocity at atom 1 of a source fix: the sums of the step are tested once,
+    # and the error then names the atom and its slip.
+    extra = "\n".join(["variable big atom 1e308*1e308", "variable zero atom 0.0", "variable one atom 1.0",
+                       "fix src all store/state 0 v_big v_zero v_zero v_zero v_zero v_one v_one"])
+    with pytest.raises(RuntimeError, match=r"non-finite fluid force or torque on atom 1 at step 0 \(slip inf 0 0\)"):
+        run(tmp_path, dt=1e-6, nsteps=2, field="fix src", extra=extra, terms=terms)
+
+
 def test_works_together_with_jkr_rolling(tmp_path):
     # Two adhesive spheres in a uniform stream, one thrown at the other at 5 cm/s (below their
     # sticking velocity of ~7 cm/s for E* ~ 5e7 Pa): the drag acts on both while the contact

@@ -42,7 +42,7 @@ TEST(Drag, BsoIsContinuousInRe)
   // The branches meet at Re_T1 / Re_T2 (by construction of the fit): jumps below 1e-9.
   for (double phi : {0.005, 0.01, 0.05, 0.1, 0.2, 0.3, 0.45}) {
     const drag::BSO c = drag::bso_coefficients(phi);
-    const double ReT = phi > 0.01 ? c.ReT2 : c.ReT1;
+    const double ReT = c.Re_switch;   // Re_T1 (dilute) or Re_T2
     EXPECT_NEAR(drag::bso(c, ReT * (1 + 1e-12)), drag::bso(c, ReT * (1 - 1e-12)), 1e-9) << "phi " << phi;
   }
 }
@@ -122,39 +122,51 @@ TEST(Lift, EveryTermVanishesSmoothlyAtZero)
 TEST(Lift, KeptCoefficientsHoldWithinTheirToleranceOnly)
 {
   // Never-computed coefficients do not hold; at tol 0 only equal values; each squared magnitude
-  // within tol (relative), the same diameter and J* branch otherwise; a NaN never holds. The shear
-  // lift's key ignores |Omega|, the spin's ignores |omega_f|.
-  lift::Coefficients c;
-  const double nu = 1.5e-5;
-  EXPECT_FALSE(lift::shear_holds(c, 0.0, 0.0, 1e-5, nu, 0.1));
-  EXPECT_FALSE(lift::spin_holds(c, 0.0, 0.0, 1e-5, 0.1));
-  c.d_s = c.d_r = 1e-5;
-  c.w2_s = c.w2_r = 4.0;
-  c.om2 = 9.0;
-  c.Om2 = 1.0;
-  c.low = 0.0;
-  EXPECT_TRUE(lift::shear_holds(c, 4.0, 9.0, 1e-5, nu, 0.0));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0 * (1 + 1e-15), 9.0, 1e-5, nu, 0.0));
-  EXPECT_TRUE(lift::shear_holds(c, 4.0 * 1.0099, 9.0 * 0.9901, 1e-5, nu, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0 * 1.0101, 9.0, 1e-5, nu, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0 * 0.9899, 1e-5, nu, 0.01));
-  EXPECT_FALSE(lift::shear_holds(c, 4.0, 9.0, 1.1e-5, nu, 0.01));
+  // within tol (relative), the same diameter and J* branch otherwise; a NaN never holds. A term
+  // switched off leaves its magnitude out of the window.
+  const double nu = 1.5e-5, rho = 1.2, mu = rho * nu, d = 1e-5;
+  lift::Coefficients never;
+  EXPECT_FALSE(lift::holds(never, 0.0, 0.0, 0.0, d, nu));
+  // |w|^2 = 4, |omega_f|^2 = 9, |Omega|^2 = 1: eps = sqrt(3 nu)/2, far from 0.1.
+  const lift::Coefficients exact = lift::coefficients(4.0, 9.0, 1.0, d, rho, mu, nu, 0.0, true, true, true);
+  EXPECT_TRUE(lift::holds(exact, 4.0, 9.0, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(exact, 4.0 * (1 + 1e-15), 9.0, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(exact, 4.0, 9.0, 1.0 * (1 - 1e-15), d, nu));
+  const lift::Coefficients c = lift::coefficients(4.0, 9.0, 1.0, d, rho, mu, nu, 0.01, true, true, true);
+  EXPECT_EQ(c.shear, lift::shear_coefficient(2.0, 3.0, d, rho, nu));
+  EXPECT_EQ(c.rotation, lift::rotation_coefficient(2.0, 1.0, d, rho, nu));
+  EXPECT_EQ(c.torque, lift::torque_coefficient(1.0, d, mu, nu));
+  EXPECT_TRUE(lift::holds(c, 4.0 * 1.0099, 9.0 * 0.9901, 1.0 * 1.0099, d, nu));
+  EXPECT_FALSE(lift::holds(c, 4.0 * 1.0101, 9.0, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(c, 4.0 * 0.9899, 9.0, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(c, 4.0, 9.0 * 0.9899, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(c, 4.0, 9.0, 1.0101, d, nu));
+  EXPECT_FALSE(lift::holds(c, 4.0, 9.0, 1.0, 1.1 * d, nu));
+  EXPECT_FALSE(lift::holds(c, NAN, 9.0, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(c, 4.0, 9.0, NAN, d, nu));
+  // Shear lift off: |omega_f| does not matter; rotation and torque off: |Omega| does not.
+  const lift::Coefficients spin = lift::coefficients(4.0, 9.0, 1.0, d, rho, mu, nu, 0.01, false, true, true);
+  EXPECT_EQ(spin.shear, 0.0);
+  EXPECT_TRUE(lift::holds(spin, 4.0, 1e6, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(spin, 4.0, 9.0, 2.0, d, nu));
+  const lift::Coefficients shear = lift::coefficients(4.0, 9.0, 1.0, d, rho, mu, nu, 0.01, true, false, false);
+  EXPECT_EQ(shear.rotation, 0.0);
+  EXPECT_EQ(shear.torque, 0.0);
+  EXPECT_TRUE(lift::holds(shear, 4.0, 9.0, 1e6, d, nu));
+  EXPECT_FALSE(lift::holds(shear, 4.0, 18.0, 1.0, d, nu));
   // Near eps = 0.1 the branch is checked too: |w|^2 = 4, eps = sqrt(nu |omega_f|)/|w| = 0.1 at
   // |omega_f| = 0.04/nu (below the Re cap for d = 1e-5).
-  lift::Coefficients j = c;
-  j.om2 = std::pow(0.04 / nu * 0.999, 2);   // eps just below 0.1: the low branch
-  j.low = 1.0;
-  j.near_jump = 1.0;
-  EXPECT_TRUE(lift::shear_holds(j, 4.0, j.om2, 1e-5, nu, 0.01));
-  EXPECT_FALSE(lift::shear_holds(j, 4.0, std::pow(0.04 / nu * 1.001, 2), 1e-5, nu, 0.01));   // crossed it
-  j.near_jump = 0.0;
-  EXPECT_TRUE(lift::shear_holds(j, 4.0, std::pow(0.04 / nu * 1.001, 2), 1e-5, nu, 0.01));    // not looked at
+  const double below = std::pow(0.04 / nu * 0.999, 2), above = std::pow(0.04 / nu * 1.001, 2);
+  const lift::Coefficients j = lift::coefficients(4.0, below, 1.0, d, rho, mu, nu, 0.01, true, true, true);
+  EXPECT_EQ(j.low, 1.0);
+  EXPECT_EQ(j.near_jump, 1.0);
+  EXPECT_TRUE(lift::holds(j, 4.0, below, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(j, 4.0, above, 1.0, d, nu));   // crossed it
+  lift::Coefficients far = j;
+  far.near_jump = 0.0;
+  EXPECT_TRUE(lift::holds(far, 4.0, above, 1.0, d, nu));  // not looked at
   EXPECT_EQ(lift::near_jump(0.1 * (1 + 0.019), 0.01), 1.0);
   EXPECT_EQ(lift::near_jump(0.1 * (1 - 0.021), 0.01), 0.0);
-  EXPECT_FALSE(lift::shear_holds(c, NAN, 9.0, 1e-5, nu, 0.01));
-  EXPECT_TRUE(lift::spin_holds(c, 4.0 * 1.0099, 1.0 * 1.0099, 1e-5, 0.01));
-  EXPECT_FALSE(lift::spin_holds(c, 4.0, 1.0101, 1e-5, 0.01));
-  EXPECT_FALSE(lift::spin_holds(c, 4.0, 1.0, 1.1e-5, 0.01));
 }
 
 TEST(Lift, LowBranchIsEpsBelowOneTenthOnBothSidesOfTheReCap)
