@@ -38,6 +38,15 @@ namespace drag = jkrflow::drag;
 namespace lift = jkrflow::lift;
 namespace field = jkrflow::field;
 
+// A particle's BSO coefficients before its first sample: phi is NaN, which equals no sample's phi,
+// so the first one computes them (and checks its alpha_f) whatever its value.
+static drag::BSO no_bso_coefficients()
+{
+  drag::BSO c;
+  c.phi = NAN;
+  return c;
+}
+
 static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 {
   if (strcmp(value, "yes") == 0) return true;
@@ -170,7 +179,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-    bso_cache[i].phi = -1.0;
+    bso_cache[i] = no_bso_coefficients();
     lift_cache[i] = jkrflow::lift::Coefficients();
   }
 }
@@ -441,6 +450,8 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
         o[TQ + c] = T[c];
       }
       ttot += T[0] + T[1] + T[2];
+    } else {
+      for (int c = 0; c < 3; c++) o[TQ + c] = 0.0;   // (a restart file's torque is not this fix's)
     }
     // The drag coefficient is averaged with the same weights as the force.
     if (open == 0) sm[3] += 0.5 * (k - o[K]);
@@ -450,7 +461,7 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
     o[KAVG] = (sm[3] - 0.5 * k) * inv_n;
   }
   // One test of the sums instead of one per atom: a NaN or an infinity in any force or torque
-  // reaches them; then the atom is looked up.
+  // reaches them; then the atom is looked up (finite forces whose sum overflows find none).
   if (!std::isfinite(tot[0] + tot[1] + tot[2] + ttot)) report_non_finite();
   for (int c = 0; c < 3; c++) total[c] = tot[c];
   nrefresh += refreshed;
@@ -543,7 +554,7 @@ void FixFluidForce::set_arrays(int i)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-  bso_cache[i].phi = -1.0;
+  bso_cache[i] = no_bso_coefficients();
   lift_cache[i] = lift::Coefficients();
 }
 
@@ -551,6 +562,8 @@ void FixFluidForce::set_arrays(int i)
 // forces whatever the decomposition and across a restart.
 void FixFluidForce::pack_cache(int i, double *buf) const
 {
+  static_assert(sizeof(lift::Coefficients) == NCACHE * sizeof(double),
+                "pack_cache/unpack_cache list every member of lift::Coefficients");
   const lift::Coefficients &c = lift_cache[i];
   const double v[NCACHE] = {c.d,   c.w2_lo,     c.w2_hi, c.om2_lo,   c.om2_hi,   c.Om2_lo,
                             c.Om2_hi, c.low, c.near_jump, c.shear, c.rotation, c.torque};
@@ -578,7 +591,7 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
   for (int m = 0; m < NSUM; m++) fsum[nlocal][m] = buf[NCOLS + m];
-  bso_cache[nlocal].phi = -1.0;   // recomputed on first use
+  bso_cache[nlocal] = no_bso_coefficients();   // recomputed on first use
   unpack_cache(nlocal, buf + NCOLS + NSUM);
   return NCOLS + NSUM + NCACHE;
 }

@@ -173,8 +173,13 @@ inline Coefficients coefficients(double w2, double om2, double Om2, double d, do
 {
   Coefficients c;
   c.d = d;
-  c.w2_lo = w2 - tol * w2;
-  c.w2_hi = w2 + tol * w2;
+  if (shear_on || rotation_on) {   // the torque alone does not depend on |w|
+    c.w2_lo = w2 - tol * w2;
+    c.w2_hi = w2 + tol * w2;
+  } else {
+    c.w2_lo = -HUGE_VAL;
+    c.w2_hi = HUGE_VAL;
+  }
   const double wm = std::sqrt(w2);
   if (shear_on) {
     const double omm = std::sqrt(om2);

@@ -137,23 +137,26 @@ def test_bad_input_is_named(tmp_path):
         run(tmp_path / "law", terms="drag wen_yu", dt=1e-6, nsteps=1, field="uniform 1 0 0")
 
 
-@pytest.mark.parametrize("law", ["bso", "stokes"])
-def test_bad_fluid_fraction_from_a_source_is_named(tmp_path, law):
-    # alpha_f outside (0, 1] from the sample fix: BSO tests it when its coefficients change, the
-    # other laws every step; either way the error names the value, the atom and the fix.
-    extra = "\n".join(["variable one atom 1.0", "variable zero atom 0.0", "variable al atom 1.5",
+@pytest.mark.parametrize("law,alpha", [("bso", "1.5"), ("bso", "2"), ("bso", "0"), ("stokes", "1.5")])
+def test_bad_fluid_fraction_from_a_source_is_named(tmp_path, law, alpha):
+    # alpha_f outside (0, 1] from the sample fix: BSO tests it when its coefficients change (alpha 2,
+    # phi = -1, must not pass for coefficients already there), the other laws every step; either
+    # way the error names the value, the atom and the fix.
+    extra = "\n".join(["variable one atom 1.0", "variable zero atom 0.0", f"variable al atom {alpha}",
                        "fix src all store/state 0 v_one v_zero v_zero v_zero v_zero v_zero v_al"])
-    with pytest.raises(RuntimeError, match=r"fluid volume fraction 1.5 at atom 1 from fix src is outside \(0, 1\]"):
+    with pytest.raises(RuntimeError, match=rf"fluid volume fraction {alpha} at atom 1 from fix src is outside \(0, 1\]"):
         run(tmp_path, dt=1e-6, nsteps=2, field="fix src", extra=extra, terms=f"drag {law}")
 
 
-@pytest.mark.parametrize("terms", ["drag bso", "drag stokes lift_shear yes lift_rotation yes torque yes"])
+@pytest.mark.parametrize("terms", ["drag bso lift_shear no lift_rotation no torque no",
+                                   "drag stokes lift_shear yes lift_rotation yes torque yes"])
 def test_non_finite_force_names_its_atom(tmp_path, terms):
-    # An infinite fluid velocity at atom 1 of a source fix: the sums of the step are tested once,
-    # and the error then names the atom and its slip.
-    extra = "\n".join(["variable big atom 1e308*1e308", "variable zero atom 0.0", "variable one atom 1.0",
+    # An infinite fluid velocity at atom 2 of 2 from a source fix: the sums of the step are tested
+    # once, and the error then names that atom and its slip.
+    extra = "\n".join(["create_atoms 1 single 0.5 0.0 0.0", "set atom 2 diameter 1e-5 density 2500",
+                       "variable big atom (id==2)*1e308*1e308", "variable zero atom 0.0", "variable one atom 1.0",
                        "fix src all store/state 0 v_big v_zero v_zero v_zero v_zero v_one v_one"])
-    with pytest.raises(RuntimeError, match=r"non-finite fluid force or torque on atom 1 at step 0 \(slip inf 0 0\)"):
+    with pytest.raises(RuntimeError, match=r"non-finite fluid force or torque on atom 2 at step 0 \(slip inf 0 0\)"):
         run(tmp_path, dt=1e-6, nsteps=2, field="fix src", extra=extra, terms=terms)
 
 

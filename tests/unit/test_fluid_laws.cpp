@@ -154,6 +154,10 @@ TEST(Lift, KeptCoefficientsHoldWithinTheirToleranceOnly)
   EXPECT_EQ(shear.torque, 0.0);
   EXPECT_TRUE(lift::holds(shear, 4.0, 9.0, 1e6, d, nu));
   EXPECT_FALSE(lift::holds(shear, 4.0, 18.0, 1.0, d, nu));
+  // The torque alone does not depend on |w|.
+  const lift::Coefficients torque = lift::coefficients(4.0, 9.0, 1.0, d, rho, mu, nu, 0.01, false, false, true);
+  EXPECT_TRUE(lift::holds(torque, 400.0, 9.0, 1.0, d, nu));
+  EXPECT_FALSE(lift::holds(torque, 4.0, 9.0, 2.0, d, nu));
   // Near eps = 0.1 the branch is checked too: |w|^2 = 4, eps = sqrt(nu |omega_f|)/|w| = 0.1 at
   // |omega_f| = 0.04/nu (below the Re cap for d = 1e-5).
   const double below = std::pow(0.04 / nu * 0.999, 2), above = std::pow(0.04 / nu * 1.001, 2);
