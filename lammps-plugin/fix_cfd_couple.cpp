@@ -236,6 +236,7 @@ void FixCfdCouple::start()
   s.steps_per_exchange = nevery;
   s.two_way = two_way ? 1 : 0;
   s.lagged = lagged ? 1 : 0;
+  s.vorticity = fluid->uses_vorticity() ? 1 : 0;   // a scene without lift or torque pays no curl(u) sampling
   for (int d = 0; d < 3; d++) {
     s.lo[d] = domain->boxlo[d];
     s.hi[d] = domain->boxhi[d];

@@ -45,6 +45,9 @@ class FixFluidForce : public Fix {
   int average_steps() const { return nsum; }
   double fluid_density() const { return rho_f; }
   double fluid_viscosity() const { return mu; }
+  // Whether any term reads the fluid vorticity omega_f of the sample (shear lift, the relative spin
+  // of the rotational lift and of the torque).
+  bool uses_vorticity() const { return lift_shear || lift_rotation || fluid_torque; }
 
   // Per-atom output columns (array_atom, 1-based in the input): 1-3 fluid force, 4-6 its average
   // over the coupling interval, 7-9 fluid torque, 10 drag coefficient k (F_drag = k (u_f - v)),

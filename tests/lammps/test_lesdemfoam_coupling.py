@@ -225,6 +225,28 @@ def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
     assert np.abs(s_full[:, 4:7]).max() > 100.0   # a vorticity to compare (1/s: the wall's shear)
 
 
+@pytest.mark.parametrize("sampling", ["local", "full"])
+def test_without_lift_or_torque_the_vorticity_is_not_sampled(tmp_path, sampling):
+    # Drag only: no force reads omega_f, so the solver leaves the vorticity out (it says so) and
+    # sends 0 for it. The first samples (run 0: the same field at the same positions) against a run
+    # whose shear lift reads the vorticity: u_f and alpha_f bit for bit the same, omega_f 0 instead
+    # of the wall's shear. The same WALE channel with walls, cyclics and straddling spheres as above.
+    spheres = STRADDLING[:3] + [(7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (2.5e-4, 3e-5, 5e-4, 1e-4)]
+    props = "sampling full;\n" if sampling == "full" else ""
+    kw = dict(U=(1, 0, 0), nsteps=0, channel=True, les=True, props=props)
+    sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
+        " modify sort id format float %.17g\n"
+    drag = "drag bso lift_shear no lift_rotation no torque no"
+    out = {}
+    for name, forces in (("off", drag), ("on", drag.replace("lift_shear no", "lift_shear yes"))):
+        out[name], _, _ = run(tmp_path / name, spheres, extra=sample, forces=forces, **kw)
+    assert "the vorticity is not sampled" in out["off"] and "the vorticity is not sampled" not in out["on"]
+    s_off, s_on = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("off", "on"))
+    assert np.array_equal(s_off[:, [0, 1, 2, 3, 7]], s_on[:, [0, 1, 2, 3, 7]])   # id, u_f, alpha_f
+    assert np.all(s_off[:, 4:7] == 0.0)
+    assert np.abs(s_on[:, 4:7]).max() > 100.0   # there was a vorticity to leave out (1/s)
+
+
 def test_local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme(tmp_path):
     # sampling local evaluates the Gauss linear gradient: with another curl(U) scheme the solver
     # samples the whole mesh instead, with a warning naming the scheme, and gives what sampling

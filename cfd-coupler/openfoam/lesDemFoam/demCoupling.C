@@ -9,6 +9,7 @@
 
 #include "jkrflow/coupler/intercomm.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -214,6 +215,7 @@ Foam::demCoupling::demCoupling
     Info<< "jkrflow coupling: CFD step " << setup_.steps_per_exchange*setup_.dt_dem << " s = "
         << setup_.steps_per_exchange << " DEM steps, " << (setup_.two_way ? "two-way" : "one-way")
         << (setup_.lagged ? ", lagged (the particles get the field before each step and move on while it steps)" : "")
+        << (setup_.vorticity ? "" : "; no lift or torque on the DEM side: the vorticity is not sampled")
         << nl << endl;
 }
 
@@ -580,13 +582,25 @@ void Foam::demCoupling::buildPointWeights() const
     pointW_.setSize(P.size(), Foam::vector::zero);
     pointNeeded_.setSize(P.size(), false);
     cellSlot_.setSize(nCells, -1);
-    pointFrom_.setSize(P.size());
-    pointWeight_.setSize(P.size());
+    pointStart_.setSize(P.size() + 1);
+    label total = 0;
     forAll(P, p)
     {
-        pointFrom_[p].transfer(from[p]);
-        pointWeight_[p].transfer(w[p]);
-        for (scalar& x : pointWeight_[p]) x /= wsum[p];
+        pointStart_[p] = total;
+        total += from[p].size();
+    }
+    pointStart_[P.size()] = total;
+    pointSource_.setSize(total);
+    pointWeight_.setSize(total);
+    forAll(P, p)
+    {
+        label i = pointStart_[p];
+        forAll(from[p], k)
+        {
+            pointSource_[i] = from[p][k];
+            pointWeight_[i] = w[p][k]/wsum[p];
+            i++;
+        }
     }
 }
 
@@ -597,7 +611,7 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
     const GeometricField<Type, fvPatchField, volMesh>& psi
 ) const
 {
-    if (pointFrom_.size() != mesh_.nPoints()) buildPointWeights();
+    if (pointStart_.size() != mesh_.nPoints() + 1) buildPointWeights();
     const label nCells = mesh_.nCells();
     // Boundary values in one list, indexed like the boundary faces.
     Field<Type> bnd(mesh_.nFaces() - mesh_.nInternalFaces(), Zero);
@@ -611,11 +625,10 @@ Foam::tmp<Foam::Field<Type>> Foam::demCoupling::pointValues
     Field<Type>& sum = tsum.ref();
     forAll(sum, p)
     {
-        const labelList& from = pointFrom_[p];
-        const scalarList& w = pointWeight_[p];
-        forAll(from, k)
+        for (label k = pointStart_[p]; k < pointStart_[p + 1]; k++)
         {
-            sum[p] += w[k]*(from[k] < nCells ? psi[from[k]] : bnd[from[k] - nCells]);
+            const label s = pointSource_[k];
+            sum[p] += pointWeight_[k]*(s < nCells ? psi[s] : bnd[s - nCells]);
         }
     }
     // Every coupled copy of a point (cyclic halves, processors, both at once) gets the sum of all.
@@ -716,7 +729,8 @@ void Foam::demCoupling::localPointValues
 (
     const volVectorField& U,
     Evaluator& vorticity,
-    const std::vector<label>& needed
+    const std::vector<label>& needed,
+    const bool withVorticity
 ) const
 {
     // Each point's sources: its cells, or the wall faces for points on a wall.
@@ -724,22 +738,21 @@ void Foam::demCoupling::localPointValues
     const label nInternal = mesh_.nInternalFaces();
     for (const label p : needed)
     {
-        const labelList& from = pointFrom_[p];
-        const scalarList& w = pointWeight_[p];
         Foam::vector su(Zero), sw(Zero);
-        forAll(from, k)
+        for (label k = pointStart_[p]; k < pointStart_[p + 1]; k++)
         {
-            const label s = from[k];
+            const label s = pointSource_[k];
+            const scalar w = pointWeight_[k];
             if (s < nCells)
             {
-                su += w[k]*U[s];
-                sw += w[k]*cellVorticity(vorticity, s);
+                su += w*U[s];
+                if (withVorticity) sw += w*cellVorticity(vorticity, s);
                 continue;
             }
             const label patchi = mesh_.boundaryMesh().whichPatch(nInternal + s - nCells);
             const label i = nInternal + s - nCells - mesh_.boundaryMesh()[patchi].start();
-            su += w[k]*U.boundaryField()[patchi][i];
-            sw += w[k]*vorticity.face(patchi, i);
+            su += w*U.boundaryField()[patchi][i];
+            if (withVorticity) sw += w*vorticity.face(patchi, i);
         }
         pointU_[p] = su;
         pointW_[p] = sw;
@@ -747,14 +760,14 @@ void Foam::demCoupling::localPointValues
     // Every coupled copy of a point gets the sum of all: each rank has summed its part of every
     // coupled point that any rank needs (the others stay zero and unused).
     syncTools::syncPointList(mesh_, pointU_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
-    syncTools::syncPointList(mesh_, pointW_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
+    if (withVorticity) syncTools::syncPointList(mesh_, pointW_, plusEqOp<Foam::vector>(), Foam::vector(Zero));
 }
 
 
 void Foam::demCoupling::send(const volVectorField& U)
 {
     const double t0 = MPI_Wtime();
-    if (pointFrom_.size() != mesh_.nPoints()) buildPointWeights();
+    if (pointStart_.size() != mesh_.nPoints() + 1) buildPointWeights();
     const int W = cpl::particle_width, S = cpl::sample_width;
     // Each particle's tet (the cell centre and three vertices) and its weights
     const label n = cells_.size();
@@ -775,7 +788,9 @@ void Foam::demCoupling::send(const volVectorField& U)
         planes_.tetWeights(x, c, &w4[std::size_t(4)*k], &v3[std::size_t(3)*k]);
     }
 
-    // The vorticity of each particle's cell, and the point values its tet reads
+    // The vorticity of each particle's cell, and the point values its tet reads (the vorticity
+    // only when a force on the DEM side reads it: else it is sent as 0)
+    const bool withVorticity = setup_.vorticity != 0;
     std::vector<Foam::vector> cellW(n, Foam::vector::zero);
     std::vector<label> needed;
     tmp<vectorField> tpU, tpW;   // sampling full: the whole mesh's
@@ -799,23 +814,33 @@ void Foam::demCoupling::send(const volVectorField& U)
         {
             if (pointNeeded_[coupledPoints_[i]] && !mine[i]) needed.push_back(coupledPoints_[i]);
         }
+        // In mesh order: neighbouring points read neighbouring cells (the particles' order would
+        // jump across the mesh for every point; the values do not depend on the order)
+        std::sort(needed.begin(), needed.end());
         gaussVorticity vorticity(mesh_, U);
-        localPointValues(U, vorticity, needed);
+        localPointValues(U, vorticity, needed, withVorticity);
         forAll(cells_, k)
         {
-            if (cells_[k] >= 0) cellW[k] = cellVorticity(vorticity, cells_[k]);
+            if (withVorticity && cells_[k] >= 0) cellW[k] = cellVorticity(vorticity, cells_[k]);
         }
     }
     else
     {
         // The whole mesh's point values (they communicate: syncTools) and fvc::curl(U), its
         // gradient scheme looked up as curl(U) also when U is U's old level (U_0, lagged)
-        const volVectorField vorticity(2.0*(*skew(fvc::grad(U, "curl(U)"))));
         tpU = pointValues(U);
-        tpW = pointValues(vorticity);
-        forAll(cells_, k)
+        if (withVorticity)
         {
-            if (cells_[k] >= 0) cellW[k] = vorticity[cells_[k]];
+            const volVectorField vorticity(2.0*(*skew(fvc::grad(U, "curl(U)"))));
+            tpW = pointValues(vorticity);
+            forAll(cells_, k)
+            {
+                if (cells_[k] >= 0) cellW[k] = vorticity[cells_[k]];
+            }
+        }
+        else
+        {
+            tpW = tmp<vectorField>(new vectorField(mesh_.nPoints(), Foam::vector::zero));
         }
     }
     const vectorField& pU = localSampling_ ? pointU_ : tpU();

@@ -94,9 +94,12 @@ class demCoupling
     template<class Type>
     tmp<Field<Type>> pointValues(const GeometricField<Type, fvPatchField, volMesh>& psi) const;
 
-    //- The point values' sources (cells, or nCells + boundary face index) and weights, built once
-    mutable labelListList pointFrom_;
-    mutable List<scalarList> pointWeight_;
+    //- The point values' sources (cells, or nCells + boundary face index) and weights, built once,
+    //  compressed: point p's are [pointStart_[p], pointStart_[p + 1]) of pointSource_ and
+    //  pointWeight_ (one block each, so that a sweep over points reads memory in order)
+    mutable labelList pointStart_;
+    mutable labelList pointSource_;
+    mutable scalarList pointWeight_;
     void buildPointWeights() const;
 
     //- Sampling (constant/demCouplingProperties, sampling): local, the point values only at the
@@ -116,7 +119,13 @@ class demCoupling
     //- pointU_ and pointW_ at the points `needed` (which hold every coupled point any rank
     //  needs), synchronised
     template<class Evaluator>
-    void localPointValues(const volVectorField& U, Evaluator& vorticity, const std::vector<label>& needed) const;
+    void localPointValues
+    (
+        const volVectorField& U,
+        Evaluator& vorticity,
+        const std::vector<label>& needed,
+        const bool withVorticity
+    ) const;
 
 public:
 

@@ -10,7 +10,7 @@ namespace jkrflow {
 namespace coupler {
 
 /// Bumped whenever a message changes; both sides must speak the same version.
-constexpr std::int32_t protocol_version = 5;   // 5: Setup carries the coupling scheme (lagged)
+constexpr std::int32_t protocol_version = 6;   // 5: Setup carries the coupling scheme (lagged); 6: whether omega_f is used
 /// 'JKRF': tells a jkrflow peer from a program that happens to send an int array first.
 constexpr std::int32_t protocol_magic = 0x4A4B5246;
 

@@ -44,6 +44,7 @@ struct Setup {
   std::int32_t two_way = 1;              // 0: the fluid ignores the particles' forces
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   std::int32_t periodic[3] = {0, 0, 0};
+  std::int32_t vorticity = 1;            // 0: no force on the DEM side reads omega_f (no lift, no torque): not sampled, sent as 0
   double rho_f = 0.0, mu_f = 0.0;        // as fix fluid/force has them (the CFD side checks)
   double margin = 0.0;                   // routing margin (>= the largest particle diameter)
   double idle_timeout_s = 3600.0;        // how long the CFD side waits for the next command
