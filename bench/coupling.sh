@@ -2,7 +2,9 @@
 # Wall-time split of a coupling step, LAMMPS + lesDemFoam, on a periodic box of 37^3 = 50 653
 # cells (2.97 mm, laminar air at 0.1 m/s) with 5 000 and 50 000 spheres of 10 um (singles at 1 mm/s,
 # bench/agglomerate/scene.py), 1 DEM rank + 1 CFD rank on these 2 cores:
-#   bash bench/coupling.sh [OUT]      (env: NSTEPS=1000 EVERY=100)
+#   bash bench/coupling.sh [OUT]      (env: NSTEPS=1000 EVERY=100 TERMS=drag|all)
+# TERMS=drag (default): BSO drag only, so the solver does not sample the vorticity; TERMS=all: with
+# the shear and rotational lift and the torque, which read it.
 # Per coupling step: DEM steps, pack/route/unpack (DEM side), locate, alpha_f + source, CFD solve,
 # sampling (interpolation), the rest of the DEM side's wait (messages), and each side's idle
 # share. Coupling overhead = everything but the DEM steps and the CFD solve. Writes OUT/coupling.md.
@@ -12,7 +14,12 @@ OUT=${1:-$REPO/bench/results}; mkdir -p "$OUT"
 LMP=${JKRFLOW_LMP:-$REPO/build/deps/lammps-build/lmp}
 PLUGIN=${JKRFLOW_PLUGIN:-$REPO/build/jkrflow.so}
 SOLVER=${JKRFLOW_LESDEMFOAM:-$REPO/build/bin/lesDemFoam}
-NSTEPS=${NSTEPS:-1000}; EVERY=${EVERY:-100}
+NSTEPS=${NSTEPS:-1000}; EVERY=${EVERY:-100}; TERMS=${TERMS:-drag}
+case $TERMS in
+  drag) terms="lift_shear no lift_rotation no torque no" ;;
+  all) terms="lift_shear yes lift_rotation yes torque yes" ;;
+  *) echo "TERMS must be drag or all" >&2; exit 1 ;;
+esac
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 set +u; source /usr/share/openfoam/etc/bashrc >/dev/null 2>&1; set -u
 # The glibc allocator setting measured 1.45-1.85x faster for OpenFOAM here (no mmap, no trim).
@@ -27,7 +34,7 @@ make_case() {   # $1: folder, $2: the scene's box length (the mesh must fill the
   blockMesh -case "$1" > "$1/blockMesh.log" 2>&1
 }
 {
-  echo "# Coupling step split, $NSTEPS DEM steps, exchange every $EVERY ($(date -I); 1 DEM + 1 CFD rank, 50 653 cells)"
+  echo "# Coupling step split, $NSTEPS DEM steps, exchange every $EVERY, fluid forces: $TERMS ($(date -I); 1 DEM + 1 CFD rank, 50 653 cells)"
   echo
   echo "| particles | step total [ms] | DEM steps | pack/route/unpack | locate | alpha_f + source | CFD solve | sampling | messages | DEM idle | CFD idle | coupling overhead |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
@@ -37,7 +44,7 @@ for n in 5000 50000; do
     --in-agg 0 --kmax 2 --vrms 0.001 -o "$WORK/scene$n.data" > /dev/null
   make_case "$WORK/case$n" "$(awk '/xlo xhi/ {print $2}' "$WORK/scene$n.data")"
   (cd "$WORK" && "$LMP" -nocite -in "$REPO/bench/coupling/run.lmp" -var plugin "$PLUGIN" -var data "$WORK/scene$n.data" \
-     -var solver "$SOLVER" -var ncfd 1 -var case "$WORK/case$n" -var every "$EVERY" -var nsteps "$NSTEPS" -var dt 1e-6 \
+     -var solver "$SOLVER" -var ncfd 1 -var case "$WORK/case$n" -var every "$EVERY" -var nsteps "$NSTEPS" -var dt 1e-6 -var terms "$terms" \
      -log "$WORK/log$n" -screen none)
   /usr/bin/python3 - "$n" "$WORK/log$n" "$WORK/case$n/jkrflow_timing.dat" >> "$OUT/coupling.md" <<'PY'
 import re, sys
