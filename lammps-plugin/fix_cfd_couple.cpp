@@ -51,7 +51,7 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
 }  // namespace
 
 FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), lagged(false), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
+    Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), lagged(false), vorticity_sent(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
     any_unsampled(false), last_exchange(-1), restored(false), keyval(MPI_KEYVAL_INVALID), dt_started(0.0),
     t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0), base_wait(0.0), base_pack(0.0)
 {
@@ -236,7 +236,10 @@ void FixCfdCouple::start()
   s.steps_per_exchange = nevery;
   s.two_way = two_way ? 1 : 0;
   s.lagged = lagged ? 1 : 0;
-  s.vorticity = fluid->uses_vorticity() ? 1 : 0;   // a scene without lift or torque pays no curl(u) sampling
+  // A scene without lift or torque pays no curl(u) sampling. Fixed for the solver's session: a
+  // later run whose fixes read the vorticity is an error (setup_pre_force).
+  vorticity_sent = vorticity_needed();
+  s.vorticity = vorticity_sent ? 1 : 0;
   for (int d = 0; d < 3; d++) {
     s.lo[d] = domain->boxlo[d];
     s.hi[d] = domain->boxhi[d];
@@ -295,8 +298,24 @@ void FixCfdCouple::shutdown()
   }
 }
 
+// Whether any fix fluid/force that takes its sample from this fix reads the fluid vorticity.
+bool FixCfdCouple::vorticity_needed() const
+{
+  for (int i = 0; i < modify->nfix; i++) {
+    if (strcmp(modify->fix[i]->style, "fluid/force") != 0) continue;
+    const auto *f = static_cast<const FixFluidForce *>(modify->fix[i]);
+    const char *src = f->source_fix();
+    if (f->uses_vorticity() && src && strcmp(src, id) == 0) return true;
+  }
+  return false;
+}
+
 void FixCfdCouple::setup_pre_force(int)
 {
+  if (session && !vorticity_sent && vorticity_needed())
+    error->all(FLERR, "fix cfd/couple: the solver was started without sampling the fluid vorticity (no fix "
+               "fluid/force reading this fix had lift or torque then), and one now does: the choice is made when "
+               "the solver starts; keep the lift and torque terms across the runs of one coupled session");
   // Atoms that feel the fluid get their sample from this fix: every one must be in its group.
   int outside = 0, all = 0;
   tagint first = 0;

@@ -56,6 +56,8 @@ class FixCfdCouple : public Fix {
   class FixFluidForce *fluid;
   bool two_way;
   bool lagged;   // scheme lagged: the CFD side samples before its step and steps while the DEM side runs
+  bool vorticity_sent;   // the solver was started to sample the vorticity (a reader of it existed then)
+  bool vorticity_needed() const;
   double timeout, margin;
   MPI_Comm inter;
   std::unique_ptr<jkrflow::coupler::DemSession> session;

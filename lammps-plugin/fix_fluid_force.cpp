@@ -327,7 +327,7 @@ template <int DRAG, bool SRC, bool LIFT> void FixFluidForce::eval_in()
 
 template <int DRAG> void FixFluidForce::eval_drag()
 {
-  const bool any_lift = lift_shear || lift_rotation || fluid_torque;
+  const bool any_lift = uses_vorticity();   // every lift and torque term reads omega_f
   if (prescribed) any_lift ? eval_in<DRAG, false, true>() : eval_in<DRAG, false, false>();
   else any_lift ? eval_in<DRAG, true, true>() : eval_in<DRAG, true, false>();
 }

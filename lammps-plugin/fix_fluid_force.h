@@ -48,6 +48,8 @@ class FixFluidForce : public Fix {
   // Whether any term reads the fluid vorticity omega_f of the sample (shear lift, the relative spin
   // of the rotational lift and of the torque).
   bool uses_vorticity() const { return lift_shear || lift_rotation || fluid_torque; }
+  // The ID of the fix the sample comes from (nullptr for a prescribed field).
+  const char *source_fix() const { return prescribed ? nullptr : source_id; }
 
   // Per-atom output columns (array_atom, 1-based in the input): 1-3 fluid force, 4-6 its average
   // over the coupling interval, 7-9 fluid torque, 10 drag coefficient k (F_drag = k (u_f - v)),

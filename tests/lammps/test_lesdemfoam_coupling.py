@@ -241,10 +241,21 @@ def test_without_lift_or_torque_the_vorticity_is_not_sampled(tmp_path, sampling)
     for name, forces in (("off", drag), ("on", drag.replace("lift_shear no", "lift_shear yes"))):
         out[name], _, _ = run(tmp_path / name, spheres, extra=sample, forces=forces, **kw)
     assert "the vorticity is not sampled" in out["off"] and "the vorticity is not sampled" not in out["on"]
+    assert f"; sampling {sampling}" in out["off"] and "sampling the whole mesh" not in out["off"]
     s_off, s_on = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("off", "on"))
     assert np.array_equal(s_off[:, [0, 1, 2, 3, 7]], s_on[:, [0, 1, 2, 3, 7]])   # id, u_f, alpha_f
     assert np.all(s_off[:, 4:7] == 0.0)
     assert np.abs(s_on[:, 4:7]).max() > 100.0   # there was a vorticity to leave out (1/s)
+
+
+def test_a_later_run_that_reads_the_vorticity_the_solver_does_not_sample_is_an_error(tmp_path):
+    # The solver is told at its start whether to sample the vorticity; a run of the same session
+    # whose fluid/force now has a lift term would silently get omega_f = 0: an error instead.
+    drag = "drag bso lift_shear no lift_rotation no torque no"
+    later = ("unfix ff\nfix ff all fluid/force rho 1.2 mu 1.8e-5 field fix cpl drag bso lift_shear yes "
+             "lift_rotation no torque no\nrun 10\n")
+    with pytest.raises(RuntimeError, match="started without sampling the fluid vorticity"):
+        run(tmp_path, STRADDLING[:2], U=(1, 0, 0), nsteps=10, forces=drag, extra=later)
 
 
 def test_local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme(tmp_path):

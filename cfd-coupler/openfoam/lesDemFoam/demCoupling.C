@@ -653,10 +653,12 @@ class gaussVorticity
     Foam::labelList faces_;
 
 public:
-    gaussVorticity(const Foam::fvMesh& mesh, const Foam::volVectorField& U)
+    //- active false: nothing is evaluated (no vorticity is sampled)
+    gaussVorticity(const Foam::fvMesh& mesh, const Foam::volVectorField& U, const bool active)
     :
         mesh_(mesh), U_(U), neighbour_(mesh.boundary().size()), snGrad_(mesh.boundary().size())
     {
+        if (!active) return;
         forAll(U.boundaryField(), patchi)
         {
             const Foam::fvPatchVectorField& pf = U.boundaryField()[patchi];
@@ -817,7 +819,7 @@ void Foam::demCoupling::send(const volVectorField& U)
         // In mesh order: neighbouring points read neighbouring cells (the particles' order would
         // jump across the mesh for every point; the values do not depend on the order)
         std::sort(needed.begin(), needed.end());
-        gaussVorticity vorticity(mesh_, U);
+        gaussVorticity vorticity(mesh_, U, withVorticity);
         localPointValues(U, vorticity, needed, withVorticity);
         forAll(cells_, k)
         {
@@ -838,13 +840,9 @@ void Foam::demCoupling::send(const volVectorField& U)
                 if (cells_[k] >= 0) cellW[k] = vorticity[cells_[k]];
             }
         }
-        else
-        {
-            tpW = tmp<vectorField>(new vectorField(mesh_.nPoints(), Foam::vector::zero));
-        }
     }
     const vectorField& pU = localSampling_ ? pointU_ : tpU();
-    const vectorField& pW = localSampling_ ? pointW_ : tpW();
+    const vectorField& pW = localSampling_ || !withVorticity ? pointW_ : tpW();   // (pointW_ is zero then)
     std::vector<double> out(std::size_t(n)*S, 0.0);
     forAll(cells_, k)
     {
