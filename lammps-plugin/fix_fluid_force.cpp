@@ -410,7 +410,7 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
       const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
       // The coefficients of the fits (exp, log, sqrt) are recomputed only when what they depend on
       // has left the window of coeff_tol around the values they were computed at (models/lift.h).
-      // (A term switched off leaves its magnitude out of the window: both are tested as they are.)
+      // (Both squares are tested whatever the terms: a magnitude no kept term uses has an infinite window.)
       const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
       const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
       lift::Coefficients &lc = cache[i];

@@ -164,44 +164,35 @@ inline bool holds(const Coefficients &c, double w2, double om2, double Om2, doub
   return c.near_jump == 0.0 || low_branch(w2, om2, d, nu) == c.low;
 }
 
+/// The bounds of x's window: within the relative tol of x, or everything when no kept coefficient
+/// depends on x.
+inline void window(bool used, double x, double tol, double &lo, double &hi)
+{
+  lo = used ? x - tol * x : -HUGE_VAL;
+  hi = used ? x + tol * x : HUGE_VAL;
+}
+
 /// The coefficients for |w|^2 = w2, |omega_f|^2 = om2, |Omega|^2 = Om2, diameter d (fluid rho, mu,
 /// nu), kept within the relative tolerance tol of the squares (tol = 0: only equal values, i.e. the
 /// fits' numbers exactly). A term switched off gets 0, and what only it depends on does not narrow
-/// the window.
+/// the window (the torque alone does not depend on |w|).
 inline Coefficients coefficients(double w2, double om2, double Om2, double d, double rho, double mu, double nu,
                                  double tol, bool shear_on, bool rotation_on, bool torque_on)
 {
   Coefficients c;
   c.d = d;
-  if (shear_on || rotation_on) {   // the torque alone does not depend on |w|
-    c.w2_lo = w2 - tol * w2;
-    c.w2_hi = w2 + tol * w2;
-  } else {
-    c.w2_lo = -HUGE_VAL;
-    c.w2_hi = HUGE_VAL;
-  }
-  const double wm = std::sqrt(w2);
+  window(shear_on || rotation_on, w2, tol, c.w2_lo, c.w2_hi);
+  window(shear_on, om2, tol, c.om2_lo, c.om2_hi);
+  window(rotation_on || torque_on, Om2, tol, c.Om2_lo, c.Om2_hi);
+  const double wm = std::sqrt(w2), Omm = std::sqrt(Om2);
   if (shear_on) {
     const double omm = std::sqrt(om2);
-    c.om2_lo = om2 - tol * om2;
-    c.om2_hi = om2 + tol * om2;
     c.low = low_branch(w2, om2, d, nu);
     c.near_jump = wm > 0.0 ? near_jump(shear_eps(wm, omm, d, nu), tol) : 0.0;
     c.shear = shear_coefficient(wm, omm, d, rho, nu);
-  } else {
-    c.om2_lo = -HUGE_VAL;
-    c.om2_hi = HUGE_VAL;
   }
-  if (rotation_on || torque_on) {
-    const double Omm = std::sqrt(Om2);
-    c.Om2_lo = Om2 - tol * Om2;
-    c.Om2_hi = Om2 + tol * Om2;
-    c.rotation = rotation_on ? rotation_coefficient(wm, Omm, d, rho, nu) : 0.0;
-    c.torque = torque_on ? torque_coefficient(Omm, d, mu, nu) : 0.0;
-  } else {
-    c.Om2_lo = -HUGE_VAL;
-    c.Om2_hi = HUGE_VAL;
-  }
+  if (rotation_on) c.rotation = rotation_coefficient(wm, Omm, d, rho, nu);
+  if (torque_on) c.torque = torque_coefficient(Omm, d, mu, nu);
   return c;
 }
 
