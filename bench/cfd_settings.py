@@ -10,7 +10,7 @@ from the same spun-up turbulent field as a reference with tight tolerances, and 
          speed-up against the LES study's settings (pipe_case --solvers study).
 
     PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py [--mesh demo|m177k|medium] [--spinup 2]
-        [--steps 40] [--ncfd 1] [--only NAME ...] [--keep DIR] [-o OUT]
+        [--steps 40] [--ncfd 1] [--only NAME ...] [--ref-tol 1e-10] [--ref-renumber] [--keep DIR] [-o OUT]
 
 The spin-up (single phase from the perturbed profile; t+ = tU/D) is done once per --keep folder.
 Writes OUT/cfd_settings_MESH.md (default bench/results)."""
@@ -55,10 +55,8 @@ def solvers(p=None, pFinal=None, U=None, UFinal=None):
 
 GAMG = "solver GAMG; smoother GaussSeidel; relTol 0; "
 VARIANTS = {   # name -> (what it changes, solvers block, renumber)
-    "reference": ("p and pFinal 1e-10 absolute, U 1e-12", solvers(p=GAMG + "tolerance 1e-10;", pFinal="$p;",
-                                                                   U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-12; relTol 0;"), False),
-    "floor": ("the reference at a tenth of its tolerances", solvers(p=GAMG + "tolerance 1e-11;", pFinal="$p;",
-                                                                    U="solver smoothSolver; smoother symGaussSeidel; tolerance 1e-13; relTol 0;"), False),
+    "reference": ("p and pFinal 1e-10 absolute, U 1e-12", None, False),   # set by reference(), from --ref-tol
+    "floor": ("the reference at a tenth of its tolerances", None, False),
     "study": ("pipe_case --solvers study: p GAMG GaussSeidel 1e-6 relTol 0.05, pFinal relTol 0, U 1e-6", solvers(), False),
     "p_rel0.2": ("p relTol 0.2 (first corrector)", solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.2;"), False),
     "pFinal_1e-5": ("pFinal tolerance 1e-5", solvers(pFinal="$p; tolerance 1e-5; relTol 0;"), False),
@@ -86,6 +84,16 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
     "renumber+DIC+pFinal_rel0.01": ("renumberMesh, GAMG smoother DIC, pFinal relTol 0.01",
                                     solvers(p="solver GAMG; smoother DIC; tolerance 1e-6; relTol 0.05;", pFinal="$p; relTol 0.01;"), True),
 }
+
+
+def reference(tol, renumber):
+    """The reference and floor variants: p and pFinal to `tol` absolute, U to tol/100; the floor at a tenth."""
+    def tight(t):
+        return solvers(p=GAMG + f"tolerance {t:g};", pFinal="$p;",
+                       U=f"solver smoothSolver; smoother symGaussSeidel; tolerance {t / 100:g}; relTol 0;")
+    order = ", renumbered" if renumber else ""
+    VARIANTS["reference"] = (f"p and pFinal {tol:g} absolute, U {tol / 100:g}{order}", tight(tol), renumber)
+    VARIANTS["floor"] = (f"the reference at a tenth of its tolerances{order}", tight(tol / 10), renumber)
 
 
 def set_solvers(case, block):
@@ -136,10 +144,16 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, default=40, help="CFD steps of each run")
     ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (simple decomposition along x)")
     ap.add_argument("--only", nargs="+", choices=sorted(VARIANTS), help="these variants (and the reference)")
+    ap.add_argument("--ref-tol", type=float, default=1e-10,
+                    help="the reference's absolute p tolerance (U at a hundredth); the floor runs at a tenth")
+    ap.add_argument("--ref-renumber", action="store_true",
+                    help="renumber the reference's and the floor's mesh (on a big mesh blockMesh's order "
+                         "makes a tight reference slow)")
     ap.add_argument("--repeat", type=int, default=1, help="runs of each variant; the fastest counts (a shared machine)")
     ap.add_argument("--keep", type=pathlib.Path, help="keep the cases in DIR (the spin-up is reused)")
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
     a = ap.parse_args(argv)
+    reference(a.ref_tol, a.ref_renumber)
     groups, mesh = MESHES[a.mesh]
     env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
     tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-cfd-settings-")
@@ -216,7 +230,9 @@ def main(argv=None):
             f"{a.ncfd} rank(s))\n\n"
             f"{a.steps} PISO steps from a field spun up for t+ = {a.spinup}; error = ||U - U_ref|| / ||U_ref - <U_ref>|| "
             f"after them.\n`PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py --mesh {a.mesh} --spinup {a.spinup} "
-            f"--steps {a.steps} --ncfd {a.ncfd} --repeat {a.repeat}` (the fastest of {a.repeat} runs each)\n\n"
+            f"--steps {a.steps} --ncfd {a.ncfd} --repeat {a.repeat}"
+            + (f" --ref-tol {a.ref_tol:g}" if a.ref_tol != 1e-10 else "") + (" --ref-renumber" if a.ref_renumber else "")
+            + f"` (the fastest of {a.repeat} runs each)\n\n"
             "| variant | change | s per step | speed-up vs study | mean p iterations per solve | error |\n|---|---|---|---|---|---|\n")
     for name, what, per_step, err, it in rows:
         speed = f"{base / per_step:.2f}" if base else "-"

@@ -1,6 +1,7 @@
 """LAMMPS-level tests of fix fluid/force on single particles in prescribed flows, against the
 analytic solutions (Stokes drag and settling, buoyancy, Dennis et al. torque)."""
 import math
+import pathlib
 
 import pytest
 
@@ -323,6 +324,46 @@ def test_restart_with_other_lift_settings_recomputes_the_coefficients(tmp_path):
     assert "differ from the restart file's" in outs["1e-2"]
     assert float(rows["1e-2"][-1][1]) == pytest.approx(float(rows["0"][-1][1]), rel=5e-3, abs=0)   # kept since step 201
     assert float(rows["0"][-1][1]) != 0.0
+
+
+OLD_RESTARTS = pathlib.Path(__file__).resolve().parent / "data"
+
+
+def test_restart_files_of_the_earlier_layouts_are_read(tmp_path):
+    # Restart files written by the plugin of the two earlier per-atom layouts (data/, made by
+    # data/make_old_restarts.sh: one sphere in a shear flow, 200 steps with the exact shear lift):
+    # layout 1 holds no kept coefficients, layout 2 holds them without their window's bounds, so
+    # either way they are recomputed at the first step (layout 2 says so). The 10 steps after each
+    # give what the same steps give from this version's own file (written at coeff_tol 0, read at
+    # 1e-2: recomputed too): velocity and lift within 1e-9 relative (the rewritten lift arithmetic
+    # rounds differently; measured ~1e-15).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    head = ONE.split("${extra}")[0].replace("${dt}", repr(tau / 10000))
+    first = (head + "fix ff all fluid/force rho 1.2 mu 1.8e-5 drag stokes lift_shear yes coeff_tol 0 "
+             "field shear 1000 0.0\nrun 200\nwrite_restart ${dir}/state.restart\n")
+    first = first.replace("${y0}", "0.0").replace("${d}", "1e-5").replace("${rho_p}", "2500.0").replace(
+        "${vx}", "-0.12").replace("${wx}", "100.0")
+    after = ("plugin load ${plugin}\nread_restart ${file}\ntimestep " + repr(tau / 10000) + "\n"
+             "fix integrate all nve/sphere\n"
+             "fix ff all fluid/force rho 1.2 mu 1.8e-5 drag stokes lift_shear yes coeff_tol 1e-2 field shear 1000 0.0\n"
+             "variable vx1 equal vx[1]\nvariable vy1 equal vy[1]\n"
+             "thermo_style custom step v_vx1 v_vy1 f_ff[2]\nthermo_modify format float %.17g\nthermo 10\nrun 10\n")
+    (tmp_path / "now").mkdir()
+    lammps.run(first, tmp_path / "now", {"dir": str(tmp_path / "now")})
+    files = {"now": tmp_path / "now" / "state.restart", "layout1": OLD_RESTARTS / "fluid_force_layout1.restart",
+             "layout2": OLD_RESTARTS / "fluid_force_layout2.restart"}
+    outs, rows = {}, {}
+    for name, f in files.items():
+        d = tmp_path / ("read_" + name)
+        d.mkdir()
+        outs[name] = lammps.run(after, d, {"file": str(f)})
+        rows[name] = [[float(x) for x in l.split()[1:]] for l in outs[name].split("Loop time")[0].splitlines()
+                      if l.split()[:1] == ["210"]][-1]
+    assert "the restart file keeps them in an older layout" in outs["layout2"]
+    assert "older layout" not in outs["layout1"] and "differ from the restart file's" in outs["now"]
+    for name in ("layout1", "layout2"):
+        assert rows[name] == pytest.approx(rows["now"], rel=1e-9, abs=0), name
+    assert rows["now"][2] != 0.0 and rows["now"][1] != 0.0   # a lift, and the slip it turned
 
 
 def test_coeff_tol_out_of_range_is_named(tmp_path):

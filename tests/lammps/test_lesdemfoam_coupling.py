@@ -285,17 +285,22 @@ def test_local_sampling_falls_back_to_the_whole_mesh_at_constraint_patches(tmp_p
     assert "patch ylo is of the constraint type symmetryPlane" in out and "; sampling full" in out
 
 
+# The lagged tests' forces: the shear lift and the torque read the vorticity, so the solver samples
+# it; the spheres are so dense (1e20 kg/m^3) that neither moves them (displacements ~1e-25 m), and
+# the samples of two runs are at the same places.
+LAGGED_FORCES = dict(forces="drag none lift_shear yes lift_rotation no torque yes", rho_p=1e20)
+
+
 def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
     # One-way, so the fluid's history is the same in both schemes: a WALE channel flow slowing
-    # at its walls (U = 1 m/s at the start, no-slip at y = 0 and 1 mm), spheres at rest that feel
-    # no force. The lagged scheme's sample at the exchange of step 100 is the field of CFD step 9,
-    # which the sequential scheme gives at step 90: the same numbers (1e-14), and not those of
-    # step 100 (the field did change).
+    # at its walls (U = 1 m/s at the start, no-slip at y = 0 and 1 mm), spheres at rest that the
+    # lift and torque cannot move (LAGGED_FORCES). The lagged scheme's sample at the exchange of
+    # step 100 is the field of CFD step 9, which the sequential scheme gives at step 90: the same
+    # numbers, the vorticity included (1e-14), and not those of step 100 (the field did change).
     spheres = [(2.5e-4, 3e-5, 5e-4, 1e-4), (7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (5e-4, 5e-4, 5e-4, 1e-4)]
     sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
         " modify sort id format float %.17g\n"
-    kw = dict(U=(1, 0, 0), two_way="no", channel=True, les=True, extra=sample,
-              forces="drag none lift_shear no lift_rotation no torque no")
+    kw = dict(U=(1, 0, 0), two_way="no", channel=True, les=True, extra=sample, **LAGGED_FORCES)
     out, _, _ = run(tmp_path / "lagged", spheres, nsteps=100, scheme="lagged", **kw)
     run(tmp_path / "seq90", spheres, nsteps=90, scheme="sequential", **kw)
     run(tmp_path / "seq100", spheres, nsteps=100, **kw)
@@ -303,24 +308,25 @@ def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
     lag, s90, s100 = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("lagged", "seq90", "seq100"))
     np.testing.assert_allclose(lag, s90, rtol=1e-14, atol=1e-14)
     assert np.abs(s100[:, 1] - s90[:, 1]).max() > 1e-4 * np.abs(s90[:, 1]).max()
+    assert np.abs(s90[:, 4:7]).max() > 100.0   # the vorticity was sampled (1/s: the walls' shear)
 
 
 def test_lagged_sample_at_a_second_run_start_is_the_field_before_the_last_step(tmp_path):
     # A LAMMPS run after another starts with a sample (no fluid step). Lagged, it must be the
     # field the unsplit run's interval gets, the one before the last step: after run 50 (5 CFD
     # steps) the start of the next run samples the field of CFD step 4, which the sequential scheme
-    # gives at step 40 (1e-14), not that of step 5. The flow of the lagged test above.
+    # gives at step 40 (1e-14), not that of step 5. The flow and forces of the lagged test above.
     spheres = [(2.5e-4, 3e-5, 5e-4, 1e-4), (7.5e-4, 0.97e-3, 2.5e-4, 1e-4), (5e-4, 5e-4, 5e-4, 1e-4)]
     sample = "write_dump all custom sample.dump id " + " ".join(f"f_cpl[{k}]" for k in range(1, 8)) + \
         " modify sort id format float %.17g\n"
-    kw = dict(U=(1, 0, 0), two_way="no", channel=True, les=True,
-              forces="drag none lift_shear no lift_rotation no torque no")
+    kw = dict(U=(1, 0, 0), two_way="no", channel=True, les=True, **LAGGED_FORCES)
     run(tmp_path / "lagged", spheres, nsteps=50, scheme="lagged", extra="run 0\n" + sample, **kw)
     run(tmp_path / "seq40", spheres, nsteps=40, extra=sample, **kw)
     run(tmp_path / "seq50", spheres, nsteps=50, extra=sample, **kw)
     lag, s40, s50 = (np.loadtxt(tmp_path / k / "sample.dump", skiprows=9) for k in ("lagged", "seq40", "seq50"))
     np.testing.assert_allclose(lag, s40, rtol=1e-14, atol=1e-14)
     assert np.abs(s50[:, 1] - s40[:, 1]).max() > 1e-4 * np.abs(s40[:, 1]).max()
+    assert np.abs(s40[:, 4:7]).max() > 100.0
 
 
 def test_unknown_coupling_scheme_is_an_error_naming_it(tmp_path):

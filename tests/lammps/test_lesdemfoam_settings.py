@@ -33,7 +33,7 @@ BODY = """
 neighbor    1e-6 bin
 neigh_modify binsize 2.5e-4
 atom_modify sort 0 0
-fix         cpl ${cplgroup} cfd/couple every ${every} solver ${solver} nprocs ${ncfd} case case force ff timeout 120
+fix         cpl ${cplgroup} cfd/couple every ${every} solver ${solver} nprocs ${ncfd} case case force ff timeout 120${scheme}
 fix         ff all fluid/force rho 1.2 mu 1.8e-5 field fix cpl ${forces}
 ${integrate}
 timestep    ${dt}
@@ -51,11 +51,11 @@ STOKES = "drag stokes lift_shear no lift_rotation no torque no"
 
 
 def lmp(d, text, spheres=(), velocity="", ncfd=1, nprocs=1, every=10, dt=1e-5, forces=STOKES,
-        integrate="fix integrate all nve/sphere", run="run 200", restart=None, group="all"):
+        integrate="fix integrate all nve/sphere", run="run 200", restart=None, group="all", scheme=None):
     """Run LAMMPS in d (the case in d/case must exist); return (output, final dump, jkrflow.dat)."""
     text = (text + BODY).replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${forces}", forces).replace("${integrate}", integrate).replace("${run}", run).replace(
-        "${cplgroup}", group)
+        "${cplgroup}", group).replace("${scheme}", f" scheme {scheme}" if scheme else "")
     v = dict(px=nprocs, dt=dt, every=every, solver=LESDEMFOAM, ncfd=ncfd, rho_p=RHO_P)
     if restart:
         v["restart"] = restart
@@ -263,13 +263,14 @@ def test_courant_number_above_the_limit_is_a_warning_naming_the_step(tmp_path):
 # --- coupled restart ----------------------------------------------------------------------------
 
 def split_and_unsplit(tmp_path, coupling, steps=100, split=50, after=20, dt=1e-5, ncfd=1, forcing=False,
-                      output=False):
+                      output=False, scheme=None):
     """The same coupled run, unsplit and split by write_restart/read_restart at step `split`; the
     first part runs `after` steps past the restart, so that the case's latestTime is later than
     the restart and the solver must start from the restart's own time. output: the restart file
-    comes from LAMMPS's restart output (restart N) inside one run, not from write_restart."""
+    comes from LAMMPS's restart output (restart N) inside one run, not from write_restart.
+    scheme: fix cfd/couple's coupling scheme (default sequential)."""
     vel = "velocity all set 0.5 0.2 0.1"
-    kw = dict(dt=dt, ncfd=ncfd)
+    kw = dict(dt=dt, ncfd=ncfd, scheme=scheme)
     case(tmp_path / "one", coupling=coupling, ncfd=ncfd, forcing=forcing)
     _, one, dat1 = lmp(tmp_path / "one", FRESH, STRADDLING, velocity=vel, run=f"run {steps}", **kw)
     case(tmp_path / "two", coupling=coupling, ncfd=ncfd, forcing=forcing)
@@ -304,6 +305,19 @@ def test_coupled_restart_of_a_driven_flow_on_two_cfd_ranks(tmp_path, coupling, o
     # LAMMPS's restart output within a run: within 1e-8 as well.
     one, two, _, _, out = split_and_unsplit(tmp_path, coupling, dt=1e-5 / 3, ncfd=2, forcing=True, output=output)
     assert "starting from time" in out
+    np.testing.assert_allclose(two[:, 1:4], one[:, 1:4], rtol=1e-8, atol=0)
+    np.testing.assert_allclose(two[:, 4:7], one[:, 4:7], rtol=1e-8, atol=1e-12)
+
+
+def test_lagged_coupled_restart_equals_the_unsplit_lagged_run(tmp_path):
+    # Lagged, the first interval after the restart must get the field before the restart's last
+    # CFD step, which the restarted solver reads from U_0 of the restart's time folder (backward
+    # writes it): two-way, implicit, driven, on 2 CFD ranks, within 1e-8 of the unsplit lagged
+    # run. Were the restart to sample U instead, the interval would see a field one step newer:
+    # with U_0 removed from the restart's folders the split run differs from the unsplit one by
+    # 1.4e-6 in the positions and 7e-6 in the velocities (measured), so 1e-8 tells the two apart.
+    one, two, _, _, out = split_and_unsplit(tmp_path, "implicit", dt=1e-5 / 3, ncfd=2, forcing=True, scheme="lagged")
+    assert "starting from time" in out and "lagged" in out and "no U_0" not in out
     np.testing.assert_allclose(two[:, 1:4], one[:, 1:4], rtol=1e-8, atol=0)
     np.testing.assert_allclose(two[:, 4:7], one[:, 4:7], rtol=1e-8, atol=1e-12)
 
