@@ -118,6 +118,11 @@ if(JKRFLOW_BUILD_OPENFOAM)
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_demo.py)
   set_tests_properties(lammps.pipe_demo PROPERTIES TIMEOUT 900
     ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  # jkrflow.sweep: a two-run micro sweep, killed and resumed
+  add_test(NAME lammps.sweep
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_sweep.py)
+  set_tests_properties(lammps.sweep PROPERTIES TIMEOUT 900
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
   add_test(NAME openfoam.lesDemFoam_tiny_channel
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
   set_tests_properties(openfoam.lesDemFoam_tiny_channel PROPERTIES TIMEOUT 600

@@ -1,0 +1,473 @@
+"""Sweeps of the coupled pipe: Table 2 rows or a grid of groups, at a chosen scale, one folder per
+run, resumed after a stop; the paper's overlay figures and a CSV of the headline numbers.
+
+    /usr/bin/python3 -m jkrflow.sweep SWEEP.json -o OUT [--only NAME ...] [--dry-run | --report]
+
+SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
+  "scale":    what every run shares unless it says otherwise: mesh (a jkrflow.pipe_mesh preset, or
+              [N_theta, N_r, N_x]), expansion, length (L/D), eps, phi, tplus (the coupled run, t+),
+              spinup (single phase, t+), dem and cfd (MPI ranks), solvers (pipe_case.SOLVERS), seed;
+  "defaults": groups every run starts from (any jkrflow.pipe_case.Groups field: Re, St_e, lam, Ad, e, ...);
+  "runs":     [{"name": ..., "row": N (a Table 2 row's groups), <group or scale keys>, "lift": false}, ...];
+  "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
+  "times":    the t+ of the headline numbers (default [25, 50, 75, 100], those within tplus);
+  "label":    the group that labels the overlays (default: the one the runs vary);
+  "figures":  {"NAME": [run names]}: overlay sets (default: one, "all", of every run).
+
+The scale's eps, phi, length and mesh replace a Table 2 row's (a scaled case keeps the row's Re,
+St_e, lambda, Ad and e). Runs of the same flow (Re, mesh, L/D, CFD solvers, spin-up) share one
+single-phase spin-up (OUT/spinups/KEY), done once.
+
+Each run goes in OUT/runs/NAME (the case, pipe.h5, the logs: bulky, not for committing) and
+leaves OUT/summaries/NAME.json: its settings, the statistics series of compute agglomerate
+(thinned to at most MAX_RECORDS records), the radial C_r/C at those records, and its wall and CPU
+time. A run whose summary exists is skipped: the summaries are small, commit them, and a sweep
+that was stopped (or killed) resumes with the unfinished runs, which start over. A summary whose
+settings differ from its sweep entry stops the sweep naming the keys. From the summaries: OUT/headline.csv
+(per run and time: fraction in agglomerates, mean and largest size, fraction deposited),
+OUT/figures/SET/*.png (jkrflow.plot's figures, overlaid), OUT/table.md. --report writes those from the
+summaries alone; --dry-run lists the runs, their particle counts and the estimated cost.
+"""
+import argparse
+import csv
+import dataclasses
+import datetime
+import itertools
+import json
+import math
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from jkrflow import foam, h5, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh
+
+SCALE_KEYS = {"mesh": "demo", "expansion": None, "length": None, "eps": None, "phi": None, "tplus": 10.0,
+              "spinup": 8.0, "dem": 1, "cfd": 1, "solvers": "fast", "seed": 2018}
+RUN_KEYS = {"lift": True}
+GROUP_KEYS = {f.name for f in dataclasses.fields(pipe_case.Groups)}
+MESHES = dict(pipe_mesh.PRESETS, demo=pipe_demo.DEMO_MESH)
+HEADLINE = ("fraction_in_agglomerates", "mean_size", "max_size", "fraction_deposited")
+MAX_RECORDS = 401
+
+
+class SweepError(RuntimeError):
+    pass
+
+
+def _name_value(v):
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def expand(sweep):
+    """The runs of a sweep: a list of dicts, each with every scale, group and run key resolved."""
+    unknown = set(sweep) - {"scale", "defaults", "runs", "grid", "times", "label", "figures", "title", "about"}
+    if unknown:
+        raise SweepError(f"unknown sweep keys: {sorted(unknown)}")
+    scale = dict(SCALE_KEYS)
+    for k, v in sweep.get("scale", {}).items():
+        if k not in SCALE_KEYS:
+            raise SweepError(f"scale: unknown key '{k}' (known: {sorted(SCALE_KEYS)})")
+        scale[k] = v
+    entries = [dict(r) for r in sweep.get("runs", [])]
+    grid = sweep.get("grid", {})
+    if grid:
+        keys = list(grid)
+        for values in itertools.product(*(grid[k] for k in keys)):
+            entries.append(dict(zip(keys, values), name=",".join(f"{k}={_name_value(v)}" for k, v in zip(keys, values))))
+    if not entries:
+        raise SweepError("the sweep has no runs (give 'runs' or 'grid')")
+    runs, names = [], set()
+    for e in entries:
+        name = e.pop("name", None)
+        if not name or not re.fullmatch(r"[A-Za-z0-9_.,=+-]+", name):
+            raise SweepError(f"run {name!r}: a name of letters, digits and _.,=+- is needed")
+        if name in names:
+            raise SweepError(f"run {name}: named twice")
+        names.add(name)
+        bad = set(e) - set(SCALE_KEYS) - GROUP_KEYS - set(RUN_KEYS) - {"row"}
+        if bad:
+            raise SweepError(f"run {name}: unknown keys {sorted(bad)}")
+        s = dict(scale, **RUN_KEYS, **{k: v for k, v in e.items() if k in SCALE_KEYS or k in RUN_KEYS})
+        base = pipe_case.Groups()
+        if "row" in e:
+            rows = pipe_case.table2()
+            if e["row"] not in rows:
+                raise SweepError(f"run {name}: row must be one of 1..{max(rows)} (got {e['row']})")
+            base = rows[e["row"]][0]
+        groups = dict(dataclasses.asdict(base), **{k: v for k, v in sweep.get("defaults", {}).items()})
+        if set(sweep.get("defaults", {})) - GROUP_KEYS:
+            raise SweepError(f"defaults: unknown groups {sorted(set(sweep['defaults']) - GROUP_KEYS)}")
+        for k, sk in (("eps", "eps"), ("phi", "phi"), ("length_over_d", "length")):
+            if s[sk] is not None:
+                groups[k] = float(s[sk])
+        groups.update({k: v for k, v in e.items() if k in GROUP_KEYS})
+        g = pipe_case.Groups(**{k: float(v) for k, v in groups.items()})
+        try:
+            g.check()
+        except ValueError as err:
+            raise SweepError(f"run {name}: {err}")
+        s["name"], s["row"], s["groups"] = name, e.get("row"), dataclasses.asdict(g)
+        runs.append(s)
+    return runs
+
+
+def mesh_of(s):
+    m = s["mesh"]
+    if isinstance(m, str):
+        if m not in MESHES:
+            raise SweepError(f"run {s['name']}: mesh '{m}' is not one of {sorted(MESHES)}")
+        mesh = MESHES[m]
+    else:
+        mesh = pipe_mesh.PipeMesh(*[int(n) for n in m])
+    mesh = dataclasses.replace(mesh, length_over_d=s["groups"]["length_over_d"])
+    return dataclasses.replace(mesh, expansion=float(s["expansion"])) if s["expansion"] else mesh
+
+
+def flow_key(s):
+    """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers, spin-up length)."""
+    m = mesh_of(s)
+    return (f"Re{s['groups']['Re']:g}_{m.n_theta}x{m.n_r}x{m.n_x}_q{m.expansion:g}_L{m.length_over_d:g}"
+            f"_{s['solvers']}_t{s['spinup']:g}")
+
+
+def settings_of(s):
+    """What a summary records of its run's settings (and compares on resume)."""
+    return {k: s[k] for k in sorted(s) if k != "name"}
+
+
+def differences(summary, s):
+    want, have = settings_of(s), summary.get("settings", {})
+    return sorted(k for k in set(want) | set(have) if json.dumps(want.get(k)) != json.dumps(have.get(k)))
+
+
+def env():
+    return dict(foam.environment(), **lammps.MPI_ENV)
+
+
+def _decompose(cfd, n, latest=False):
+    d = cfd / "system" / "decomposeParDict"
+    d.write_text(re.sub(r"numberOfSubdomains\s+\d+;", f"numberOfSubdomains {n};",
+                        re.sub(r"n \(\d+ 1 1\);", f"n ({n} 1 1);", d.read_text())))
+    if n > 1:
+        foam.run("decomposePar", cfd, ["-force"] + (["-latestTime"] if latest else []), log=cfd / "log.decomposePar",
+                 timeout=3600)
+
+
+def spinup_wall(out, s):
+    """The wall time (s) the run's spin-up took (written when it was done)."""
+    f = out / "spinups" / flow_key(s) / "done"
+    return float(f.read_text().split()[0]) if f.exists() else 0.0
+
+
+def spinup(out, s, log):
+    """The spun-up single-phase case of the run's flow (done once per flow); returns its folder."""
+    key = flow_key(s)
+    folder = out / "spinups" / key
+    if (folder / "done").exists():
+        return folder
+    if folder.exists():
+        shutil.rmtree(folder)
+    log(f"spin-up {key}: single phase to t+ = {s['spinup']:g} on {s['cfd']} CFD rank(s)")
+    t0 = time.time()
+    pipe_case.write_case(folder, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=0.0,
+                         spinup_plus=s["spinup"], solvers=s["solvers"])
+    pipe_flow.write_initial_field(folder)
+    cfd = folder / "cfd"
+    solver = foam.solver_executable()
+    if s["spinup"] > 0:
+        _decompose(cfd, s["cfd"])
+        cmd = [solver, "-case", str(cfd)] if s["cfd"] == 1 else \
+            ["mpiexec", "-n", str(s["cfd"]), solver, "-case", str(cfd), "-parallel"]
+        with open(cfd / "log.spinup", "w") as f:
+            if subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=env()).returncode != 0:
+                raise SweepError(f"the spin-up of {key} failed: see {cfd / 'log.spinup'}")
+        if s["cfd"] > 1:
+            foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar", timeout=3600)
+            for p in cfd.glob("processor*"):
+                shutil.rmtree(p)
+    (folder / "done").write_text(f"{time.time() - t0:.1f} s\n")
+    log(f"spin-up {key}: done in {time.time() - t0:.0f} s")
+    return folder
+
+
+def prepare(out, s, log):
+    """The run's case folder: its own pipe.in and particles, the spin-up's mesh and latest fields."""
+    base = spinup(out, s, log)
+    run = out / "runs" / s["name"]
+    if run.exists():
+        shutil.rmtree(run)   # an unfinished run starts over
+    p, _ = pipe_case.write_case(run, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=s["tplus"],
+                                seed=int(s["seed"]), lift=bool(s["lift"]), title=f"sweep run {s['name']}",
+                                spinup_plus=s["spinup"], solvers=s["solvers"])
+    cfd, src = run / "cfd", base / "cfd"
+    shutil.rmtree(cfd / "constant" / "polyMesh", ignore_errors=True)
+    shutil.copytree(src / "constant" / "polyMesh", cfd / "constant" / "polyMesh")
+    latest = foam.time_folders(src)[-1]
+    shutil.rmtree(cfd / "0", ignore_errors=True)
+    shutil.copytree(latest, cfd / latest.name)
+    _decompose(cfd, s["cfd"], latest=True)
+    return run, p
+
+
+def run_coupled(run, s, p, log, progress):
+    """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']); returns its wall time (s)."""
+    cmd = lammps.command("pipe.in", {"plugin": lammps.plugin_path(), "solver": foam.solver_executable()},
+                         nprocs=int(s["dem"]))
+    t0 = time.time()
+    with open(run / "log.run", "w") as f:
+        proc = subprocess.Popen(cmd, cwd=run, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        shown = -1.0
+        for line in proc.stdout:
+            f.write(line)
+            w = line.split()
+            if len(w) == 7 and w[0].isdigit():   # thermo: step t+ agglomerates fraction size deposited left
+                tp = float(w[1])
+                if tp - shown >= 0.1 * max(1.0, s["tplus"] / 10) - 1e-9 or tp >= s["tplus"] - 1e-9:
+                    shown = tp
+                    progress(tp, time.time() - t0, float(w[3]), float(w[4]))
+        code = proc.wait()
+    wall = time.time() - t0
+    if code != 0:
+        tail = (run / "log.run").read_text()[-1500:]
+        raise SweepError(f"run {s['name']}: the coupled run failed ({code}): see {run / 'log.run'}\n{tail}")
+    return wall
+
+
+def thin(n, keep):
+    """At most MAX_RECORDS record indices out of n, evenly spaced, the first, last and `keep` included."""
+    idx = set(np.linspace(0, n - 1, min(n, MAX_RECORDS - len(keep))).round().astype(int).tolist()) | set(keep)
+    return sorted(i for i in idx if 0 <= i < n)
+
+
+def core_seconds(s, wall):
+    """The CPU time a run takes of the machine: its wall time on the cores its ranks occupy."""
+    return wall * min(int(s["dem"]) + int(s["cfd"]), os.cpu_count() or 1)
+
+
+def summarise(run, s, p, wall, times):
+    r = h5.load(run / "pipe.h5")
+    tp = r.t_plus()
+    keep = [int(np.argmin(np.abs(tp - t))) for t in times if t <= tp[-1] * (1 + 1e-9)]
+    idx = thin(len(tp), keep)
+    stats = {"t_plus": tp[idx].tolist()}
+    for k in h5.SCALARS:
+        if k in r.stats:
+            stats[k] = r.stats[k][idx].tolist()
+    radial = {k: r.radial[k][idx].tolist() for k in ("C_particles", "C_agglomerates") if k in r.radial}
+    headline = []
+    for t in times:
+        if t > tp[-1] * (1 + 1e-9):
+            continue
+        i = int(np.argmin(np.abs(tp - t)))
+        headline.append(dict({"t_plus": float(tp[i])}, **{k: float(r.stats[k][i]) for k in HEADLINE}))
+    return {"name": s["name"], "settings": settings_of(s), "n_p": p["n_p"], "cells": mesh_of(s).cells,
+            "physical": {k: p[k] for k in ("U", "D", "d_p", "rho_p", "E_eff", "gamma", "dt_dem", "dt_cfd")},
+            "params": {k: v for k, v in r.params.items() if isinstance(v, (int, float, str))},
+            "stats": stats, "radial": radial, "r_edges": r.r_edges().tolist() if r.radial else [],
+            "spinup": {"key": flow_key(s), "wall_s": spinup_wall(run.parent.parent, s),
+                       "cpu_s": spinup_wall(run.parent.parent, s) * min(int(s["cfd"]), os.cpu_count() or 1)},
+            "headline": headline, "wall_s": wall, "cpu_s": core_seconds(s, wall), "wall_s_per_tplus": wall / s["tplus"],
+            "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+
+
+class SummaryRun:
+    """A summary seen as a jkrflow.h5.Run (what jkrflow.plot reads)."""
+
+    def __init__(self, summary):
+        self.summary = summary
+        self.params = dict(summary["params"])
+        self.params.update({k: v for k, v in summary["settings"]["groups"].items()})
+        self.params["lambda"] = self.params.get("lam")
+        self.stats = {k: np.asarray(v) for k, v in summary["stats"].items()}
+        self.radial = {k: np.asarray(v) for k, v in summary["radial"].items()}
+        self.radial_attrs = {"r_edges": summary["r_edges"]}
+        self.path = pathlib.Path(summary["name"]) / "summary"
+
+    @property
+    def name(self):
+        return self.summary["name"]
+
+    def t_plus(self):
+        return self.stats["t_plus"]
+
+    def time_axis(self):
+        return self.stats["t_plus"], r"$t^+ = tU/D$"
+
+    def r_edges(self):
+        return np.asarray(self.radial_attrs["r_edges"])
+
+
+def times_of(sweep):
+    return [float(t) for t in sweep.get("times", [25, 50, 75, 100])]
+
+
+def varied(runs):
+    """The groups that differ between runs, in Groups' order."""
+    return [k for k in (f.name for f in dataclasses.fields(pipe_case.Groups))
+            if len({r["groups"][k] for r in runs}) > 1]
+
+
+def report(out, sweep, runs, log=print):
+    """headline.csv, table.md and the figures from the summaries there are; returns their count."""
+    from jkrflow import plot
+    summaries = {}
+    for s in runs:
+        f = out / "summaries" / f"{s['name']}.json"
+        if f.exists():
+            summaries[s["name"]] = json.loads(f.read_text())
+    if not summaries:
+        log("no finished runs yet")
+        return 0
+    keys = varied(runs)
+    label = sweep.get("label") or (keys[0] if keys else None)
+    with open(out / "headline.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["run"] + [f.name for f in dataclasses.fields(pipe_case.Groups)] +
+                   ["mesh", "cells", "n_p", "seed", "lift", "t_plus"] + list(HEADLINE) + ["wall_s", "cpu_s"])
+        for s in runs:
+            sm = summaries.get(s["name"])
+            if not sm:
+                continue
+            m = s["mesh"] if isinstance(s["mesh"], str) else "x".join(map(str, s["mesh"]))
+            for h in sm["headline"]:
+                w.writerow([s["name"]] + [s["groups"][k.name] for k in dataclasses.fields(pipe_case.Groups)] +
+                           [m, sm["cells"], sm["n_p"], s["seed"], s["lift"], f"{h['t_plus']:.4g}"] +
+                           [f"{h[k]:.6g}" for k in HEADLINE] + [f"{sm['wall_s']:.0f}", f"{sm['cpu_s']:.0f}"])
+    lines = [f"# Sweep {sweep.get('title', out.name)} ({len(summaries)} of {len(runs)} runs finished)", "",
+             "| run | " + " | ".join(keys) + " | t+ | in agglomerates | mean size | largest | deposited | wall (s) |",
+             "|---|" + "---|" * (len(keys) + 6)]
+    for s in runs:
+        sm = summaries.get(s["name"])
+        if not sm or not sm["headline"]:
+            continue
+        h = sm["headline"][-1]
+        lines.append(f"| {s['name']} | " + " | ".join(f"{s['groups'][k]:g}" for k in keys) +
+                     f" | {h['t_plus']:.3g} | {h['fraction_in_agglomerates']:.4f} | {h['mean_size']:.3f} | "
+                     f"{h['max_size']:.0f} | {h['fraction_deposited']:.4f} | {sm['wall_s']:.0f} |")
+    spinups = {sm["spinup"]["key"]: sm["spinup"]["cpu_s"] for sm in summaries.values()}
+    cpu = sum(sm["cpu_s"] for sm in summaries.values()) + sum(spinups.values())
+    lines += ["", f"CPU time of the finished runs and their {len(spinups)} spin-up(s): {cpu / 3600:.2f} core-hours "
+              f"(wall time on the cores the ranks occupy; the coupled runs' wall time "
+              f"{sum(sm['wall_s'] for sm in summaries.values()) / 3600:.2f} h)"]
+    (out / "table.md").write_text("\n".join(lines) + "\n")
+    sets = sweep.get("figures") or {"all": [s["name"] for s in runs]}
+    times = times_of(sweep)
+    for set_name, names in sets.items():
+        missing = [n for n in names if n not in {s["name"] for s in runs}]
+        if missing:
+            raise SweepError(f"figures: set {set_name} names runs that are not in the sweep: {missing}")
+        have = [SummaryRun(summaries[n]) for n in names if n in summaries]
+        if have:
+            plot.write_figures(have, out / "figures" / set_name, label_key={"lam": "lambda"}.get(label, label),
+                               times=[t for t in times if t <= min(r.t_plus()[-1] for r in have) * (1 + 1e-9)])
+    return len(summaries)
+
+
+def estimate(runs, summaries):
+    """Wall seconds per t+ of a run like s: the finished runs' of the same mesh, else None."""
+    per = {}
+    for sm in summaries:
+        per.setdefault(sm["cells"], []).append(sm["wall_s_per_tplus"])
+    return {c: float(np.median(v)) for c, v in per.items()}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m jkrflow.sweep", description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog=__doc__.split("\n\n", 2)[2])
+    ap.add_argument("sweep", type=pathlib.Path, help="the sweep's JSON file")
+    ap.add_argument("-o", "--out", type=pathlib.Path, required=True, help="the sweep's folder")
+    ap.add_argument("--only", nargs="+", help="these runs only")
+    g = ap.add_mutually_exclusive_group()
+    g.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    g.add_argument("--report", action="store_true", help="the CSV, table and figures from the summaries alone")
+    a = ap.parse_args(argv)
+    try:
+        sweep = json.loads(a.sweep.read_text())
+        runs = expand(sweep)
+        if a.only:
+            unknown = set(a.only) - {s["name"] for s in runs}
+            if unknown:
+                raise SweepError(f"--only: no runs named {sorted(unknown)}")
+        todo = [s for s in runs if not a.only or s["name"] in a.only]
+        out = a.out
+        (out / "summaries").mkdir(parents=True, exist_ok=True)
+        times = times_of(sweep)
+        done = {}
+        for s in runs:
+            f = out / "summaries" / f"{s['name']}.json"
+            if f.exists():
+                sm = json.loads(f.read_text())
+                diff = differences(sm, s)
+                if diff:
+                    raise SweepError(f"run {s['name']}: its summary {f} was made with other settings ({', '.join(diff)}): "
+                                     "delete it to rerun, or restore the entry")
+                done[s["name"]] = sm
+        if a.report:
+            report(out, sweep, runs)
+            return 0
+        pending = [s for s in todo if s["name"] not in done]
+        rate = estimate(runs, done.values())
+        if a.dry_run:
+            for s in todo:
+                g_ = pipe_case.Groups(**s["groups"])
+                p = pipe_case.physical(g_)
+                state = "done" if s["name"] in done else "to run"
+                print(f"{s['name']:24s} {state:7s} St_e {g_.St_e:<6g} Ad {g_.Ad:<8g} lambda {g_.lam:<7g} n_p {p['n_p']:6d} "
+                      f"{mesh_of(s).cells} cells, t+ {s['tplus']:g}, spin-up {flow_key(s)}")
+            return 0
+        print(f"jkrflow sweep {a.sweep}: {len(todo)} runs, {len(todo) - len(pending)} already done, {len(pending)} to run",
+              flush=True)
+        t_sweep = time.time()
+        for n, s in enumerate(pending, start=1):
+            def log(text, n=n, s=s):
+                print(f"[{time.time() - t_sweep:7.0f} s] run {n}/{len(pending)} {s['name']}: {text}", flush=True)
+
+            def left_after(s_now):
+                rest = pending[pending.index(s_now) + 1:]
+                per = [rate.get(mesh_of(r).cells) for r in rest]
+                return None if any(x is None for x in per) else sum(x * r["tplus"] for x, r in zip(per, rest))
+
+            run, p = prepare(out, s, log)
+            log(f"{p['n_p']} particles, {mesh_of(s).cells} cells, t+ = {s['tplus']:g} on {s['dem']} DEM + {s['cfd']} CFD ranks")
+
+            def progress(tp, elapsed, frac, size, s=s, log=log):
+                if tp <= 0:
+                    log(f"t+ = {tp:7.3f}/{s['tplus']:g}")
+                    return
+                mine = elapsed * (s["tplus"] - tp) / tp
+                rest = left_after(s)
+                if rest is None:   # runs on meshes none has finished on: at this run's pace
+                    rest = sum(elapsed / tp * r["tplus"] for r in pending[pending.index(s) + 1:])
+                log(f"t+ = {tp:7.3f}/{s['tplus']:g}  in agglomerates {frac:.4f}  mean size {size:.2f}  "
+                    f"run left {mine / 60:5.1f} min  sweep left {(mine + rest) / 3600:5.2f} h")
+
+            wall = run_coupled(run, s, p, log, progress)
+            sm = summarise(run, s, p, wall, times)
+            tmp = out / "summaries" / f".{s['name']}.json"
+            tmp.write_text(json.dumps(sm, indent=None, separators=(",", ":")) + "\n")
+            tmp.replace(out / "summaries" / f"{s['name']}.json")   # a summary is whole or absent
+            done[s["name"]] = sm
+            rate = estimate(runs, done.values())
+            log(f"done in {wall:.0f} s ({sm['cpu_s'] / 3600:.2f} core-hours)")
+            report(out, sweep, runs, log=lambda t: None)
+        n = report(out, sweep, runs)
+        print(f"jkrflow sweep: {n} of {len(runs)} runs finished; {out / 'headline.csv'}, {out / 'table.md'}, "
+              f"{out / 'figures'}", flush=True)
+        return 0
+    except SweepError as err:
+        print(f"jkrflow.sweep: {err}", file=sys.stderr)
+        return 2
+    except (FileNotFoundError, json.JSONDecodeError) as err:
+        print(f"jkrflow.sweep: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,111 @@
+"""jkrflow.sweep on a two-run micro sweep: a tiny pipe mesh (48 x 8 x 16 cells, L = 2D), 0.3 t+ of
+shared spin-up and 0.2 t+ coupled per run, two values of Ad. The CSV, the table and the overlay
+figures are written; a sweep killed during its second run resumes without rerunning the first;
+a summary whose settings were edited stops the sweep naming the key; bad entries are named."""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from jkrflow import pipe_demo, sweep
+
+LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
+needs_solver = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
+
+MICRO = {
+    "title": "micro",
+    "scale": {"mesh": [48, 8, 16], "length": 2.0, "eps": 0.01, "tplus": 0.2, "spinup": 0.3, "dem": 1, "cfd": 1},
+    "defaults": {"St_e": 1.0, "lam": 500.0},
+    "grid": {"Ad": [0.0, 0.05]},
+    "times": [0.1, 0.2],
+}
+
+
+def start(spec, out):
+    path = out.parent / "sweep.json"
+    path.write_text(json.dumps(spec))
+    return subprocess.Popen([sys.executable, "-m", "jkrflow.sweep", str(path), "-o", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=dict(os.environ),
+                            start_new_session=True)
+
+
+@needs_solver
+def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
+    out = tmp_path / "out"
+    first = out / "summaries" / "Ad=0.json"
+    # Killed (the whole process group: LAMMPS and the solver too) once the first run's summary
+    # is written and the second run is under way.
+    proc = start(MICRO, out)
+    lines = []
+    for line in proc.stdout:
+        lines.append(line)
+        if "run 2/2 Ad=0.05" in line and "t+ =" in line:
+            os.killpg(proc.pid, signal.SIGKILL)
+            break
+    proc.wait()
+    text = "".join(lines)
+    assert first.exists() and not (out / "summaries" / "Ad=0.05.json").exists(), text
+    assert text.count("spin-up Re10000_48x8x16") == 2          # started and done, once for both runs
+    mtime = first.stat().st_mtime_ns
+    # Resumed: the first run is not run again, the second starts over and finishes.
+    proc = start(MICRO, out)
+    text = proc.communicate(timeout=900)[0]
+    assert proc.returncode == 0, text
+    assert "2 runs, 1 already done, 1 to run" in text and "Ad=0:" not in text and "spin-up" not in text
+    assert first.stat().st_mtime_ns == mtime
+    rows = list(csv.DictReader(open(out / "headline.csv")))
+    assert [(r["run"], float(r["t_plus"])) for r in rows] == [("Ad=0", pytest.approx(0.1, abs=0.01)),
+                                                             ("Ad=0", pytest.approx(0.2, abs=0.01)),
+                                                             ("Ad=0.05", pytest.approx(0.1, abs=0.01)),
+                                                             ("Ad=0.05", pytest.approx(0.2, abs=0.01))]
+    assert {float(r["Ad"]) for r in rows} == {0.0, 0.05} and all(int(r["n_p"]) == 3000 for r in rows)
+    for name in ("fraction.png", "mean_size.png", "deposited.png", "radial_agglomerates.png"):
+        assert (out / "figures" / "all" / name).stat().st_size > 1000
+    table = (out / "table.md").read_text()
+    assert "2 of 2 runs finished" in table and "| Ad=0.05 | 0.05 |" in table
+    sm = json.loads((out / "summaries" / "Ad=0.05.json").read_text())
+    assert sm["stats"]["t_plus"][-1] == pytest.approx(0.2, rel=1e-6) and sm["wall_s"] > 0
+    assert len(sm["radial"]["C_agglomerates"]) == len(sm["stats"]["t_plus"])
+    # --report rebuilds the outputs from the summaries alone (the run folders may be gone).
+    for f in (out / "runs").iterdir():
+        for g in f.iterdir():
+            if g.name == "pipe.h5":
+                g.unlink()
+    (out / "headline.csv").unlink()
+    assert sweep.main([str(tmp_path / "sweep.json"), "-o", str(out), "--report"]) == 0
+    assert len(list(csv.DictReader(open(out / "headline.csv")))) == 4
+    # An edited entry whose summary exists: named, nothing run.
+    edited = dict(MICRO, defaults={"St_e": 2.0, "lam": 500.0})
+    (tmp_path / "edited.json").write_text(json.dumps(edited))
+    proc = subprocess.run([sys.executable, "-m", "jkrflow.sweep", str(tmp_path / "edited.json"), "-o", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "run Ad=0: its summary" in proc.stderr and "(groups)" in proc.stderr
+
+
+def test_expand_resolves_rows_scale_and_grid():
+    runs = sweep.expand({"scale": {"eps": 0.01, "length": 2.0, "mesh": "demo", "tplus": 5},
+                         "runs": [{"name": "row12", "row": 12}],
+                         "grid": {"St_e": [0.4, 0.8], "Ad": [0.0]}})
+    assert [r["name"] for r in runs] == ["row12", "St_e=0.4,Ad=0", "St_e=0.8,Ad=0"]
+    g = runs[0]["groups"]   # Table 2 row 12: St_e 6.4, lambda 500, Ad 0.05; the scale's eps and L/D
+    assert (g["St_e"], g["lam"], g["Ad"], g["eps"], g["length_over_d"]) == (6.4, 500.0, 0.05, 0.01, 2.0)
+    assert sweep.flow_key(runs[0]) == sweep.flow_key(runs[2])   # one spin-up for the three
+    assert sweep.mesh_of(runs[1]) == pipe_demo.DEMO_MESH
+
+
+@pytest.mark.parametrize("spec,message", [
+    ({"runs": [{"name": "a", "Stokes": 1}]}, "run a: unknown keys ['Stokes']"),
+    ({"runs": [{"name": "a", "row": 99}]}, "run a: row must be one of 1..42 (got 99)"),
+    ({"runs": [{"name": "a", "Ad": -1}]}, "run a: Ad must be >= 0"),
+    ({"runs": [{"name": "a"}, {"name": "a"}]}, "run a: named twice"),
+    ({"scale": {"cells": 3}, "runs": [{"name": "a"}]}, "scale: unknown key 'cells'"),
+    ({"runs": []}, "the sweep has no runs"),
+])
+def test_bad_sweep_entries_are_named(spec, message):
+    with pytest.raises(sweep.SweepError, match=message.replace("[", r"\[").replace("]", r"\]").replace("(", r"\(").replace(")", r"\)")):
+        sweep.expand(spec)
