@@ -149,6 +149,8 @@ def main(argv=None):
     ap.add_argument("--ref-renumber", action="store_true",
                     help="renumber the reference's and the floor's mesh (on a big mesh blockMesh's order "
                          "makes a tight reference slow)")
+    ap.add_argument("--reuse-reference", action="store_true",
+                    help="with --keep: take the reference from an earlier run of the same settings that finished")
     ap.add_argument("--repeat", type=int, default=1, help="runs of each variant; the fastest counts (a shared machine)")
     ap.add_argument("--keep", type=pathlib.Path, help="keep the cases in DIR (the spin-up is reused)")
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
@@ -185,9 +187,18 @@ def main(argv=None):
     for name in names:
         what, block, renumber = VARIANTS[name]
         case = root / name
+        cfd = case / "cfd"
+        stamp = json.dumps({"block": block, "renumber": renumber, "start": start, "steps": a.steps, "ncfd": a.ncfd})
+        if name == "reference" and a.reuse_reference and (case / "done").exists() and (case / "done").read_text() == stamp:
+            final = latest(cfd)
+            centres, order = cell_order(cfd, final)
+            ref, ref_centres = foam.read_vector_field(cfd / final / "U")[order], centres
+            per_step, it = json.loads((case / "cost").read_text())
+            rows.append((name, what, per_step, 0.0, it))
+            print(f"  {name:18s} {per_step:7.3f} s/step  (the earlier run's, reused)", flush=True)
+            continue
         if case.exists():
             shutil.rmtree(case)
-        cfd = case / "cfd"
         cfd.mkdir(parents=True)
         for sub in ("system", "constant", start):
             shutil.copytree(base / "cfd" / sub, cfd / sub)
@@ -224,6 +235,8 @@ def main(argv=None):
             raise SystemExit(f"bench/cfd_settings.py: {name}: its cells do not match the reference's ({mismatch:.1e})")
         err = np.linalg.norm(U - ref) / np.linalg.norm(ref - ref.mean(axis=0))
         rows.append((name, what, per_step, err, np.mean(iters) if iters else float("nan")))
+        (case / "cost").write_text(json.dumps([per_step, rows[-1][4]]))
+        (case / "done").write_text(stamp)
         print(f"  {name:18s} {per_step:7.3f} s/step  error {err:.2e}  p iterations {rows[-1][4]:.1f}", flush=True)
     base = next((r[2] for r in rows if r[0] == "study"), None)
     text = (f"# CFD solver settings: cost against error ({datetime.date.today()}; {a.mesh} mesh, {mesh.cells} cells, "

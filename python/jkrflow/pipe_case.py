@@ -75,9 +75,21 @@ CFD_PER_D_OVER_U = 160     # D/(U dt_CFD), §3.3
 DEM_PER_CFD = 500          # dt_CFD/dt_DEM, §3.3
 
 
-def physical(g, fluid=Fluid(), D=2.0e-3):
-    """Every physical value of the case (SI) from the groups, the fluid and the pipe diameter."""
+DAMPING = {   # pair_style jkr/rolling's damping conventions (doc/pair_jkr_rolling.rst)
+    "hertz": "damping hertz: the paper's S_n = 2E sqrt(R delta_n) (eq. 16) and S_t = 8G sqrt(R delta_n) (eq. 17)",
+    "contact": "damping contact: S_n = 2E a with the JKR contact radius a (not the paper's eq. 16)",
+}
+
+
+def physical(g, fluid=Fluid(), D=2.0e-3, cfd_per_tplus=CFD_PER_D_OVER_U, dem_per_cfd=DEM_PER_CFD):
+    """Every physical value of the case (SI) from the groups, the fluid and the pipe diameter;
+    cfd_per_tplus = D/(U dt_CFD) and dem_per_cfd = dt_CFD/dt_DEM (one exchange per CFD step) are
+    the paper's unless given."""
     g.check()
+    if not (cfd_per_tplus > 0 and int(dem_per_cfd) == dem_per_cfd and dem_per_cfd >= 1):
+        raise ValueError(f"cfd_per_tplus must be > 0 and dem_per_cfd a whole number >= 1 (got {cfd_per_tplus}, "
+                         f"{dem_per_cfd})")
+    dem_per_cfd = int(dem_per_cfd)
     nu = fluid.mu / fluid.rho
     U = g.Re * nu / D
     d = g.eps * D
@@ -85,12 +97,12 @@ def physical(g, fluid=Fluid(), D=2.0e-3):
     E_eff = g.lam * rho_p * U**2
     L = g.length_over_d * D
     n_p = max(int(round(1.5 * g.phi * L * D**2 / d**3)), 1)   # phi pi D^2 L/4 / (pi d^3/6)
-    dt_cfd = D / (CFD_PER_D_OVER_U * U)
+    dt_cfd = D / (cfd_per_tplus * U)
     return {
         "D": D, "L": L, "R": D / 2, "U": U, "rho_f": fluid.rho, "mu_f": fluid.mu, "nu_f": nu,
         "d_p": d, "rho_p": rho_p, "E_eff": E_eff, "E_p": 2 * (1 - g.nu_p**2) * E_eff, "nu_p": g.nu_p,
         "gamma": g.Ad * rho_p * U**2 * d, "e": g.e, "mu_s": g.mu_s, "hysteresis": g.hysteresis,
-        "n_p": n_p, "dt_cfd": dt_cfd, "dt_dem": dt_cfd / DEM_PER_CFD, "steps_per_exchange": DEM_PER_CFD,
+        "n_p": n_p, "dt_cfd": dt_cfd, "dt_dem": dt_cfd / dem_per_cfd, "steps_per_exchange": dem_per_cfd,
         "stiffness_reduction": g.stiffness_reduction,
         "tau_p": rho_p * d**2 / (18 * fluid.mu), "tau_e": D / U,
     }
@@ -187,8 +199,8 @@ neighbor    {skin!r} bin
 neigh_modify delay 0 every 1 check yes binsize {bin!r}
 atom_modify sort 1000 {bin!r}
 
-# damping hertz: the paper's S_n = 2E sqrt(R delta_n) (eq. 16) and S_t = 8G sqrt(R delta_n) (eq. 17)
-pair_style  jkr/rolling{reduction} damping hertz
+# {damping_note}
+pair_style  jkr/rolling{reduction} damping {damping}
 pair_coeff  * * E {E_p!r} nu {nu_p!r} e {e!r} mu {mu_s!r} gamma {gamma!r}{hyst}
 # The wall: the particles' material. Its radius is the mesh's inscribed one, R cos(pi/N_theta),
 # so every particle centre stays inside the faceted CFD mesh.
@@ -243,7 +255,7 @@ SOLVERS = {
 }
 
 
-def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast"):
+def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast", coupling="implicit"):
     """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
     correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step; a
     standalone run (the spin-up) ends at t+ = spinup + average, and the field average of U and
@@ -372,7 +384,8 @@ momentumSource
 }}
 """
     f["constant/demCouplingProperties"] = foam_header("dictionary", "demCouplingProperties") + \
-        "momentumCoupling implicit;   // the paper's (eq. 3)\nalphaMin         0.05;\n"
+        f"momentumCoupling {coupling};   // {'the paper' if coupling == 'implicit' else 'not the paper'}'s (eq. 3)\n" \
+        "alphaMin         0.05;\n"
     f["0/U"] = foam_header("volVectorField", "U") + f"""dimensions      [0 1 -1 0 0 0 0];
 internalField   uniform ({U!r} 0 0);
 boundaryField   {{ wall {{ type noSlip; }} "(inlet|outlet)" {{ type cyclic; }} }}
@@ -409,12 +422,20 @@ def tool_paths():
 
 
 def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2018, lift=True,
-               title="custom", spinup_plus=40.0, average_plus=0.0, solvers="fast"):
-    """Write the case folder `out` and return (physical values, summary text)."""
+               title="custom", spinup_plus=40.0, average_plus=0.0, solvers="fast", cfd_per_tplus=CFD_PER_D_OVER_U,
+               dem_per_cfd=DEM_PER_CFD, coupling="implicit", damping="hertz"):
+    """Write the case folder `out` and return (physical values, summary text). The knobs besides
+    the groups: cfd_per_tplus = D/(U dt_CFD), dem_per_cfd = dt_CFD/dt_DEM, coupling (lesDemFoam's
+    momentumCoupling: implicit, the paper's, or explicit), damping (pair_style jkr/rolling's: hertz,
+    the paper's eq. 16, or contact), lift (shear and rotational lift on or off)."""
     out = pathlib.Path(out)
     if solvers not in SOLVERS:
         raise ValueError(f"solvers '{solvers}' is not one of {sorted(SOLVERS)}")
-    p = physical(g, fluid, D)
+    if coupling not in ("implicit", "explicit"):
+        raise ValueError(f"coupling '{coupling}' is not implicit or explicit")
+    if damping not in DAMPING:
+        raise ValueError(f"damping '{damping}' is not one of {sorted(DAMPING)}")
+    p = physical(g, fluid, D, cfd_per_tplus, dem_per_cfd)
     if abs(mesh.length_over_d - g.length_over_d) > 1e-12:
         mesh = dataclasses.replace(mesh, length_over_d=g.length_over_d)
     re_tau = blasius_re_tau(g.Re)
@@ -424,11 +445,11 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
     hb = 1.02 * p["R"]
     particles.write_data(out / "particles.data", x, p["d_p"], p["rho_p"], ((0.0, p["L"]), (-hb, hb), (-hb, hb)))
     every = p["steps_per_exchange"]
-    steps_per_tplus = CFD_PER_D_OVER_U * DEM_PER_CFD
+    steps_per_tplus = round(cfd_per_tplus * p["steps_per_exchange"])
     text = PIPE_IN.format(
         **tool_paths(), title=title, groups=f"Re {g.Re:g}, eps {g.eps:g}, St_e {g.St_e:g}, lambda {g.lam:g}, Ad {g.Ad:g}, "
                             f"e {g.e:g}, phi {g.phi:g}", ncfd=ncfd, tplus=tplus, U=p["U"], D=p["D"],
-        dt_dem=p["dt_dem"], every=every, skin=0.3 * p["d_p"], bin=2.6 * p["d_p"],
+        dt_dem=p["dt_dem"], every=every, damping=damping, damping_note=DAMPING[damping], skin=0.3 * p["d_p"], bin=2.6 * p["d_p"],
         reduction="" if g.stiffness_reduction == 1 else f" stiffness_reduction {g.stiffness_reduction!r}",
         E_p=p["E_p"], nu_p=p["nu_p"], e=p["e"], mu_s=p["mu_s"], gamma=p["gamma"],
         hyst=f" hysteresis {p['hysteresis']!r}" if p["gamma"] > 0 else "", R_wall=R_wall, rho_f=p["rho_f"],
@@ -436,7 +457,7 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
         snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
         d_p=p["d_p"], seed=seed, seed1=seed + 1, seed2=seed + 2)
     (out / "pipe.in").write_text(text)
-    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0, solvers).items():
+    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0, solvers, coupling).items():
         path = out / "cfd" / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(body)
@@ -444,7 +465,8 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
     params = {"title": title, "groups": dataclasses.asdict(g), "physical": p, "reproduced": groups_of(p),
               "mesh": dataclasses.asdict(mesh), "cells": mesh.cells, "R_wall": R_wall, "re_tau_blasius": re_tau,
               "fluid": dataclasses.asdict(fluid), "seed": seed,
-              "cfd_solvers": solvers, "renumber_mesh": SOLVERS[solvers][1]}
+              "cfd_solvers": solvers, "renumber_mesh": SOLVERS[solvers][1], "cfd_per_tplus": cfd_per_tplus,
+              "dem_per_cfd": p["steps_per_exchange"], "momentum_coupling": coupling, "damping": damping, "lift": lift}
     (out / "params.json").write_text(json.dumps(params, indent=1) + "\n")
     (out / "summary.txt").write_text(text + "\n")
     return p, text
@@ -475,6 +497,14 @@ def main(argv=None):
                     help="then average U (fieldAverage, centreline probe) over this many t+ (default 0)")
     ap.add_argument("--seed", type=int, default=2018)
     ap.add_argument("--no-lift", action="store_true", help="drag and torque only")
+    ap.add_argument("--cfd-per-tplus", type=float, default=CFD_PER_D_OVER_U,
+                    help=f"CFD steps per D/U (default {CFD_PER_D_OVER_U}, the paper's)")
+    ap.add_argument("--dem-per-cfd", type=int, default=DEM_PER_CFD,
+                    help=f"DEM steps per CFD step, one exchange each (default {DEM_PER_CFD}, the paper's)")
+    ap.add_argument("--coupling", choices=("implicit", "explicit"), default="implicit",
+                    help="the momentum exchange in the fluid (default implicit, the paper's eq. 3)")
+    ap.add_argument("--damping", choices=sorted(DAMPING), default="hertz",
+                    help="the contact damping's stiffness (default hertz, the paper's eq. 16)")
     ap.add_argument("--solvers", choices=sorted(SOLVERS), default="fast",
                     help="the CFD linear solver settings (default fast: renumbered mesh, final p corrector to relTol "
                          "0.01; study: the LES study's, final corrector to 1e-6 absolute)")
@@ -495,7 +525,8 @@ def main(argv=None):
         mesh = dataclasses.replace(mesh, expansion=a.expansion)
     try:
         _, text = write_case(a.output, g, mesh, Fluid(a.rho_f, a.mu_f), a.D, a.ncfd, a.tplus, a.seed,
-                             not a.no_lift, title, a.spinup, a.average, a.solvers)
+                             not a.no_lift, title, a.spinup, a.average, a.solvers, a.cfd_per_tplus, a.dem_per_cfd,
+                             a.coupling, a.damping)
     except ValueError as err:
         raise SystemExit(f"jkrflow.pipe_case: {err}")
     print(f"{title} -> {a.output}\n{text}")

@@ -8,7 +8,9 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
               [N_theta, N_r, N_x]), expansion, length (L/D), eps, phi, tplus (the coupled run, t+),
               spinup (single phase, t+), dem and cfd (MPI ranks), solvers (pipe_case.SOLVERS), seed;
   "defaults": groups every run starts from (any jkrflow.pipe_case.Groups field: Re, St_e, lam, Ad, e, ...);
-  "runs":     [{"name": ..., "row": N (a Table 2 row's groups), <group or scale keys>, "lift": false}, ...];
+  "runs":     [{"name": ..., "row": N (a Table 2 row's groups), <group or scale keys>, <knobs>}, ...], the
+              knobs of jkrflow.pipe_case.write_case: lift (true), cfd_per_tplus (160), dem_per_cfd (500),
+              coupling (implicit | explicit), damping (hertz | contact);
   "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
   "times":    the t+ of the headline numbers (default [25, 50, 75, 100], those within tplus);
   "label":    the group that labels the overlays (default: the one the runs vary);
@@ -26,7 +28,8 @@ that was stopped (or killed) resumes with the unfinished runs, which start over.
 settings differ from its sweep entry stops the sweep naming the keys. From the summaries: OUT/headline.csv
 (per run and time: fraction in agglomerates, mean and largest size, fraction deposited),
 OUT/figures/SET/*.png (jkrflow.plot's figures, overlaid), OUT/table.md. --report writes those from the
-summaries alone; --dry-run lists the runs, their particle counts and the estimated cost.
+summaries alone; --dry-run lists the runs, their particle counts and the estimated cost. To stop
+a sweep between runs (its current run finishes and is summarised), create the file OUT/STOP.
 """
 import argparse
 import csv
@@ -49,7 +52,8 @@ from jkrflow import foam, h5, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh
 
 SCALE_KEYS = {"mesh": "demo", "expansion": None, "length": None, "eps": None, "phi": None, "tplus": 10.0,
               "spinup": 8.0, "dem": 1, "cfd": 1, "solvers": "fast", "seed": 2018}
-RUN_KEYS = {"lift": True}
+RUN_KEYS = {"lift": True, "cfd_per_tplus": pipe_case.CFD_PER_D_OVER_U, "dem_per_cfd": pipe_case.DEM_PER_CFD,
+            "coupling": "implicit", "damping": "hertz"}   # the coupled knobs (pipe_case.write_case)
 GROUP_KEYS = {f.name for f in dataclasses.fields(pipe_case.Groups)}
 MESHES = dict(pipe_mesh.PRESETS, demo=pipe_demo.DEMO_MESH)
 HEADLINE = ("fraction_in_agglomerates", "mean_size", "max_size", "fraction_deposited")
@@ -112,6 +116,13 @@ def expand(sweep):
             g.check()
         except ValueError as err:
             raise SweepError(f"run {name}: {err}")
+        if s["coupling"] not in ("implicit", "explicit") or s["damping"] not in pipe_case.DAMPING:
+            raise SweepError(f"run {name}: coupling must be implicit or explicit and damping one of "
+                             f"{sorted(pipe_case.DAMPING)} (got {s['coupling']}, {s['damping']})")
+        try:
+            pipe_case.physical(g, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
+        except ValueError as err:
+            raise SweepError(f"run {name}: {err}")
         s["name"], s["row"], s["groups"] = name, e.get("row"), dataclasses.asdict(g)
         runs.append(s)
     return runs
@@ -132,8 +143,9 @@ def mesh_of(s):
 def flow_key(s):
     """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers, spin-up length)."""
     m = mesh_of(s)
+    step = "" if s["cfd_per_tplus"] == pipe_case.CFD_PER_D_OVER_U else f"_dt{s['cfd_per_tplus']:g}"
     return (f"Re{s['groups']['Re']:g}_{m.n_theta}x{m.n_r}x{m.n_x}_q{m.expansion:g}_L{m.length_over_d:g}"
-            f"_{s['solvers']}_t{s['spinup']:g}")
+            f"_{s['solvers']}_t{s['spinup']:g}{step}")
 
 
 def settings_of(s):
@@ -176,7 +188,7 @@ def spinup(out, s, log):
     log(f"spin-up {key}: single phase to t+ = {s['spinup']:g} on {s['cfd']} CFD rank(s)")
     t0 = time.time()
     pipe_case.write_case(folder, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=0.0,
-                         spinup_plus=s["spinup"], solvers=s["solvers"])
+                         spinup_plus=s["spinup"], solvers=s["solvers"], cfd_per_tplus=s["cfd_per_tplus"])
     pipe_flow.write_initial_field(folder)
     cfd = folder / "cfd"
     solver = foam.solver_executable()
@@ -204,7 +216,8 @@ def prepare(out, s, log):
         shutil.rmtree(run)   # an unfinished run starts over
     p, _ = pipe_case.write_case(run, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=s["tplus"],
                                 seed=int(s["seed"]), lift=bool(s["lift"]), title=f"sweep run {s['name']}",
-                                spinup_plus=s["spinup"], solvers=s["solvers"])
+                                spinup_plus=s["spinup"], solvers=s["solvers"], cfd_per_tplus=s["cfd_per_tplus"],
+                                dem_per_cfd=s["dem_per_cfd"], coupling=s["coupling"], damping=s["damping"])
     cfd, src = run / "cfd", base / "cfd"
     shutil.rmtree(cfd / "constant" / "polyMesh", ignore_errors=True)
     shutil.copytree(src / "constant" / "polyMesh", cfd / "constant" / "polyMesh")
@@ -417,15 +430,27 @@ def main(argv=None):
         if a.dry_run:
             for s in todo:
                 g_ = pipe_case.Groups(**s["groups"])
-                p = pipe_case.physical(g_)
+                p = pipe_case.physical(g_, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
                 state = "done" if s["name"] in done else "to run"
+                per = rate.get(mesh_of(s).cells)
+                cost = "" if state == "done" else (f", about {per * s['tplus'] / 60:.0f} min" if per else ", cost unknown")
                 print(f"{s['name']:24s} {state:7s} St_e {g_.St_e:<6g} Ad {g_.Ad:<8g} lambda {g_.lam:<7g} n_p {p['n_p']:6d} "
-                      f"{mesh_of(s).cells} cells, t+ {s['tplus']:g}, spin-up {flow_key(s)}")
+                      f"{mesh_of(s).cells} cells, t+ {s['tplus']:g}{cost}, spin-up {flow_key(s)}")
+            left = [rate.get(mesh_of(s).cells) for s in pending]
+            if pending and all(left):
+                print(f"to run: about {sum(x * s['tplus'] for x, s in zip(left, pending)) / 3600:.1f} h "
+                      "(the finished runs' wall time per t+ on each mesh)")
             return 0
         print(f"jkrflow sweep {a.sweep}: {len(todo)} runs, {len(todo) - len(pending)} already done, {len(pending)} to run",
               flush=True)
         t_sweep = time.time()
+        stop = out / "STOP"
+        stop.unlink(missing_ok=True)
         for n, s in enumerate(pending, start=1):
+            if stop.exists():
+                stop.unlink()
+                print(f"jkrflow sweep: stopped before run {n}/{len(pending)} ({stop} was created)", flush=True)
+                break
             def log(text, n=n, s=s):
                 print(f"[{time.time() - t_sweep:7.0f} s] run {n}/{len(pending)} {s['name']}: {text}", flush=True)
 

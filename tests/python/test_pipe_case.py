@@ -133,3 +133,26 @@ def test_the_default_mesh_is_one_the_les_study_measured():
     s = les_study.measured(mesh, 1e4)
     assert s is not None and "failed" not in s
     assert "measured for this mesh" in les_study.fidelity_text(mesh, 1e4)
+
+
+def test_coupled_knobs_reach_lammps_and_the_solver(tmp_path):
+    # The knobs of the error-against-cost study: dt_CFD/dt_DEM (the exchange every 250 DEM steps,
+    # the DEM step twice the paper's), D/(U dt_CFD), the momentum exchange and the damping; the
+    # paper's settings when none is given.
+    g, mesh = pipe_case.table2()[29][0], pipe_mesh.PRESETS["m20k"]
+    p0, _ = pipe_case.write_case(tmp_path / "paper", g, mesh)
+    p, _ = pipe_case.write_case(tmp_path / "knobs", g, mesh, cfd_per_tplus=80, dem_per_cfd=250, coupling="explicit",
+                                damping="contact")
+    assert p["dt_cfd"] == pytest.approx(2 * p0["dt_cfd"], rel=1e-15) and p["dt_dem"] == pytest.approx(4 * p0["dt_dem"], rel=1e-15)
+    paper, knobs = ((tmp_path / k / "pipe.in").read_text() for k in ("paper", "knobs"))
+    assert "cfd/couple every 500 " in paper and "damping hertz\n" in paper
+    assert "cfd/couple every 250 " in knobs and "pair_style  jkr/rolling damping contact\n" in knobs
+    props = (tmp_path / "knobs" / "cfd" / "constant" / "demCouplingProperties").read_text()
+    assert "momentumCoupling explicit;" in props
+    assert "momentumCoupling implicit;" in (tmp_path / "paper" / "cfd" / "constant" / "demCouplingProperties").read_text()
+    assert json.loads((tmp_path / "knobs" / "params.json").read_text())["dem_per_cfd"] == 250
+    for kw, message in ((dict(coupling="lagged"), "coupling 'lagged' is not implicit or explicit"),
+                        (dict(damping="viscous"), "damping 'viscous' is not one of"),
+                        (dict(dem_per_cfd=2.5), "dem_per_cfd a whole number")):
+        with pytest.raises(ValueError, match=message):
+            pipe_case.write_case(tmp_path / "bad", g, mesh, **kw)
