@@ -255,7 +255,8 @@ SOLVERS = {
 }
 
 
-def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast", coupling="implicit"):
+def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast", coupling="implicit",
+               volume_fraction="divided"):
     """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
     correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step; a
     standalone run (the spin-up) ends at t+ = spinup + average, and the field average of U and
@@ -385,6 +386,7 @@ momentumSource
 """
     f["constant/demCouplingProperties"] = foam_header("dictionary", "demCouplingProperties") + \
         f"momentumCoupling {coupling};   // {'the paper' if coupling == 'implicit' else 'not the paper'}'s (eq. 3)\n" \
+        f"volumeFraction   {volume_fraction};   // {'the paper' if volume_fraction == 'divided' else 'not the paper'}'s\n" \
         "alphaMin         0.05;\n"
     f["0/U"] = foam_header("volVectorField", "U") + f"""dimensions      [0 1 -1 0 0 0 0];
 internalField   uniform ({U!r} 0 0);
@@ -423,16 +425,19 @@ def tool_paths():
 
 def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2018, lift=True,
                title="custom", spinup_plus=40.0, average_plus=0.0, solvers="fast", cfd_per_tplus=CFD_PER_D_OVER_U,
-               dem_per_cfd=DEM_PER_CFD, coupling="implicit", damping="hertz"):
+               dem_per_cfd=DEM_PER_CFD, coupling="implicit", damping="hertz", volume_fraction="divided"):
     """Write the case folder `out` and return (physical values, summary text). The knobs besides
     the groups: cfd_per_tplus = D/(U dt_CFD), dem_per_cfd = dt_CFD/dt_DEM, coupling (lesDemFoam's
-    momentumCoupling: implicit, the paper's, or explicit), damping (pair_style jkr/rolling's: hertz,
+    momentumCoupling: implicit, the paper's, or explicit), volume_fraction (its volumeFraction: divided,
+    the paper's, or centred), damping (pair_style jkr/rolling's: hertz,
     the paper's eq. 16, or contact), lift (shear and rotational lift on or off)."""
     out = pathlib.Path(out)
     if solvers not in SOLVERS:
         raise ValueError(f"solvers '{solvers}' is not one of {sorted(SOLVERS)}")
     if coupling not in ("implicit", "explicit"):
         raise ValueError(f"coupling '{coupling}' is not implicit or explicit")
+    if volume_fraction not in ("divided", "centred"):
+        raise ValueError(f"volume_fraction '{volume_fraction}' is not divided or centred")
     if damping not in DAMPING:
         raise ValueError(f"damping '{damping}' is not one of {sorted(DAMPING)}")
     p = physical(g, fluid, D, cfd_per_tplus, dem_per_cfd)
@@ -457,7 +462,8 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
         snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
         d_p=p["d_p"], seed=seed, seed1=seed + 1, seed2=seed + 2)
     (out / "pipe.in").write_text(text)
-    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0, solvers, coupling).items():
+    for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0, solvers, coupling,
+                                volume_fraction).items():
         path = out / "cfd" / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(body)
@@ -466,7 +472,8 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
               "mesh": dataclasses.asdict(mesh), "cells": mesh.cells, "R_wall": R_wall, "re_tau_blasius": re_tau,
               "fluid": dataclasses.asdict(fluid), "seed": seed,
               "cfd_solvers": solvers, "renumber_mesh": SOLVERS[solvers][1], "cfd_per_tplus": cfd_per_tplus,
-              "dem_per_cfd": p["steps_per_exchange"], "momentum_coupling": coupling, "damping": damping, "lift": lift}
+              "dem_per_cfd": p["steps_per_exchange"], "momentum_coupling": coupling, "volume_fraction": volume_fraction, "damping": damping,
+              "lift": lift}
     (out / "params.json").write_text(json.dumps(params, indent=1) + "\n")
     (out / "summary.txt").write_text(text + "\n")
     return p, text
@@ -503,6 +510,8 @@ def main(argv=None):
                     help=f"DEM steps per CFD step, one exchange each (default {DEM_PER_CFD}, the paper's)")
     ap.add_argument("--coupling", choices=("implicit", "explicit"), default="implicit",
                     help="the momentum exchange in the fluid (default implicit, the paper's eq. 3)")
+    ap.add_argument("--volume-fraction", choices=("divided", "centred"), default="divided",
+                    help="how a particle loads the cells: divided (default, the paper's 29 sub-volumes) or centred")
     ap.add_argument("--damping", choices=sorted(DAMPING), default="hertz",
                     help="the contact damping's stiffness (default hertz, the paper's eq. 16)")
     ap.add_argument("--solvers", choices=sorted(SOLVERS), default="fast",
@@ -526,7 +535,7 @@ def main(argv=None):
     try:
         _, text = write_case(a.output, g, mesh, Fluid(a.rho_f, a.mu_f), a.D, a.ncfd, a.tplus, a.seed,
                              not a.no_lift, title, a.spinup, a.average, a.solvers, a.cfd_per_tplus, a.dem_per_cfd,
-                             a.coupling, a.damping)
+                             a.coupling, a.damping, a.volume_fraction)
     except ValueError as err:
         raise SystemExit(f"jkrflow.pipe_case: {err}")
     print(f"{title} -> {a.output}\n{text}")

@@ -10,7 +10,7 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "defaults": groups every run starts from (any jkrflow.pipe_case.Groups field: Re, St_e, lam, Ad, e, ...);
   "runs":     [{"name": ..., "row": N (a Table 2 row's groups), <group or scale keys>, <knobs>}, ...], the
               knobs of jkrflow.pipe_case.write_case: lift (true), cfd_per_tplus (160), dem_per_cfd (500),
-              coupling (implicit | explicit), damping (hertz | contact);
+              coupling (implicit | explicit), volume_fraction (divided | centred), damping (hertz | contact);
   "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
   "times":    the t+ of the headline numbers (default [25, 50, 75, 100], those within tplus);
   "label":    the group that labels the overlays (default: the one the runs vary);
@@ -53,7 +53,7 @@ from jkrflow import foam, h5, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh
 SCALE_KEYS = {"mesh": "demo", "expansion": None, "length": None, "eps": None, "phi": None, "tplus": 10.0,
               "spinup": 8.0, "dem": 1, "cfd": 1, "solvers": "fast", "seed": 2018}
 RUN_KEYS = {"lift": True, "cfd_per_tplus": pipe_case.CFD_PER_D_OVER_U, "dem_per_cfd": pipe_case.DEM_PER_CFD,
-            "coupling": "implicit", "damping": "hertz"}   # the coupled knobs (pipe_case.write_case)
+            "coupling": "implicit", "volume_fraction": "divided", "damping": "hertz"}   # the coupled knobs (pipe_case.write_case)
 GROUP_KEYS = {f.name for f in dataclasses.fields(pipe_case.Groups)}
 MESHES = dict(pipe_mesh.PRESETS, demo=pipe_demo.DEMO_MESH)
 HEADLINE = ("fraction_in_agglomerates", "mean_size", "max_size", "fraction_deposited")
@@ -116,9 +116,10 @@ def expand(sweep):
             g.check()
         except ValueError as err:
             raise SweepError(f"run {name}: {err}")
-        if s["coupling"] not in ("implicit", "explicit") or s["damping"] not in pipe_case.DAMPING:
-            raise SweepError(f"run {name}: coupling must be implicit or explicit and damping one of "
-                             f"{sorted(pipe_case.DAMPING)} (got {s['coupling']}, {s['damping']})")
+        for key, allowed in (("coupling", ("implicit", "explicit")), ("volume_fraction", ("divided", "centred")),
+                             ("damping", tuple(sorted(pipe_case.DAMPING)))):
+            if s[key] not in allowed:
+                raise SweepError(f"run {name}: {key} must be one of {', '.join(allowed)} (got {s[key]!r})")
         try:
             pipe_case.physical(g, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
         except ValueError as err:
@@ -217,7 +218,8 @@ def prepare(out, s, log):
     p, _ = pipe_case.write_case(run, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=s["tplus"],
                                 seed=int(s["seed"]), lift=bool(s["lift"]), title=f"sweep run {s['name']}",
                                 spinup_plus=s["spinup"], solvers=s["solvers"], cfd_per_tplus=s["cfd_per_tplus"],
-                                dem_per_cfd=s["dem_per_cfd"], coupling=s["coupling"], damping=s["damping"])
+                                dem_per_cfd=s["dem_per_cfd"], coupling=s["coupling"], damping=s["damping"],
+                                volume_fraction=s["volume_fraction"])
     cfd, src = run / "cfd", base / "cfd"
     shutil.rmtree(cfd / "constant" / "polyMesh", ignore_errors=True)
     shutil.copytree(src / "constant" / "polyMesh", cfd / "constant" / "polyMesh")

@@ -156,3 +156,13 @@ def test_coupled_knobs_reach_lammps_and_the_solver(tmp_path):
                         (dict(dem_per_cfd=2.5), "dem_per_cfd a whole number")):
         with pytest.raises(ValueError, match=message):
             pipe_case.write_case(tmp_path / "bad", g, mesh, **kw)
+
+
+def test_volume_fraction_method_reaches_the_solver(tmp_path):
+    g, mesh = pipe_case.table2()[29][0], pipe_mesh.PRESETS["m20k"]
+    for method in ("divided", "centred"):
+        pipe_case.write_case(tmp_path / method, g, mesh, volume_fraction=method)
+        props = (tmp_path / method / "cfd" / "constant" / "demCouplingProperties").read_text()
+        assert f"volumeFraction   {method};" in props
+    with pytest.raises(ValueError, match="volume_fraction 'nearest' is not divided or centred"):
+        pipe_case.write_case(tmp_path / "bad", g, mesh, volume_fraction="nearest")

@@ -117,6 +117,7 @@ Foam::demCoupling::demCoupling
     ),
     implicit_(true),
     continuityCorrection_(true),
+    centred_(false),
     alphaMin_(0.05),
     localSampling_(true)
 {
@@ -133,6 +134,13 @@ Foam::demCoupling::demCoupling
     implicit_ = coupling == "implicit";
     alphaMin_ = props.lookupOrDefault<scalar>("alphaMin", 0.05);
     continuityCorrection_ = props.lookupOrDefault<Switch>("continuityCorrection", true);
+    const word volumeFraction = props.lookupOrDefault<word>("volumeFraction", "divided");
+    if (volumeFraction != "divided" && volumeFraction != "centred")
+    {
+        FatalIOErrorInFunction(props) << "volumeFraction " << volumeFraction
+            << " is not one of: divided centred" << exit(FatalIOError);
+    }
+    centred_ = volumeFraction == "centred";
     const word sampling = props.lookupOrDefault<word>("sampling", "local");
     if (sampling != "local" && sampling != "full")
     {
@@ -175,7 +183,8 @@ Foam::demCoupling::demCoupling
         WarningInFunction << "sampling local: " << whyFull.c_str() << ": sampling the whole mesh (sampling full)"
             << endl;
     }
-    Info<< "demCouplingProperties: momentumCoupling " << coupling << "; alphaMin " << alphaMin_
+    Info<< "demCouplingProperties: momentumCoupling " << coupling << "; volumeFraction " << volumeFraction
+        << "; alphaMin " << alphaMin_
         << "; continuityCorrection " << Switch(continuityCorrection_) << "; sampling "
         << (localSampling_ ? "local" : "full") << nl << endl;
 
@@ -371,10 +380,10 @@ void Foam::demCoupling::receive()
         // The force and the drag coefficient go with the sub-volumes, like the volume.
         const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
         const double kSub = r[cpl::p_k]/nSub;
-        if (c0 >= 0 && clearance > rad*(1.0 + 4e-9))   // (the located point is x0 + 1e-9 rad tieBreak)
+        if (c0 >= 0 && (centred_ || clearance > rad*(1.0 + 4e-9)))   // (located: x0 + 1e-9 rad tieBreak)
         {
             // The whole sphere is in its centre's cell (the common case for cells larger than
-            // the particles): no search for the sub-points.
+            // the particles), or is put there (volumeFraction centred): no search for the sub-points.
             Vp[c0] += nSub*vSub;
             Fp[c0] += nSub*fSub;
             Kp[c0] += r[cpl::p_k];

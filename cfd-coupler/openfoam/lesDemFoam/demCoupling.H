@@ -76,6 +76,9 @@ class demCoupling
 
     //- Take the continuity residual off the momentum predictor (continuityCorrection, UEqn.H)
     bool continuityCorrection_;
+    //- volumeFraction centred: each particle's whole volume (and force) in its centre's cell,
+    //  instead of the 29 divided sub-volumes (the paper's, Zhao & Shan)
+    bool centred_;
 
     //- The pressure impulse on the particles' volume so far (addPressureImpulse)
     Foam::vector pressureImpulse_ = Foam::vector::zero;
