@@ -64,6 +64,11 @@ class SweepError(RuntimeError):
     pass
 
 
+class RunFailed(SweepError):
+    """A coupled run that stopped with an error of its own (an unstable setting, say): recorded in
+    its summary, and the sweep goes on."""
+
+
 def _name_value(v):
     return f"{v:g}" if isinstance(v, float) else str(v)
 
@@ -97,7 +102,8 @@ def expand(sweep):
         bad = set(e) - set(SCALE_KEYS) - GROUP_KEYS - set(RUN_KEYS) - {"row"}
         if bad:
             raise SweepError(f"run {name}: unknown keys {sorted(bad)}")
-        s = dict(scale, **RUN_KEYS, **{k: v for k, v in e.items() if k in SCALE_KEYS or k in RUN_KEYS})
+        s = dict(scale, **RUN_KEYS)
+        s.update({k: v for k, v in e.items() if k in SCALE_KEYS or k in RUN_KEYS})
         base = pipe_case.Groups()
         if "row" in e:
             rows = pipe_case.table2()
@@ -248,9 +254,13 @@ def run_coupled(run, s, p, log, progress):
                     progress(tp, time.time() - t0, float(w[3]), float(w[4]))
         code = proc.wait()
     wall = time.time() - t0
+    if code < 0:   # killed by a signal: the sweep was interrupted, the run did not fail
+        raise SweepError(f"run {s['name']}: the coupled run was killed (signal {-code}); rerun the sweep to resume")
     if code != 0:
-        tail = (run / "log.run").read_text()[-1500:]
-        raise SweepError(f"run {s['name']}: the coupled run failed ({code}): see {run / 'log.run'}\n{tail}")
+        text = (run / "log.run").read_text()
+        errors = [l.strip() for l in text.splitlines() if "ERROR" in l or "FOAM FATAL" in l]
+        raise RunFailed(f"the coupled run failed ({code}): {errors[0] if errors else text[-300:].strip()} "
+                        f"(see {run / 'log.run'})")
     return wall
 
 
@@ -336,7 +346,9 @@ def report(out, sweep, runs, log=print):
         f = out / "summaries" / f"{s['name']}.json"
         if f.exists():
             summaries[s["name"]] = json.loads(f.read_text())
-    if not summaries:
+    failed = {n: sm["failed"] for n, sm in summaries.items() if "failed" in sm}
+    summaries = {n: sm for n, sm in summaries.items() if "failed" not in sm}
+    if not summaries and not failed:
         log("no finished runs yet")
         return 0
     keys = varied(runs)
@@ -354,7 +366,8 @@ def report(out, sweep, runs, log=print):
                 w.writerow([s["name"]] + [s["groups"][k.name] for k in dataclasses.fields(pipe_case.Groups)] +
                            [m, sm["cells"], sm["n_p"], s["seed"], s["lift"], f"{h['t_plus']:.4g}"] +
                            [f"{h[k]:.6g}" for k in HEADLINE] + [f"{sm['wall_s']:.0f}", f"{sm['cpu_s']:.0f}"])
-    lines = [f"# Sweep {sweep.get('title', out.name)} ({len(summaries)} of {len(runs)} runs finished)", "",
+    lines = [f"# Sweep {sweep.get('title', out.name)} ({len(summaries)} of {len(runs)} runs finished"
+             + (f", {len(failed)} failed" if failed else "") + ")", "",
              "| run | " + " | ".join(keys) + " | t+ | in agglomerates | mean size | largest | deposited | wall (s) |",
              "|---|" + "---|" * (len(keys) + 6)]
     for s in runs:
@@ -365,6 +378,8 @@ def report(out, sweep, runs, log=print):
         lines.append(f"| {s['name']} | " + " | ".join(f"{s['groups'][k]:g}" for k in keys) +
                      f" | {h['t_plus']:.3g} | {h['fraction_in_agglomerates']:.4f} | {h['mean_size']:.3f} | "
                      f"{h['max_size']:.0f} | {h['fraction_deposited']:.4f} | {sm['wall_s']:.0f} |")
+    for n, why in failed.items():
+        lines.append(f"| {n} | " + " | ".join("" for _ in keys) + f" | failed: {why} | | | | | |")
     spinups = {sm["spinup"]["key"]: sm["spinup"]["cpu_s"] for sm in summaries.values()}
     cpu = sum(sm["cpu_s"] for sm in summaries.values()) + sum(spinups.values())
     lines += ["", f"CPU time of the finished runs and their {len(spinups)} spin-up(s): {cpu / 3600:.2f} core-hours "
@@ -385,10 +400,11 @@ def report(out, sweep, runs, log=print):
 
 
 def estimate(runs, summaries):
-    """Wall seconds per t+ of a run like s: the finished runs' of the same mesh, else None."""
+    """Wall seconds per t+ by mesh (cells): the median of the finished runs' on it."""
     per = {}
     for sm in summaries:
-        per.setdefault(sm["cells"], []).append(sm["wall_s_per_tplus"])
+        if "failed" not in sm:
+            per.setdefault(sm["cells"], []).append(sm["wall_s_per_tplus"])
     return {c: float(np.median(v)) for c, v in per.items()}
 
 
@@ -475,14 +491,20 @@ def main(argv=None):
                 log(f"t+ = {tp:7.3f}/{s['tplus']:g}  in agglomerates {frac:.4f}  mean size {size:.2f}  "
                     f"run left {mine / 60:5.1f} min  sweep left {(mine + rest) / 3600:5.2f} h")
 
-            wall = run_coupled(run, s, p, log, progress)
-            sm = summarise(run, s, p, wall, times)
+            try:
+                wall = run_coupled(run, s, p, log, progress)
+                sm = summarise(run, s, p, wall, times)
+            except RunFailed as err:
+                sm = {"name": s["name"], "settings": settings_of(s), "failed": str(err),
+                      "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+                log(f"{err}: recorded in its summary (delete it to retry), the sweep goes on")
             tmp = out / "summaries" / f".{s['name']}.json"
             tmp.write_text(json.dumps(sm, indent=None, separators=(",", ":")) + "\n")
             tmp.replace(out / "summaries" / f"{s['name']}.json")   # a summary is whole or absent
             done[s["name"]] = sm
             rate = estimate(runs, done.values())
-            log(f"done in {wall:.0f} s ({sm['cpu_s'] / 3600:.2f} core-hours)")
+            if "failed" not in sm:
+                log(f"done in {sm['wall_s']:.0f} s ({sm['cpu_s'] / 3600:.2f} core-hours)")
             report(out, sweep, runs, log=lambda t: None)
         n = report(out, sweep, runs)
         print(f"jkrflow sweep: {n} of {len(runs)} runs finished; {out / 'headline.csv'}, {out / 'table.md'}, "

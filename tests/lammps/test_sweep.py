@@ -109,3 +109,28 @@ def test_expand_resolves_rows_scale_and_grid():
 def test_bad_sweep_entries_are_named(spec, message):
     with pytest.raises(sweep.SweepError, match=message.replace("[", r"\[").replace("]", r"\]").replace("(", r"\(").replace(")", r"\)")):
         sweep.expand(spec)
+
+
+@needs_solver
+def test_a_run_that_fails_is_recorded_and_the_sweep_goes_on(tmp_path, monkeypatch):
+    # A run whose coupled run stops with an error of its own (as an unstable setting would: here
+    # LAMMPS is given a plugin path that does not exist, which it only warns about, so that it stops
+    # at the pair style) leaves a summary that names LAMMPS's error; the next run still runs, and the
+    # table names the failure.
+    spec = dict(MICRO, grid={}, runs=[{"name": "bad", "Ad": 0.05}, {"name": "good", "Ad": 0.05}], times=[0.1])
+    spec["scale"] = dict(MICRO["scale"], tplus=0.1)
+    (tmp_path / "sweep.json").write_text(json.dumps(spec))
+    real, prepare, current = sweep.lammps.plugin_path, sweep.prepare, [None]
+    monkeypatch.setattr(sweep.lammps, "plugin_path", lambda: "/nonexistent/jkrflow.so" if current[0] == "bad" else real())
+
+    def tracking(out, s, log):   # the run being prepared is the one that runs next
+        current[0] = s["name"]
+        return prepare(out, s, log)
+    monkeypatch.setattr(sweep, "prepare", tracking)
+    out = tmp_path / "out"
+    assert sweep.main([str(tmp_path / "sweep.json"), "-o", str(out)]) == 0
+    bad = json.loads((out / "summaries" / "bad.json").read_text())
+    assert "the coupled run failed" in bad["failed"] and "Unrecognized pair style 'jkr/rolling'" in bad["failed"], bad
+    assert "stats" in json.loads((out / "summaries" / "good.json").read_text())
+    table = (out / "table.md").read_text()
+    assert "1 of 2 runs finished, 1 failed" in table and "| bad |" in table and "failed: the coupled run failed" in table
