@@ -14,7 +14,9 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
   "times":    the t+ of the headline numbers (default [25, 50, 75, 100], those within tplus);
   "label":    the group that labels the overlays (default: the one the runs vary);
-  "figures":  {"NAME": [run names]}: overlay sets (default: one, "all", of every run).
+  "figures":  {"NAME": [run names]}: overlay sets (default: one, "all", of every run);
+  "reference", "seeds": a run and its realisations (other seeds): table.md then compares every run
+              with the reference at the last time, against the seeds' scatter and in cost.
 
 The scale's eps, phi, length and mesh replace a Table 2 row's (a scaled case keeps the row's Re,
 St_e, lambda, Ad and e). Runs of the same flow (Re, mesh, L/D, CFD solvers, spin-up) share one
@@ -75,7 +77,8 @@ def _name_value(v):
 
 def expand(sweep):
     """The runs of a sweep: a list of dicts, each with every scale, group and run key resolved."""
-    unknown = set(sweep) - {"scale", "defaults", "runs", "grid", "times", "label", "figures", "title", "about"}
+    unknown = set(sweep) - {"scale", "defaults", "runs", "grid", "times", "label", "figures", "title", "about",
+                            "reference", "seeds"}
     if unknown:
         raise SweepError(f"unknown sweep keys: {sorted(unknown)}")
     scale = dict(SCALE_KEYS)
@@ -385,6 +388,8 @@ def report(out, sweep, runs, log=print):
     lines += ["", f"CPU time of the finished runs and their {len(spinups)} spin-up(s): {cpu / 3600:.2f} core-hours "
               f"(wall time on the cores the ranks occupy; the coupled runs' wall time "
               f"{sum(sm['wall_s'] for sm in summaries.values()) / 3600:.2f} h)"]
+    if sweep.get("reference"):
+        lines += [""] + compare(sweep, runs, summaries, failed)
     (out / "table.md").write_text("\n".join(lines) + "\n")
     sets = sweep.get("figures") or {"all": [s["name"] for s in runs]}
     times = times_of(sweep)
@@ -397,6 +402,43 @@ def report(out, sweep, runs, log=print):
             plot.write_figures(have, out / "figures" / set_name, label_key={"lam": "lambda"}.get(label, label),
                                times=[t for t in times if t <= min(r.t_plus()[-1] for r in have) * (1 + 1e-9)])
     return len(summaries)
+
+
+def compare(sweep, runs, summaries, failed):
+    """The error-against-cost table of a sweep with a "reference" run (and "seeds": realisations
+    of it): each run's headline numbers at the last time against the reference's, the scatter of
+    the seeds (their range), whether a difference exceeds it, and the cost against the reference."""
+    ref = summaries.get(sweep["reference"])
+    if not ref or not ref["headline"]:
+        return [f"(the reference run {sweep['reference']} has not finished: no comparison yet)"]
+    t = ref["headline"][-1]["t_plus"]
+    keys = ("fraction_in_agglomerates", "mean_size", "fraction_deposited")
+    seeds = [summaries[n]["headline"][-1] for n in sweep.get("seeds", []) if n in summaries and summaries[n]["headline"]]
+    scatter = {k: (max(h[k] for h in seeds) - min(h[k] for h in seeds)) if len(seeds) > 1 else None for k in keys}
+    lines = [f"## Against the reference ({sweep['reference']}) at t+ = {t:.3g}", "",
+             f"Scatter: the range over {len(seeds)} realisations (" + ", ".join(sweep.get("seeds", [])) + "); "
+             "'*' marks a difference from the reference larger than that range.", "",
+             "| run | in agglomerates | Δ | mean size | Δ | deposited | Δ | wall per t+ (s) | cost vs reference |",
+             "|---|---|---|---|---|---|---|---|---|",
+             "| seeds' range | | " + " | ".join(("" if scatter[k] is None else f"{scatter[k]:.3g}") + " | "
+                                                 for k in keys) + " | |"]
+    r = ref["headline"][-1]
+    for s in runs:
+        sm = summaries.get(s["name"])
+        if s["name"] in failed:
+            lines.append(f"| {s['name']} | failed: {failed[s['name']]} | | | | | | | |")
+            continue
+        if not sm or not sm["headline"] or abs(sm["headline"][-1]["t_plus"] - t) > 1e-6 * t:
+            continue
+        h = sm["headline"][-1]
+        cells = []
+        for k in keys:
+            d = h[k] - r[k]
+            mark = "*" if scatter[k] is not None and abs(d) > scatter[k] else ""
+            cells.append(f"{h[k]:.4g} | {d:+.3g}{mark}")
+        lines.append(f"| {s['name']} | " + " | ".join(cells) +
+                     f" | {sm['wall_s_per_tplus']:.1f} | {sm['wall_s_per_tplus'] / ref['wall_s_per_tplus']:.2f} |")
+    return lines
 
 
 def estimate(runs, summaries):

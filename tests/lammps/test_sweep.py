@@ -134,3 +134,17 @@ def test_a_run_that_fails_is_recorded_and_the_sweep_goes_on(tmp_path, monkeypatc
     assert "stats" in json.loads((out / "summaries" / "good.json").read_text())
     table = (out / "table.md").read_text()
     assert "1 of 2 runs finished, 1 failed" in table and "| bad |" in table and "failed: the coupled run failed" in table
+
+
+def test_comparison_with_the_reference_marks_differences_beyond_the_seeds_range():
+    def sm(frac, size, dep, wall):
+        return {"headline": [{"t_plus": 25.0, "fraction_in_agglomerates": frac, "mean_size": size,
+                              "fraction_deposited": dep}], "wall_s_per_tplus": wall}
+    summaries = {"ref": sm(0.10, 2.1, 0.010, 20.0), "s2": sm(0.12, 2.2, 0.012, 21.0), "s3": sm(0.09, 2.0, 0.011, 19.0),
+                 "cheap": sm(0.20, 2.15, 0.010, 10.0)}
+    runs = [{"name": n} for n in ("ref", "s2", "s3", "cheap", "broken")]
+    lines = sweep.compare({"reference": "ref", "seeds": ["ref", "s2", "s3"]}, runs, summaries, {"broken": "why"})
+    rows = {l.split(" | ")[0][2:]: l for l in lines if l.startswith("| ")}
+    assert "| 0.03 |" in rows["seeds' range"] and "| 0.2 |" in rows["seeds' range"]   # ranges: 0.12-0.09, 2.2-2.0
+    assert "+0.1*" in rows["cheap"] and "+0.05 |" in rows["cheap"] and rows["cheap"].endswith("| 10.0 | 0.50 |")
+    assert "-0.01 |" in rows["s3"] and "failed: why" in rows["broken"]
