@@ -46,6 +46,9 @@ SUBSTITUTIONS = [
      'JKRFLOW_CMAKE_ARGS="-D LAMMPS_SOURCE_DIR=$JKRFLOW_TEST_LAMMPS_SRC -D LAMMPS_EXECUTABLE=$JKRFLOW_TEST_LMP" '
      'bash scripts/bootstrap.sh',
      "your own LAMMPS: the one this build compiled"),
+    ("README.md", "/usr/bin/python3 -m jkrflow.sweep examples/pipe/sweeps/knobs.json -o KNOBS",
+     "/usr/bin/python3 -m jkrflow.sweep examples/pipe/sweeps/knobs.json -o KNOBS --report",
+     "long: the report of the sweep instead (none of its runs done: it says so)"),
     ("examples/pipe/README.md",
      "/usr/bin/python3 -m jkrflow.pipe_case --row 29 --mesh m60k -o runs/row29",
      f"/usr/bin/python3 -m jkrflow.pipe_case --row 29 {TINY} -o runs/row29", "size: the tiny pipe"),
@@ -74,6 +77,7 @@ OUTPUTS = [
     "results/collision/restitution.txt", "results/collision/restitution.png",
     "CASE/pipe.in", "CASE/params.json", "CASE/pipe.h5", "CASE/log.run", "CASE/flow_stats.json",
     "CASE/fraction.png", "CASE/velocity_profile.png",
+    "SWEEP/headline.csv", "SWEEP/table.md", "SWEEP/figures/all/fraction.png", "SWEEP/summaries/Ad=0.05.json",
     "runs/row29/pipe.h5", "runs/row29/flow_stats.json", "runs/les/flow_stats.json", "runs/bench/pipe_demo_1x2_fast.md",
 ]
 

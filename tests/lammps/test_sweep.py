@@ -5,6 +5,7 @@ a summary whose settings were edited stops the sweep naming the key; bad entries
 import csv
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -17,13 +18,8 @@ from jkrflow import pipe_demo, sweep
 LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
 needs_solver = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
 
-MICRO = {
-    "title": "micro",
-    "scale": {"mesh": [48, 8, 16], "length": 2.0, "eps": 0.01, "tplus": 0.2, "spinup": 0.3, "dem": 1, "cfd": 1},
-    "defaults": {"St_e": 1.0, "lam": 500.0},
-    "grid": {"Ad": [0.0, 0.05]},
-    "times": [0.1, 0.2],
-}
+# examples/pipe/sweeps/micro.json: the README's trial sweep
+MICRO = json.loads((pathlib.Path(__file__).resolve().parents[2] / "examples" / "pipe" / "sweeps" / "micro.json").read_text())
 
 
 def start(spec, out):
