@@ -164,25 +164,33 @@ def test_uniform_flow_through_a_frozen_bed_stays_uniform(tmp_path):
     assert np.abs(U - np.array([1.0, 0.0, 0.5])).max() < 1e-10
 
 
-@pytest.mark.parametrize("method", ["divided", "centred"])
-def test_volume_fraction_method_divided_or_centred(tmp_path, method):
+@pytest.mark.parametrize("method,ncfd", [("divided", 1), ("centred", 1), ("divided", 2), ("centred", 2)])
+def test_volume_fraction_method_divided_or_centred(tmp_path, method, ncfd):
     # A frozen sphere of 0.8 cell diameters reaching 0.04 mm across the face x = 0.5 mm of its
     # cell (cells of 0.125 mm): volumeFraction divided (the default, the paper's) puts the
     # sub-volumes that lie across the face in the neighbour cell (10 of the 29: per shell the -x axis
     # point and the 4 diagonal points at x = -0.5 s, s = 0.62 and 0.92 radii); centred puts the whole
     # volume in the centre's cell, alpha = 1 - V_p/V_cell there and 1 elsewhere (1e-12). Either way the
-    # mesh holds the particle's volume.
+    # mesh holds the particle's volume. On 2 CFD ranks the face is the processor boundary (the
+    # particle is routed to both ranks; centred, the other rank must add nothing: the cells below
+    # 1 are counted over both ranks' fields).
     h = L / 8
     sphere = [(4 * h + 0.08 * h, 2.5 * h, 5.5 * h, 0.8 * h)]
     props = "" if method == "divided" else "volumeFraction centred;\n"
-    case(tmp_path, spinup=True, props=props)
+    case(tmp_path, spinup=ncfd == 1, props=props, ncfd=ncfd)
     out, _, dat = lmp(tmp_path, FRESH, sphere, forces="drag none lift_shear no lift_rotation no torque no",
-                      integrate="", run="run 20")
+                      integrate="", run="run 20", ncfd=ncfd)
     assert f"volumeFraction {method}" in out
     assert np.allclose(dat[:, 2], particle_volume(sphere), rtol=1e-12, atol=0)
+    vp = particle_volume(sphere) / h**3
+    if ncfd > 1:
+        alpha = np.concatenate([foam.read_scalar_field(foam.time_folders(d)[-1] / "alphaf")
+                                for d in sorted((tmp_path / "case").glob("processor*"))])
+        assert np.count_nonzero(alpha < 1) == (1 if method == "centred" else 2)
+        assert np.sort(alpha)[0] == pytest.approx(1 - (vp if method == "centred" else 19 * vp / 29), rel=1e-12)
+        return
     alpha = foam.read_scalar_field(foam.time_folders(tmp_path / "case")[-1] / "alphaf")
     centre, neighbour = 4 + 8 * 2 + 64 * 5, 3 + 8 * 2 + 64 * 5
-    vp = particle_volume(sphere) / h**3
     if method == "centred":
         assert alpha[centre] == pytest.approx(1 - vp, rel=1e-12) and np.count_nonzero(alpha < 1) == 1
     else:

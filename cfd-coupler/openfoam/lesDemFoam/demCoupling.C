@@ -380,14 +380,19 @@ void Foam::demCoupling::receive()
         // The force and the drag coefficient go with the sub-volumes, like the volume.
         const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
         const double kSub = r[cpl::p_k]/nSub;
-        if (c0 >= 0 && (centred_ || clearance > rad*(1.0 + 4e-9)))   // (located: x0 + 1e-9 rad tieBreak)
+        if (centred_ || (c0 >= 0 && clearance > rad*(1.0 + 4e-9)))   // (located: x0 + 1e-9 rad tieBreak)
         {
             // The whole sphere is in its centre's cell (the common case for cells larger than
             // the particles), or is put there (volumeFraction centred): no search for the sub-points.
-            Vp[c0] += nSub*vSub;
-            Fp[c0] += nSub*fSub;
-            Kp[c0] += r[cpl::p_k];
-            found[k] = nSub;
+            // Centred, a rank that does not hold the centre (a particle routed here for its
+            // sub-points) adds nothing: the centre's rank adds it all.
+            if (c0 >= 0)
+            {
+                Vp[c0] += nSub*vSub;
+                Fp[c0] += nSub*fSub;
+                Kp[c0] += r[cpl::p_k];
+                found[k] = nSub;
+            }
             continue;
         }
         // Only the face planes of c0 the sphere reaches can put a sub-point elsewhere: most
