@@ -450,7 +450,6 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
     hb = 1.02 * p["R"]
     particles.write_data(out / "particles.data", x, p["d_p"], p["rho_p"], ((0.0, p["L"]), (-hb, hb), (-hb, hb)))
     every = p["steps_per_exchange"]
-    steps_per_tplus = round(cfd_per_tplus * p["steps_per_exchange"])
     text = PIPE_IN.format(
         **tool_paths(), title=title, groups=f"Re {g.Re:g}, eps {g.eps:g}, St_e {g.St_e:g}, lambda {g.lam:g}, Ad {g.Ad:g}, "
                             f"e {g.e:g}, phi {g.phi:g}", ncfd=ncfd, tplus=tplus, U=p["U"], D=p["D"],
@@ -458,8 +457,8 @@ def write_case(out, g, mesh, fluid=Fluid(), D=2.0e-3, ncfd=1, tplus=10.0, seed=2
         reduction="" if g.stiffness_reduction == 1 else f" stiffness_reduction {g.stiffness_reduction!r}",
         E_p=p["E_p"], nu_p=p["nu_p"], e=p["e"], mu_s=p["mu_s"], gamma=p["gamma"],
         hyst=f" hysteresis {p['hysteresis']!r}" if p["gamma"] > 0 else "", R_wall=R_wall, rho_f=p["rho_f"],
-        mu_f=p["mu_f"], lift="yes" if lift else "no", stats_every=steps_per_tplus // 10,
-        snap_every=10 * steps_per_tplus, Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
+        mu_f=p["mu_f"], lift="yes" if lift else "no", stats_every=every * max(1, round(cfd_per_tplus / 10)),
+        snap_every=every * max(1, round(10 * cfd_per_tplus)), Re=g.Re, eps=g.eps, St_e=g.St_e, lam=g.lam, Ad=g.Ad, phi=g.phi,
         d_p=p["d_p"], seed=seed, seed1=seed + 1, seed2=seed + 2)
     (out / "pipe.in").write_text(text)
     for rel, body in foam_files(p, mesh, ncfd, spinup_plus, average_plus, 10.0, solvers, coupling,

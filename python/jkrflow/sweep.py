@@ -10,6 +10,7 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "defaults": groups every run starts from (any jkrflow.pipe_case.Groups field: Re, St_e, lam, Ad, e, ...);
   "runs":     [{"name": ..., "row": N (a Table 2 row's groups), <group or scale keys>, <knobs>}, ...], the
               knobs of jkrflow.pipe_case.write_case: lift (true), cfd_per_tplus (160), dem_per_cfd (500),
+              flow_seed (2018: the initial perturbation of the spin-up, i.e. the flow realisation),
               coupling (implicit | explicit), volume_fraction (divided | centred), damping (hertz | contact);
   "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
   "times":    the t+ of the headline numbers (default [25, 50, 75, 100], those within tplus);
@@ -18,8 +19,8 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "reference", "seeds": a run and its realisations (other seeds): table.md then compares every run
               with the reference at the last time, against the seeds' scatter and in cost.
 
-The scale's eps, phi, length and mesh replace a Table 2 row's (a scaled case keeps the row's Re,
-St_e, lambda, Ad and e). Runs of the same flow (Re, mesh, L/D, CFD solvers, spin-up) share one
+"defaults" are for the runs without a row (a row sets every group); the scale's eps, phi, length
+and mesh replace a row's (a scaled case keeps the row's Re, St_e, lambda, Ad and e). Runs of the same flow (Re, mesh, L/D, CFD solvers, spin-up) share one
 single-phase spin-up (OUT/spinups/KEY), done once.
 
 Each run goes in OUT/runs/NAME (the case, pipe.h5, the logs: bulky, not for committing) and
@@ -35,15 +36,16 @@ a sweep between runs (its current run finishes and is summarised), create the fi
 """
 import argparse
 import csv
+import ctypes
 import dataclasses
 import datetime
 import itertools
 import json
-import math
 import os
 import pathlib
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -54,7 +56,7 @@ from jkrflow import foam, h5, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh
 
 SCALE_KEYS = {"mesh": "demo", "expansion": None, "length": None, "eps": None, "phi": None, "tplus": 10.0,
               "spinup": 8.0, "dem": 1, "cfd": 1, "solvers": "fast", "seed": 2018}
-RUN_KEYS = {"lift": True, "cfd_per_tplus": pipe_case.CFD_PER_D_OVER_U, "dem_per_cfd": pipe_case.DEM_PER_CFD,
+RUN_KEYS = {"lift": True, "flow_seed": 2018, "cfd_per_tplus": pipe_case.CFD_PER_D_OVER_U, "dem_per_cfd": pipe_case.DEM_PER_CFD,
             "coupling": "implicit", "volume_fraction": "divided", "damping": "hertz"}   # the coupled knobs (pipe_case.write_case)
 GROUP_KEYS = {f.name for f in dataclasses.fields(pipe_case.Groups)}
 MESHES = dict(pipe_mesh.PRESETS, demo=pipe_demo.DEMO_MESH)
@@ -94,6 +96,11 @@ def expand(sweep):
             entries.append(dict(zip(keys, values), name=",".join(f"{k}={_name_value(v)}" for k, v in zip(keys, values))))
     if not entries:
         raise SweepError("the sweep has no runs (give 'runs' or 'grid')")
+    named = {e.get("name") for e in entries}
+    for set_name, members in sweep.get("figures", {}).items():
+        missing = [n for n in members if n not in named]
+        if missing:
+            raise SweepError(f"figures: set {set_name} names runs that are not in the sweep: {missing}")
     runs, names = [], set()
     for e in entries:
         name = e.pop("name", None)
@@ -107,24 +114,30 @@ def expand(sweep):
             raise SweepError(f"run {name}: unknown keys {sorted(bad)}")
         s = dict(scale, **RUN_KEYS)
         s.update({k: v for k, v in e.items() if k in SCALE_KEYS or k in RUN_KEYS})
-        base = pipe_case.Groups()
+        if set(sweep.get("defaults", {})) - GROUP_KEYS:
+            raise SweepError(f"defaults: unknown groups {sorted(set(sweep['defaults']) - GROUP_KEYS)}")
+        # A row sets every group itself (the defaults are for the runs without one); the scale and
+        # the entry's own keys then replace what they name.
+        groups = dict(dataclasses.asdict(pipe_case.Groups()), **sweep.get("defaults", {}))
         if "row" in e:
             rows = pipe_case.table2()
             if e["row"] not in rows:
                 raise SweepError(f"run {name}: row must be one of 1..{max(rows)} (got {e['row']})")
-            base = rows[e["row"]][0]
-        groups = dict(dataclasses.asdict(base), **{k: v for k, v in sweep.get("defaults", {}).items()})
-        if set(sweep.get("defaults", {})) - GROUP_KEYS:
-            raise SweepError(f"defaults: unknown groups {sorted(set(sweep['defaults']) - GROUP_KEYS)}")
+            groups = dataclasses.asdict(rows[e["row"]][0])
         for k, sk in (("eps", "eps"), ("phi", "phi"), ("length_over_d", "length")):
             if s[sk] is not None:
                 groups[k] = float(s[sk])
         groups.update({k: v for k, v in e.items() if k in GROUP_KEYS})
-        g = pipe_case.Groups(**{k: float(v) for k, v in groups.items()})
         try:
+            g = pipe_case.Groups(**{k: float(v) for k, v in groups.items()})
             g.check()
-        except ValueError as err:
+        except (TypeError, ValueError) as err:
             raise SweepError(f"run {name}: {err}")
+        if not isinstance(s["lift"], bool):
+            raise SweepError(f"run {name}: lift must be true or false (got {s['lift']!r})")
+        for key in ("cfd_per_tplus", "dem_per_cfd", "flow_seed", "seed", "dem", "cfd", "tplus", "spinup"):
+            if isinstance(s[key], bool) or not isinstance(s[key], (int, float)):
+                raise SweepError(f"run {name}: {key} must be a number (got {s[key]!r})")
         for key, allowed in (("coupling", ("implicit", "explicit")), ("volume_fraction", ("divided", "centred")),
                              ("damping", tuple(sorted(pipe_case.DAMPING)))):
             if s[key] not in allowed:
@@ -151,11 +164,14 @@ def mesh_of(s):
 
 
 def flow_key(s):
-    """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers, spin-up length)."""
+    """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers, spin-up length, the
+    seed of the initial perturbation). It is spun up at the paper's CFD step, also for a run with
+    another: the run's controlDict sets its own step, and backward takes the change (the old step
+    is in uniform/time), so that runs of several CFD steps start from the same realisation."""
     m = mesh_of(s)
-    step = "" if s["cfd_per_tplus"] == pipe_case.CFD_PER_D_OVER_U else f"_dt{s['cfd_per_tplus']:g}"
+    seed = "" if s["flow_seed"] == RUN_KEYS["flow_seed"] else f"_seed{s['flow_seed']}"
     return (f"Re{s['groups']['Re']:g}_{m.n_theta}x{m.n_r}x{m.n_x}_q{m.expansion:g}_L{m.length_over_d:g}"
-            f"_{s['solvers']}_t{s['spinup']:g}{step}")
+            f"_{s['solvers']}_t{s['spinup']:g}{seed}")
 
 
 def settings_of(s):
@@ -181,10 +197,11 @@ def _decompose(cfd, n, latest=False):
                  timeout=3600)
 
 
-def spinup_wall(out, s):
-    """The wall time (s) the run's spin-up took (written when it was done)."""
+def spinup_cost(out, s):
+    """The wall time (s) the run's spin-up took and its CFD ranks (written when it was done)."""
     f = out / "spinups" / flow_key(s) / "done"
-    return float(f.read_text().split()[0]) if f.exists() else 0.0
+    w = f.read_text().split() if f.exists() else []
+    return (float(w[0]), int(w[3])) if len(w) >= 4 else (0.0, 1)
 
 
 def spinup(out, s, log):
@@ -198,8 +215,8 @@ def spinup(out, s, log):
     log(f"spin-up {key}: single phase to t+ = {s['spinup']:g} on {s['cfd']} CFD rank(s)")
     t0 = time.time()
     pipe_case.write_case(folder, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=0.0,
-                         spinup_plus=s["spinup"], solvers=s["solvers"], cfd_per_tplus=s["cfd_per_tplus"])
-    pipe_flow.write_initial_field(folder)
+                         spinup_plus=s["spinup"], solvers=s["solvers"])
+    pipe_flow.write_initial_field(folder, seed=int(s["flow_seed"]))
     cfd = folder / "cfd"
     solver = foam.solver_executable()
     if s["spinup"] > 0:
@@ -213,7 +230,7 @@ def spinup(out, s, log):
             foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar", timeout=3600)
             for p in cfd.glob("processor*"):
                 shutil.rmtree(p)
-    (folder / "done").write_text(f"{time.time() - t0:.1f} s\n")
+    (folder / "done").write_text(f"{time.time() - t0:.1f} s on {s['cfd']} CFD rank(s)\n")
     log(f"spin-up {key}: done in {time.time() - t0:.0f} s")
     return folder
 
@@ -239,13 +256,34 @@ def prepare(out, s, log):
     return run, p
 
 
+INTERRUPTING = (signal.SIGKILL, signal.SIGTERM, signal.SIGINT, signal.SIGHUP)   # an operator or the OOM killer
+
+
+def _die_with_parent():
+    """In the child before exec: end it (SIGTERM) when the sweep's process ends, also by SIGKILL, so
+    that no run goes on writing into a folder a resumed sweep starts over."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.prctl(1, int(signal.SIGTERM))   # PR_SET_PDEATHSIG
+
+
+def interrupted(code, text):
+    """Whether a coupled run's end was an interruption (a signal from outside) rather than a
+    failure of the run: its own exit by such a signal, or a rank or solver rank killed by one."""
+    sig = -code if code < 0 else (code - 128 if code > 128 else 0)
+    if sig in INTERRUPTING:
+        return True
+    names = "|".join(str(int(x)) for x in INTERRUPTING)
+    return bool(re.search(rf"(exited on signal|killed by signal) ({names})\b", text))
+
+
 def run_coupled(run, s, p, log, progress):
     """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']); returns its wall time (s)."""
     cmd = lammps.command("pipe.in", {"plugin": lammps.plugin_path(), "solver": foam.solver_executable()},
                          nprocs=int(s["dem"]))
     t0 = time.time()
     with open(run / "log.run", "w") as f:
-        proc = subprocess.Popen(cmd, cwd=run, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        proc = subprocess.Popen(cmd, cwd=run, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                preexec_fn=_die_with_parent)
         shown = -1.0
         for line in proc.stdout:
             f.write(line)
@@ -257,10 +295,10 @@ def run_coupled(run, s, p, log, progress):
                     progress(tp, time.time() - t0, float(w[3]), float(w[4]))
         code = proc.wait()
     wall = time.time() - t0
-    if code < 0:   # killed by a signal: the sweep was interrupted, the run did not fail
-        raise SweepError(f"run {s['name']}: the coupled run was killed (signal {-code}); rerun the sweep to resume")
+    text = (run / "log.run").read_text() if code != 0 else ""
+    if code != 0 and interrupted(code, text):   # the sweep was interrupted, the run did not fail
+        raise SweepError(f"run {s['name']}: the coupled run was interrupted (exit {code}); rerun the sweep to resume it")
     if code != 0:
-        text = (run / "log.run").read_text()
         errors = [l.strip() for l in text.splitlines() if "ERROR" in l or "FOAM FATAL" in l]
         raise RunFailed(f"the coupled run failed ({code}): {errors[0] if errors else text[-300:].strip()} "
                         f"(see {run / 'log.run'})")
@@ -278,6 +316,24 @@ def core_seconds(s, wall):
     return wall * min(int(s["dem"]) + int(s["cfd"]), os.cpu_count() or 1)
 
 
+def headline(stats, times):
+    """The headline numbers at the records nearest to `times` (those within the run)."""
+    tp = np.asarray(stats["t_plus"])
+    out = []
+    for t in times:
+        if t <= tp[-1] * (1 + 1e-9):
+            i = int(np.argmin(np.abs(tp - t)))
+            out.append(dict({"t_plus": float(tp[i])}, **{k: float(stats[k][i]) for k in HEADLINE}))
+    return out
+
+
+def coupling_wait(run):
+    """The seconds LAMMPS waited for the CFD side (its closing 'jkrflow coupling' line), or None."""
+    log = run / "log.lammps"
+    m = re.search(r"of which ([0-9.eE+-]+) s waiting for the CFD side", log.read_text()) if log.exists() else None
+    return float(m.group(1)) if m else None
+
+
 def summarise(run, s, p, wall, times):
     r = h5.load(run / "pipe.h5")
     tp = r.t_plus()
@@ -288,19 +344,14 @@ def summarise(run, s, p, wall, times):
         if k in r.stats:
             stats[k] = r.stats[k][idx].tolist()
     radial = {k: r.radial[k][idx].tolist() for k in ("C_particles", "C_agglomerates") if k in r.radial}
-    headline = []
-    for t in times:
-        if t > tp[-1] * (1 + 1e-9):
-            continue
-        i = int(np.argmin(np.abs(tp - t)))
-        headline.append(dict({"t_plus": float(tp[i])}, **{k: float(r.stats[k][i]) for k in HEADLINE}))
+    spin_wall, spin_ranks = spinup_cost(run.parent.parent, s)
     return {"name": s["name"], "settings": settings_of(s), "n_p": p["n_p"], "cells": mesh_of(s).cells,
             "physical": {k: p[k] for k in ("U", "D", "d_p", "rho_p", "E_eff", "gamma", "dt_dem", "dt_cfd")},
             "params": {k: v for k, v in r.params.items() if isinstance(v, (int, float, str))},
             "stats": stats, "radial": radial, "r_edges": r.r_edges().tolist() if r.radial else [],
-            "spinup": {"key": flow_key(s), "wall_s": spinup_wall(run.parent.parent, s),
-                       "cpu_s": spinup_wall(run.parent.parent, s) * min(int(s["cfd"]), os.cpu_count() or 1)},
-            "headline": headline, "wall_s": wall, "cpu_s": core_seconds(s, wall), "wall_s_per_tplus": wall / s["tplus"],
+            "spinup": {"key": flow_key(s), "wall_s": spin_wall, "cpu_s": spin_wall * min(spin_ranks, os.cpu_count() or 1)},
+            "headline": headline(stats, times), "wall_s": wall, "cpu_s": core_seconds(s, wall),
+            "wall_s_per_tplus": wall / s["tplus"], "cfd_wait_s": coupling_wait(run),
             "finished": datetime.datetime.now().isoformat(timespec="seconds")}
 
 
@@ -354,8 +405,10 @@ def report(out, sweep, runs, log=print):
     if not summaries and not failed:
         log("no finished runs yet")
         return 0
+    times = times_of(sweep)
+    for sm in summaries.values():   # at the sweep's times now (they may have been edited since the run)
+        sm["headline"] = headline(sm["stats"], times)
     keys = varied(runs)
-    label = sweep.get("label") or (keys[0] if keys else None)
     with open(out / "headline.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["run"] + [f.name for f in dataclasses.fields(pipe_case.Groups)] +
@@ -392,13 +445,14 @@ def report(out, sweep, runs, log=print):
         lines += [""] + compare(sweep, runs, summaries, failed)
     (out / "table.md").write_text("\n".join(lines) + "\n")
     sets = sweep.get("figures") or {"all": [s["name"] for s in runs]}
-    times = times_of(sweep)
+    by_name = {s["name"]: s for s in runs}
     for set_name, names in sets.items():
-        missing = [n for n in names if n not in {s["name"] for s in runs}]
-        if missing:
-            raise SweepError(f"figures: set {set_name} names runs that are not in the sweep: {missing}")
         have = [SummaryRun(summaries[n]) for n in names if n in summaries]
         if have:
+            # The legend: the sweep's label if it varies within the set, else the first group that
+            # does, else the run names.
+            inside = varied([by_name[n] for n in names])
+            label = sweep.get("label") if sweep.get("label") in inside else (inside[0] if inside else None)
             plot.write_figures(have, out / "figures" / set_name, label_key={"lam": "lambda"}.get(label, label),
                                times=[t for t in times if t <= min(r.t_plus()[-1] for r in have) * (1 + 1e-9)])
     return len(summaries)
@@ -441,13 +495,31 @@ def compare(sweep, runs, summaries, failed):
     return lines
 
 
-def estimate(runs, summaries):
-    """Wall seconds per t+ by mesh (cells): the median of the finished runs' on it."""
-    per = {}
+def cost_model(summaries):
+    """Seconds per CFD cell-step and per DEM particle-step, the medians over the finished runs (the
+    CFD part is the time LAMMPS waited for the solver), or None before any run has finished."""
+    cfd, dem = [], []
     for sm in summaries:
-        if "failed" not in sm:
-            per.setdefault(sm["cells"], []).append(sm["wall_s_per_tplus"])
-    return {c: float(np.median(v)) for c, v in per.items()}
+        if "failed" in sm or sm.get("cfd_wait_s") is None:
+            continue
+        st = sm["settings"]
+        steps = sm["settings"]["tplus"] * st["cfd_per_tplus"]
+        cfd.append(sm["cfd_wait_s"] / (sm["cells"] * steps))
+        dem.append(max(sm["wall_s"] - sm["cfd_wait_s"], 0.0) / (sm["n_p"] * steps * st["dem_per_cfd"]))
+    return (float(np.median(cfd)), float(np.median(dem))) if cfd else None
+
+
+def predict(model, s, out):
+    """The wall seconds a run is expected to take (its spin-up included if not yet done), or None."""
+    if model is None:
+        return None
+    cells = mesh_of(s).cells
+    p = pipe_case.physical(pipe_case.Groups(**s["groups"]), cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
+    steps = s["tplus"] * s["cfd_per_tplus"]
+    t = model[0] * cells * steps + model[1] * p["n_p"] * steps * s["dem_per_cfd"]
+    if not (out / "spinups" / flow_key(s) / "done").exists():
+        t += model[0] * cells * s["spinup"] * pipe_case.CFD_PER_D_OVER_U
+    return t
 
 
 def main(argv=None):
@@ -486,20 +558,19 @@ def main(argv=None):
             report(out, sweep, runs)
             return 0
         pending = [s for s in todo if s["name"] not in done]
-        rate = estimate(runs, done.values())
+        model = cost_model(done.values())
         if a.dry_run:
             for s in todo:
                 g_ = pipe_case.Groups(**s["groups"])
                 p = pipe_case.physical(g_, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
                 state = "done" if s["name"] in done else "to run"
-                per = rate.get(mesh_of(s).cells)
-                cost = "" if state == "done" else (f", about {per * s['tplus'] / 60:.0f} min" if per else ", cost unknown")
+                t = predict(model, s, out)
+                cost = "" if state == "done" else (f", about {t / 60:.0f} min" if t else ", cost unknown")
                 print(f"{s['name']:24s} {state:7s} St_e {g_.St_e:<6g} Ad {g_.Ad:<8g} lambda {g_.lam:<7g} n_p {p['n_p']:6d} "
                       f"{mesh_of(s).cells} cells, t+ {s['tplus']:g}{cost}, spin-up {flow_key(s)}")
-            left = [rate.get(mesh_of(s).cells) for s in pending]
-            if pending and all(left):
-                print(f"to run: about {sum(x * s['tplus'] for x, s in zip(left, pending)) / 3600:.1f} h "
-                      "(the finished runs' wall time per t+ on each mesh)")
+            if pending and model:
+                print(f"to run: about {sum(predict(model, s, out) for s in pending) / 3600:.1f} h (the finished runs' "
+                      "seconds per CFD cell-step and per DEM particle-step, scaled to each run)")
             return 0
         print(f"jkrflow sweep {a.sweep}: {len(todo)} runs, {len(todo) - len(pending)} already done, {len(pending)} to run",
               flush=True)
@@ -516,8 +587,7 @@ def main(argv=None):
 
             def left_after(s_now):
                 rest = pending[pending.index(s_now) + 1:]
-                per = [rate.get(mesh_of(r).cells) for r in rest]
-                return None if any(x is None for x in per) else sum(x * r["tplus"] for x, r in zip(per, rest))
+                return None if model is None else sum(predict(model, r, out) for r in rest)
 
             run, p = prepare(out, s, log)
             log(f"{p['n_p']} particles, {mesh_of(s).cells} cells, t+ = {s['tplus']:g} on {s['dem']} DEM + {s['cfd']} CFD ranks")
@@ -528,7 +598,7 @@ def main(argv=None):
                     return
                 mine = elapsed * (s["tplus"] - tp) / tp
                 rest = left_after(s)
-                if rest is None:   # runs on meshes none has finished on: at this run's pace
+                if rest is None:   # before any run has finished: at this run's pace
                     rest = sum(elapsed / tp * r["tplus"] for r in pending[pending.index(s) + 1:])
                 log(f"t+ = {tp:7.3f}/{s['tplus']:g}  in agglomerates {frac:.4f}  mean size {size:.2f}  "
                     f"run left {mine / 60:5.1f} min  sweep left {(mine + rest) / 3600:5.2f} h")
@@ -544,7 +614,7 @@ def main(argv=None):
             tmp.write_text(json.dumps(sm, indent=None, separators=(",", ":")) + "\n")
             tmp.replace(out / "summaries" / f"{s['name']}.json")   # a summary is whole or absent
             done[s["name"]] = sm
-            rate = estimate(runs, done.values())
+            model = cost_model(done.values())
             if "failed" not in sm:
                 log(f"done in {sm['wall_s']:.0f} s ({sm['cpu_s'] / 3600:.2f} core-hours)")
             report(out, sweep, runs, log=lambda t: None)

@@ -9,7 +9,6 @@ import pathlib
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -144,3 +143,15 @@ def test_comparison_with_the_reference_marks_differences_beyond_the_seeds_range(
     assert "| 0.03 |" in rows["seeds' range"] and "| 0.2 |" in rows["seeds' range"]   # ranges: 0.12-0.09, 2.2-2.0
     assert "+0.1*" in rows["cheap"] and "+0.05 |" in rows["cheap"] and rows["cheap"].endswith("| 10.0 | 0.50 |")
     assert "-0.01 |" in rows["s3"] and "failed: why" in rows["broken"]
+
+
+@pytest.mark.parametrize("code,text,expected", [
+    (-9, "", True), (137, "", True), (143, "", True), (1, "ERROR: ... was killed by signal 9 (Killed)", True),
+    (1, "mpiexec noticed that process rank 1 ... exited on signal 15 (Terminated).", True),
+    (1, "ERROR: ... was killed by signal 11 (Segmentation fault)", False), (1, "ERROR: Lost atoms", False),
+    (139, "", False),
+])
+def test_an_interruption_is_told_from_a_failure(code, text, expected):
+    # Killed from outside (SIGKILL, SIGTERM, SIGINT, SIGHUP: an operator, the OOM killer): the sweep
+    # stops and resumes the run later; a crash or an error of the run is its result.
+    assert sweep.interrupted(code, text) is expected

@@ -136,9 +136,10 @@ def test_the_default_mesh_is_one_the_les_study_measured():
 
 
 def test_coupled_knobs_reach_lammps_and_the_solver(tmp_path):
-    # The knobs of the error-against-cost study: dt_CFD/dt_DEM (the exchange every 250 DEM steps,
-    # the DEM step twice the paper's), D/(U dt_CFD), the momentum exchange and the damping; the
-    # paper's settings when none is given.
+    # The knobs of the error-against-cost study: D/(U dt_CFD) = 80 (the CFD step twice the paper's)
+    # with dt_CFD/dt_DEM = 250 (the exchange every 250 DEM steps: the DEM step 4x the paper's), the
+    # momentum exchange and the damping; the paper's settings when none is given. The statistics
+    # stay every 0.1 t+ on an exchange step (8 exchanges of 250 steps), snapshots every 10 t+.
     g, mesh = pipe_case.table2()[29][0], pipe_mesh.PRESETS["m20k"]
     p0, _ = pipe_case.write_case(tmp_path / "paper", g, mesh)
     p, _ = pipe_case.write_case(tmp_path / "knobs", g, mesh, cfd_per_tplus=80, dem_per_cfd=250, coupling="explicit",
@@ -147,6 +148,7 @@ def test_coupled_knobs_reach_lammps_and_the_solver(tmp_path):
     paper, knobs = ((tmp_path / k / "pipe.in").read_text() for k in ("paper", "knobs"))
     assert "cfd/couple every 500 " in paper and "damping hertz\n" in paper
     assert "cfd/couple every 250 " in knobs and "pair_style  jkr/rolling damping contact\n" in knobs
+    assert "stats agg 8000 snapshot 800000 " in paper and "stats agg 2000 snapshot 200000 " in knobs
     props = (tmp_path / "knobs" / "cfd" / "constant" / "demCouplingProperties").read_text()
     assert "momentumCoupling explicit;" in props
     assert "momentumCoupling implicit;" in (tmp_path / "paper" / "cfd" / "constant" / "demCouplingProperties").read_text()
