@@ -6,7 +6,8 @@ from the same spun-up turbulent field as a reference with tight tolerances, and 
   error: || U - U_ref || / || U_ref - <U_ref> || over the cells after N steps (the velocity
          difference relative to the fluctuations; cells matched by their centres, so a renumbered
          mesh compares too); the floor is the reference rerun at a tenth of its tolerances;
-  cost:  solver seconds per step (ExecutionTime, steps 3..N; one rank unless --ncfd), and the
+  cost:  solver seconds per step (ExecutionTime, steps 3..N-1: the last one writes the fields; one
+         rank unless --ncfd), and the
          speed-up against the LES study's settings (pipe_case --solvers study).
 
     PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py [--mesh demo|m177k|medium] [--spinup 2]
@@ -76,9 +77,9 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
     "p_rel0_first": ("p relTol 0 on the first corrector too (tolerance 1e-6)",
                      solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0;"), False),
     "renumber": ("renumberMesh (cell order by bandwidth) with the study's solvers", solvers(), True),
-    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01 (pipe_case's default, 'fast')",
+    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01 (pipe_case's 'fast_pfinal0.01', the default before)",
                                 solvers(pFinal="$p; relTol 0.01;"), True),
-    "renumber+pFinal_rel0.05": ("renumberMesh, pFinal relTol 0.05", solvers(pFinal="$p; relTol 0.05;"), True),
+    "renumber+pFinal_rel0.05": ("renumberMesh, pFinal relTol 0.05 (pipe_case's default, 'fast')", solvers(pFinal="$p; relTol 0.05;"), True),
     "renumber+pcg_gamg": ("renumberMesh, p PCG preconditioned by GAMG",
                           solvers(p="solver PCG; preconditioner { preconditioner GAMG; smoother GaussSeidel; } tolerance 1e-6; relTol 0.05;"), True),
     "renumber+DIC+pFinal_rel0.01": ("renumberMesh, GAMG smoother DIC, pFinal relTol 0.01",
@@ -94,6 +95,14 @@ def reference(tol, renumber):
     order = ", renumbered" if renumber else ""
     VARIANTS["reference"] = (f"p and pFinal {tol:g} absolute, U {tol / 100:g}{order}", tight(tol), renumber)
     VARIANTS["floor"] = (f"the reference at a tenth of its tolerances{order}", tight(tol / 10), renumber)
+
+
+def step_time(t):
+    """Seconds per step from the ExecutionTime of each step: steps 3 .. N-1 (the first two carry the
+    start, the last the write of the fields, which on a big mesh takes longer than a step)."""
+    if len(t) < 4:
+        raise SystemExit("bench/cfd_settings.py: give --steps 4 or more (steps 3 .. N-1 are timed)")
+    return (t[-2] - t[1]) / (len(t) - 3)
 
 
 def set_solvers(case, block):
@@ -221,7 +230,7 @@ def main(argv=None):
             t = [float(x) for x in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log, re.M)]
             if len(t) < a.steps:
                 raise SystemExit(f"bench/cfd_settings.py: {name} ran {len(t)} of {a.steps} steps: see {cfd / 'log.run'}")
-            per_step = min(per_step, (t[-1] - t[1]) / (len(t) - 2))
+            per_step = min(per_step, step_time(t))
         if a.ncfd > 1:
             foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
         iters = [int(x) for x in re.findall(r"Solving for p, .*No Iterations (\d+)", log)]
