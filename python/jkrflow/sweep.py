@@ -39,6 +39,7 @@ import csv
 import ctypes
 import dataclasses
 import datetime
+import hashlib
 import itertools
 import json
 import os
@@ -114,6 +115,8 @@ def expand(sweep):
             raise SweepError(f"run {name}: unknown keys {sorted(bad)}")
         s = dict(scale, **RUN_KEYS)
         s.update({k: v for k, v in e.items() if k in SCALE_KEYS or k in RUN_KEYS})
+        if s["solvers"] not in pipe_case.SOLVERS:
+            raise SweepError(f"run {name}: solvers must be one of {sorted(pipe_case.SOLVERS)} (got {s['solvers']!r})")
         if set(sweep.get("defaults", {})) - GROUP_KEYS:
             raise SweepError(f"defaults: unknown groups {sorted(set(sweep['defaults']) - GROUP_KEYS)}")
         # A row sets every group itself (the defaults are for the runs without one); the scale and
@@ -163,20 +166,31 @@ def mesh_of(s):
     return dataclasses.replace(mesh, expansion=float(s["expansion"])) if s["expansion"] else mesh
 
 
+def solvers_id(name):
+    """A preset's name with a fingerprint of its fvSolution text: a preset edited between a spin-up
+    or summary and a resume (as 'fast' was when its final corrector went from relTol 0.01 to 0.05)
+    gives another spin-up and a summary that no longer matches, not a silent mix of the two."""
+    text, renumber = pipe_case.SOLVERS[name]
+    return f"{name}-{hashlib.sha1((text + str(renumber)).encode()).hexdigest()[:8]}"
+
+
 def flow_key(s):
-    """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers, spin-up length, the
-    seed of the initial perturbation). It is spun up at the paper's CFD step, also for a run with
+    """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers and their fingerprint,
+    spin-up length, the seed of the initial perturbation). It is spun up at the paper's CFD step, also for a run with
     another: the run's controlDict sets its own step, and backward takes the change (the old step
     is in uniform/time), so that runs of several CFD steps start from the same realisation."""
     m = mesh_of(s)
     seed = "" if s["flow_seed"] == RUN_KEYS["flow_seed"] else f"_seed{s['flow_seed']}"
     return (f"Re{s['groups']['Re']:g}_{m.n_theta}x{m.n_r}x{m.n_x}_q{m.expansion:g}_L{m.length_over_d:g}"
-            f"_{s['solvers']}_t{s['spinup']:g}{seed}")
+            f"_{solvers_id(s['solvers'])}_t{s['spinup']:g}{seed}")
 
 
 def settings_of(s):
-    """What a summary records of its run's settings (and compares on resume)."""
-    return {k: s[k] for k in sorted(s) if k != "name"}
+    """What a summary records of its run's settings (and compares on resume), the solvers'
+    fingerprint among them."""
+    out = {k: s[k] for k in sorted(s) if k != "name"}
+    out["solvers_id"] = solvers_id(s["solvers"])
+    return out
 
 
 def differences(summary, s):
