@@ -97,6 +97,19 @@ def reference(tol, renumber):
     VARIANTS["floor"] = (f"the reference at a tenth of its tolerances{order}", tight(tol / 10), renumber)
 
 
+def final_continuity(log):
+    """The mean over the steps of the final corrector's local continuity error (lesDemFoam's
+    "sum local": dt times the volume average of |div(alpha phi) + ddt(alpha)|, the divergence the
+    pressure tolerance leaves in the flux the next step convects): the last report before each
+    step's ExecutionTime."""
+    vals = []
+    for chunk in re.split(r"^ExecutionTime = .*$", log, flags=re.M)[:-1]:
+        found = re.findall(r"time step continuity errors : sum local = ([0-9.eE+-]+)", chunk)
+        if found:
+            vals.append(float(found[-1]))
+    return float(np.mean(vals)) if vals else float("nan")
+
+
 def step_time(t):
     """Seconds per step from the ExecutionTime of each step: steps 3 .. N-1 (the first two carry the
     start, the last the write of the fields, which on a big mesh takes longer than a step)."""
@@ -151,7 +164,7 @@ def main(argv=None):
     ap.add_argument("--mesh", choices=sorted(MESHES), default="demo")
     ap.add_argument("--spinup", type=float, default=2.0, help="t+ of single-phase spin-up before the runs")
     ap.add_argument("--steps", type=int, default=40, help="CFD steps of each run")
-    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (simple decomposition along x)")
+    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (pipe_case.decompose: the cross-section cut)")
     ap.add_argument("--only", nargs="+", choices=sorted(VARIANTS), help="these variants (and the reference)")
     ap.add_argument("--ref-tol", type=float, default=1e-10,
                     help="the reference's absolute p tolerance (U at a hundredth); the floor runs at a tenth")
@@ -164,6 +177,10 @@ def main(argv=None):
     ap.add_argument("--keep", type=pathlib.Path, help="keep the cases in DIR (the spin-up is reused)")
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
     a = ap.parse_args(argv)
+    if a.steps < 4:
+        ap.error("--steps must be 4 or more (steps 3 .. N-1 are timed)")
+    if a.reuse_reference and not a.keep:
+        ap.error("--reuse-reference needs --keep DIR (the reference is kept there)")
     reference(a.ref_tol, a.ref_renumber)
     groups, mesh = MESHES[a.mesh]
     env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
@@ -183,7 +200,7 @@ def main(argv=None):
         cfd = base / "cfd"
         set_control(cfd, writeInterval=repr(a.spinup * p["tau_e"]))
         if a.ncfd > 1:
-            foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+            pipe_case.decompose(cfd, a.ncfd)
         print(f"spin-up: t+ = {a.spinup} on {a.ncfd} rank(s)", flush=True)
         solve(cfd, a.ncfd, env, cfd / "log.spinup")
         if a.ncfd > 1:
@@ -202,10 +219,15 @@ def main(argv=None):
             final = latest(cfd)
             centres, order = cell_order(cfd, final)
             ref, ref_centres = foam.read_vector_field(cfd / final / "U")[order], centres
-            per_step, it = json.loads((case / "cost").read_text())
-            rows.append((name, what, per_step, 0.0, it))
+            cost = json.loads((case / "cost").read_text())
+            per_step, it = cost[:2]
+            rows.append((name, what, per_step, 0.0, it, cost[2] if len(cost) > 2 else float("nan")))
             print(f"  {name:18s} {per_step:7.3f} s/step  (the earlier run's, reused)", flush=True)
             continue
+        if name == "reference" and a.reuse_reference and (case / "done").exists():
+            old = json.loads((case / "done").read_text())
+            new = json.loads(stamp)
+            print(f"  the kept reference differs in {sorted(k for k in new if old.get(k) != new[k])}: rerun", flush=True)
         if case.exists():
             shutil.rmtree(case)
         cfd.mkdir(parents=True)
@@ -216,7 +238,7 @@ def main(argv=None):
         if renumber:
             foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh")
         if a.ncfd > 1:
-            foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+            pipe_case.decompose(cfd, a.ncfd)
         per_step = float("inf")
         for r in range(a.repeat):
             for d in foam.time_folders(cfd):
@@ -243,10 +265,10 @@ def main(argv=None):
         if mismatch > 1e-9:   # the sorted cells of a variant must be the reference's
             raise SystemExit(f"bench/cfd_settings.py: {name}: its cells do not match the reference's ({mismatch:.1e})")
         err = np.linalg.norm(U - ref) / np.linalg.norm(ref - ref.mean(axis=0))
-        rows.append((name, what, per_step, err, np.mean(iters) if iters else float("nan")))
-        (case / "cost").write_text(json.dumps([per_step, rows[-1][4]]))
+        rows.append((name, what, per_step, err, np.mean(iters) if iters else float("nan"), final_continuity(log)))
+        (case / "cost").write_text(json.dumps([per_step, rows[-1][4], rows[-1][5]]))
         (case / "done").write_text(stamp)
-        print(f"  {name:18s} {per_step:7.3f} s/step  error {err:.2e}  p iterations {rows[-1][4]:.1f}", flush=True)
+        print(f"  {name:18s} {per_step:7.3f} s/step  error {err:.2e}  p iterations {rows[-1][4]:.1f}  continuity {rows[-1][5]:.1e}", flush=True)
     base = next((r[2] for r in rows if r[0] == "study"), None)
     text = (f"# CFD solver settings: cost against error ({datetime.date.today()}; {a.mesh} mesh, {mesh.cells} cells, "
             f"{a.ncfd} rank(s))\n\n"
@@ -255,15 +277,17 @@ def main(argv=None):
             f"--steps {a.steps} --ncfd {a.ncfd} --repeat {a.repeat}"
             + (f" --ref-tol {a.ref_tol:g}" if a.ref_tol != 1e-10 else "") + (" --ref-renumber" if a.ref_renumber else "")
             + f"` (the fastest of {a.repeat} runs each)\n\n"
-            "| variant | change | s per step | speed-up vs study | mean p iterations per solve | error |\n|---|---|---|---|---|---|\n")
-    for name, what, per_step, err, it in rows:
+            "continuity = the final corrector's local continuity error (dt times the volume mean of |div(phi)|), mean over the steps.\n\n"
+            "| variant | change | s per step | speed-up vs study | mean p iterations per solve | error | continuity |\n"
+            "|---|---|---|---|---|---|---|\n")
+    for name, what, per_step, err, it, cont in rows:
         speed = f"{base / per_step:.2f}" if base else "-"
-        text += f"| {name} | {what} | {per_step:.3f} | {speed} | {it:.1f} | {err:.1e} |\n"
+        text += f"| {name} | {what} | {per_step:.3f} | {speed} | {it:.1f} | {err:.1e} | {cont:.1e} |\n"
     a.out.mkdir(parents=True, exist_ok=True)
     (a.out / f"cfd_settings_{a.mesh}.md").write_text(text)
     (a.out / f"cfd_settings_{a.mesh}.json").write_text(json.dumps(
         {"mesh": a.mesh, "cells": mesh.cells, "steps": a.steps, "ncfd": a.ncfd, "spinup": a.spinup,
-         "rows": [dict(zip(("name", "change", "s_per_step", "error", "p_iterations"), r)) for r in rows]}, indent=1) + "\n")
+         "rows": [dict(zip(("name", "change", "s_per_step", "error", "p_iterations", "continuity"), r)) for r in rows]}, indent=1) + "\n")
     print(text)
     if tmp:
         tmp.cleanup()

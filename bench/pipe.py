@@ -12,7 +12,7 @@ and projected to t+ = 100 (160 CFD steps per t+). Peak memory is the largest sum
 sizes of lmp and lesDemFoam seen during the runs.
 
     PYTHONPATH=python /usr/bin/python3 bench/pipe.py [--mesh demo|coarse|medium] [--dem N] [--cfd M]
-        [--exchanges A B] [--solvers fast|study] [--scheme sequential|lagged] [--spinup T] [--keep DIR] [-o OUT]
+        [--exchanges A B] [--solvers fast|fast_pfinal0.01|study] [--scheme sequential|lagged] [--spinup T] [--keep DIR] [-o OUT]
 
 The demo is spun up for T = 0.3 t+ on 2 CFD ranks first (single phase); the big meshes start
 from the perturbed mean profile (jkrflow.pipe_flow), T = 0 (a spin-up of them is hours). Writes
@@ -29,6 +29,8 @@ import sys
 import tempfile
 import threading
 import time
+
+import numpy as np
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 for var, path in (("JKRFLOW_LMP", "build/deps/lammps-build/lmp"), ("JKRFLOW_PLUGIN", "build/jkrflow.so"),
@@ -80,21 +82,17 @@ def prepare(case, groups, mesh, ncfd, spinup, env, solvers):
     # the difference, but is waited for twice).
     control.write_text(control.read_text().replace("writeFormat     ascii;", "writeFormat     binary;"))
     print(f"  mesh and initial field: {mesh.cells} cells ({time.time() - t0:.0f} s)", flush=True)
-    decompose = cfd / "system" / "decomposeParDict"
-    text = decompose.read_text()
     if spinup > 0:
-        decompose.write_text(text.replace(f"numberOfSubdomains {ncfd};", "numberOfSubdomains 2;")
-                             .replace(f"n ({ncfd} 1 1);", "n (2 1 1);"))
-        foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+        pipe_case.decompose(cfd, 2)
         with open(cfd / "log.spinup", "w") as log:
             subprocess.run(["mpiexec", "-n", "2", os.environ["JKRFLOW_LESDEMFOAM"], "-case", str(cfd), "-parallel"],
                            stdout=log, stderr=subprocess.STDOUT, env=env, check=True)
         foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
         shutil.rmtree(cfd / "processor0"), shutil.rmtree(cfd / "processor1")
-        decompose.write_text(text)
+        pipe_case.decompose(cfd, 1)
         print(f"  spin-up t+ = {spinup} on 2 CFD ranks ({time.time() - t0:.0f} s)", flush=True)
     if ncfd > 1:
-        foam.run("decomposePar", cfd, ["-force", "-latestTime"], log=cfd / "log.decomposePar", timeout=3600)
+        pipe_case.decompose(cfd, ncfd, latest=True)
         print(f"  decomposed for {ncfd} CFD ranks ({time.time() - t0:.0f} s)", flush=True)
     return p
 
@@ -126,10 +124,18 @@ def coupled(case, exchanges, ndem, env, start, scheme="sequential"):
     m = re.search(r"jkrflow coupling: ([0-9.eE+-]+) exchanges, ([0-9.eE+-]+) s in them, of which "
                   r"([0-9.eE+-]+) s waiting for the CFD side and ([0-9.eE+-]+) s packing", log)
     nx, exch, wait, pack = map(float, m.groups())
+    # The final corrector's local continuity error against the particles' volume source, both as
+    # dt times the volume mean (lesDemFoam prints the source after the final corrector's report).
+    pairs = re.findall(r"time step continuity errors : sum local = ([0-9.eE+-]+),[^\n]*\n"
+                       r"particle volume source : sum local = ([0-9.eE+-]+)", proc.stdout)
+    cont = [float(c) for c, _ in pairs]
+    source = [float(v) for _, v in pairs]
     timing = (case / "cfd" / "jkrflow_timing.dat").read_text().split("\n")[1].split()
     _, cwait, locate, alpha, solve, sample = map(float, timing)
     return {"exchanges": nx, "loop": loop, "exchange": exch, "wait": wait, "pack": pack, "cfd_wait": cwait,
-            "locate": locate, "alpha": alpha, "solve": solve, "sample": sample, "wall": wall}
+            "locate": locate, "alpha": alpha, "solve": solve, "sample": sample, "wall": wall,
+            "continuity": float(np.mean(cont)) if cont else float("nan"),
+            "volume_source": float(np.mean(source)) if source else float("nan")}
 
 
 def main(argv=None):
@@ -178,7 +184,7 @@ def main(argv=None):
         print(f"  {n} exchanges: loop {runs[n]['loop']:.1f} s (wall {runs[n]['wall']:.0f} s)", flush=True)
     mem.stop.set()
     mem.join()
-    d = {k: (runs[B][k] - runs[A][k]) / (B - A) for k in runs[A]}   # per steady interval
+    d = {k: (runs[B][k] - runs[A][k]) / (B - A) for k in runs[A] if k not in ("continuity", "volume_source")}
     dem = d["loop"] - d["exchange"]
     coupling = d["exchange"] - d["solve"]
     per_tplus = {"total": d["loop"] * STEPS_PER_TPLUS, "DEM": dem * STEPS_PER_TPLUS, "CFD": d["solve"] * STEPS_PER_TPLUS,
@@ -203,6 +209,9 @@ def main(argv=None):
         f"{d['pack']:.3f} s, locate {d['locate']:.3f} s, alpha_f + source {d['alpha']:.3f} s, sampling {d['sample']:.3f} s, "
         f"other CFD-side work and messages {msgs:.3f} s; the DEM side waits {d['wait'] / d['loop'] * 100:.0f} % of the interval, the CFD side "
         f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
+        f"Final pressure corrector: local continuity error {runs[B]['continuity']:.2e} against the particles' volume "
+        f"source {runs[B]['volume_source']:.2e} (both dt times the volume mean, over the {B}-exchange run; ratio "
+        f"{runs[B]['continuity'] / max(runs[B]['volume_source'], 1e-300):.2f}).\n"
         f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
         f"{time.time() - t0:.0f} s.\n"
         + ("Scheme lagged: the DEM steps and the CFD step overlap, so the split by phase does not add up (only the "

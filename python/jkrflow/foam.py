@@ -62,6 +62,16 @@ def run(tool, case, args=(), log=None, timeout=600, env=None):
     return out
 
 
+def processor_cyclic_faces(case):
+    """The faces of processorCyclic patches (a periodic pair cut by the decomposition) in a
+    decomposed case's processor*/constant/polyMesh/boundary files."""
+    n = 0
+    for b in pathlib.Path(case).glob("processor*/constant/polyMesh/boundary"):
+        for m in re.finditer(r"type\s+processorCyclic;[^}]*?nFaces\s+(\d+);", b.read_text()):
+            n += int(m.group(1))
+    return n
+
+
 def time_folders(folder):
     """The subfolders of `folder` named by a number (an OpenFOAM case's time folders, or a function
     object's postProcessing/<name>/<start time> folders), sorted by that number."""

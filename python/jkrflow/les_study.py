@@ -8,8 +8,8 @@ MATRIX.json: {"defaults": {...}, "cases": [{"name": ..., ...}, ...]}; a case's k
 defaults: cells [N_theta, N_r, N_x], expansion (radial grading), length (L/D), scheme (LUST,
 linear, limitedLinear: a TVD-bounded central scheme), sgs (WALE, none), steps_per_tplus (CFD steps
 per D/U: 160 is the paper's time step), spinup and average (t+), Re, ncfd (CFD ranks), solvers
-(pipe_case.SOLVERS: "study", the default here, which every summary before the key ran, or "fast",
-pipe_case's default), series ("mesh" marks the cases of one refinement path: the table fits and
+(pipe_case.SOLVERS: "study", the default here, which every summary before the key ran, "fast",
+pipe_case's default, or "fast_pfinal0.01", the default before), series ("mesh" marks the cases of one refinement path: the table fits and
 extrapolates the error over them).
 
 Each case runs in OUT/runs/NAME and leaves OUT/summaries/NAME.json: its settings, the flow
@@ -140,7 +140,7 @@ def run_solver(cfd, ncfd, log):
     env = dict(foam.environment(), **lammps.MPI_ENV, MALLOC_MMAP_MAX_="0", MALLOC_TRIM_THRESHOLD_="17179869184")
     cmd = [foam.solver_executable(), "-case", str(cfd)]
     if ncfd > 1:
-        foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+        pipe_case.decompose(cfd, ncfd)
         cmd = ["mpiexec", "-n", str(ncfd), "--oversubscribe"] + cmd + ["-parallel"]
     t0 = time.time()
     with open(log, "w") as out:

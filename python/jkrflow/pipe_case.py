@@ -267,6 +267,43 @@ SOLVERS = {
 }
 
 
+def split(ncfd):
+    """The ranks per direction of the pipe's decomposition: the cross-section (y, z) is cut, never
+    the axis. A cut across x puts the two halves of the periodic inlet/outlet pair on different
+    ranks (processorCyclic patches), and OpenFOAM v1912 is then not the serial solver: on the demo
+    mesh, 6 PISO steps split along x differed from serial by 1.3e-2 of the velocity fluctuations
+    (the flow changed by 0.23 in them), with a net continuity error of 6e-7 per step, independent of
+    the pressure tolerance; split across y they agree to 3e-12 (tests/openfoam/test_pipe_parallel.py)."""
+    if ncfd < 1:
+        raise ValueError(f"ncfd must be >= 1 (got {ncfd})")
+    b = max(d for d in range(1, int(math.isqrt(ncfd)) + 1) if ncfd % d == 0)
+    return (1, ncfd // b, b)
+
+
+def decompose_par_dict(ncfd):
+    nx, ny, nz = split(ncfd)
+    return foam_header("dictionary", "decomposeParDict") + f"""numberOfSubdomains {ncfd};
+method          simple;         // Debian's v1912 scotch is a stub (checked)
+coeffs          {{ n ({nx} {ny} {nz}); }}   // the cross-section only: every periodic pair on one rank
+"""
+
+
+def decompose(cfd, ncfd, latest=False, timeout=3600):
+    """Decompose the pipe case for ncfd ranks (decomposePar, the decomposition of split()); an
+    ncfd of 1 only writes the dictionary. Raises if a periodic pair was cut all the same."""
+    from jkrflow import foam
+    cfd = pathlib.Path(cfd)
+    (cfd / "system" / "decomposeParDict").write_text(decompose_par_dict(ncfd))
+    if ncfd == 1:
+        return
+    foam.run("decomposePar", cfd, ["-force"] + (["-latestTime"] if latest else []), log=cfd / "log.decomposePar",
+             timeout=timeout)
+    cut = foam.processor_cyclic_faces(cfd)
+    if cut:
+        raise RuntimeError(f"jkrflow: decomposePar cut the periodic pair in {cfd} ({cut} processorCyclic faces): "
+                           "OpenFOAM v1912 does not then give the serial solution; decompose the cross-section only")
+
+
 def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast", coupling="implicit",
                volume_fraction="divided"):
     """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
@@ -371,10 +408,7 @@ snGradSchemes   { default corrected; }
     pRefValue       0;
 }
 """
-    f["system/decomposeParDict"] = foam_header("dictionary", "decomposeParDict") + f"""numberOfSubdomains {ncfd};
-method          simple;         // Debian's v1912 scotch is a stub (checked)
-coeffs          {{ n ({ncfd} 1 1); }}
-"""
+    f["system/decomposeParDict"] = decompose_par_dict(ncfd)
     f["constant/transportProperties"] = foam_header("dictionary", "transportProperties") + \
         f"transportModel  Newtonian;\nnu              {p['nu_f']!r};\n"
     f["constant/turbulenceProperties"] = foam_header("dictionary", "turbulenceProperties") + """simulationType  LES;
@@ -508,7 +542,7 @@ def main(argv=None):
     ap.add_argument("--D", type=float, default=2.0e-3, help="pipe diameter (m, default 2e-3: d_p = 10 um at eps 0.005)")
     ap.add_argument("--rho-f", type=float, default=Fluid.rho, help="fluid density (default air, 1.2 kg/m3)")
     ap.add_argument("--mu-f", type=float, default=Fluid.mu, help="fluid viscosity (default air, 1.8e-5 Pa s)")
-    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (decomposePar simple along x)")
+    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (decomposePar simple across the cross-section)")
     ap.add_argument("--tplus", type=float, default=10.0, help="particle run length in t+ = tU/D (pipe.in default)")
     ap.add_argument("--spinup", type=float, default=40.0, help="single-phase spin-up length in t+ (default 40)")
     ap.add_argument("--average", type=float, default=0.0,

@@ -60,10 +60,7 @@ def run_demo(out, spinup=8.0, tplus=4.0, groups=DEMO_GROUPS, mesh=DEMO_MESH, cfd
     cfd = out / "cfd"
     env = dict(foam.environment(), **MALLOC, **lammps.MPI_ENV)
     stage(t0, f"spin-up: single-phase LES to t+ = {spinup} on {cfd_ranks_spinup} ranks")
-    decompose = cfd / "system" / "decomposeParDict"
-    decompose.write_text(decompose.read_text().replace("numberOfSubdomains 1;", f"numberOfSubdomains {cfd_ranks_spinup};")
-                         .replace("n (1 1 1);", f"n ({cfd_ranks_spinup} 1 1);"))
-    foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+    pipe_case.decompose(cfd, cfd_ranks_spinup, timeout=600)
     tau_e = pipe_case.physical(groups)["tau_e"]
     with open(cfd / "log.spinup", "w") as log:
         proc = subprocess.Popen(["mpiexec", "-n", str(cfd_ranks_spinup), solver, "-case", str(cfd), "-parallel"],

@@ -203,12 +203,7 @@ def env():
 
 
 def _decompose(cfd, n, latest=False):
-    d = cfd / "system" / "decomposeParDict"
-    d.write_text(re.sub(r"numberOfSubdomains\s+\d+;", f"numberOfSubdomains {n};",
-                        re.sub(r"n \(\d+ 1 1\);", f"n ({n} 1 1);", d.read_text())))
-    if n > 1:
-        foam.run("decomposePar", cfd, ["-force"] + (["-latestTime"] if latest else []), log=cfd / "log.decomposePar",
-                 timeout=3600)
+    pipe_case.decompose(cfd, n, latest=latest)
 
 
 def spinup_cost(out, s):

@@ -30,6 +30,7 @@ Description
 #include "fvOptions.H"
 #include "demCoupling.H"
 #include "IFstream.H"
+#include "processorCyclicPolyPatch.H"
 
 #include "jkrflow/coupler/intercomm.h"
 
@@ -116,6 +117,31 @@ int main(int argc, char *argv[])
     #include "createCoupledTime.H"
     #include "createMesh.H"
     #include "createPimpleControl.H"
+
+    // A decomposition that cuts a periodic pair (processorCyclic patches) does not give the serial
+    // solution with this OpenFOAM: on the pipe, 6 PISO steps differed from serial by 1e-2 of the
+    // velocity fluctuations, with a net continuity error at every step whatever the pressure
+    // tolerance (split across the cross-section instead, they agree to round-off).
+    {
+        label cut = 0;
+        forAll(mesh.boundaryMesh(), patchi)
+        {
+            if (isA<processorCyclicPolyPatch>(mesh.boundaryMesh()[patchi]))
+            {
+                cut += mesh.boundaryMesh()[patchi].size();
+            }
+        }
+        reduce(cut, sumOp<label>());
+        if (cut > 0)
+        {
+            WarningInFunction
+                << "the decomposition cuts a periodic (cyclic) pair: " << cut << " processorCyclic faces."
+                << " OpenFOAM v1912 then differs from the serial solution (by 1e-2 of the velocity"
+                << " fluctuations after 6 steps on jkrflow's pipe); keep each cyclic pair on one rank"
+                << " (decomposeParDict: cut the directions that are not periodic; jkrflow's pipe cases do)"
+                << endl;
+        }
+    }
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"

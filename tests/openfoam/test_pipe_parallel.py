@@ -1,0 +1,98 @@
+"""The pipe's LES on 2 CFD ranks is the serial one: the case pipe_case writes (its own schemes:
+backward, LUST, WALE, PISO with 2 correctors, the default 'fast' solvers, renumbered mesh,
+latestTime), decomposed as pipe_case.decompose does it (the cross-section cut, each periodic pair
+on one rank), against the same steps on 1 rank. A decomposition that cuts the periodic pair
+(processorCyclic patches, OpenFOAM v1912) differs from serial by 6.6e-3 of the velocity
+fluctuations on this mesh after 6 steps (1.3e-2 on the demo mesh, spun up, where it also left a
+net continuity error of 6e-7 per step whatever the pressure tolerance): such a case must be named
+in the solver's log."""
+import json
+import os
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from jkrflow import foam, lammps, pipe_case, pipe_flow, pipe_mesh
+
+LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
+MESH = pipe_mesh.PipeMesh(n_theta=48, n_r=8, n_x=16, expansion=1.2, length_over_d=2.0)
+STEPS = 6
+
+
+def solve(cfd, n):
+    cmd = [LESDEMFOAM, "-case", str(cfd)]
+    if n > 1:
+        cmd = ["mpiexec", "-n", str(n)] + cmd + ["-parallel"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=dict(foam.environment(), **lammps.MPI_ENV),
+                          timeout=600)
+    (cfd / f"log.np{n}").write_text(proc.stdout + proc.stderr)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    if n > 1:
+        foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
+    return proc.stdout
+
+
+@pytest.fixture(scope="module")
+def base(tmp_path_factory):
+    if not os.access(LESDEMFOAM, os.X_OK):
+        pytest.fail(f"lesDemFoam not built (JKRFLOW_LESDEMFOAM={LESDEMFOAM!r})")
+    root = tmp_path_factory.mktemp("pipe_parallel")
+    g = pipe_case.Groups(eps=0.01, length_over_d=2.0)
+    p, _ = pipe_case.write_case(root / "base", g, MESH, ncfd=2, spinup_plus=STEPS / pipe_case.CFD_PER_D_OVER_U,
+                                average_plus=0.0)
+    pipe_flow.write_initial_field(root / "base")
+    assert json.loads((root / "base" / "params.json").read_text())["cfd_solvers"] == "fast"
+    return root
+
+
+def run_copy(base, name, n, split=None):
+    case = base / name
+    shutil.copytree(base / "base", case)
+    cfd = case / "cfd"
+    if split is None:
+        pipe_case.decompose(cfd, n)
+    else:   # a hand-written decomposition (what a user might write)
+        (cfd / "system" / "decomposeParDict").write_text(
+            pipe_case.decompose_par_dict(n).replace("n (1 2 1);", f"n ({split[0]} {split[1]} {split[2]});"))
+        foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
+    log = solve(cfd, n)
+    last = foam.time_folders(cfd)[-1]
+    return foam.read_vector_field(last / "U"), log, last.name
+
+
+def test_the_decomposition_cuts_the_cross_section_only():
+    assert [pipe_case.split(n) for n in (1, 2, 3, 4, 6, 8)] == [(1, 1, 1), (1, 2, 1), (1, 3, 1), (1, 2, 2), (1, 3, 2), (1, 4, 2)]
+    with pytest.raises(ValueError, match="ncfd must be >= 1"):
+        pipe_case.split(0)
+
+
+def test_two_ranks_give_the_serial_solution(base):
+    serial, log1, t1 = run_copy(base, "serial", 1)
+    par, log2, t2 = run_copy(base, "np2", 2)
+    assert t1 == t2 and len(re.findall(r"^ExecutionTime", log2, re.M)) == STEPS
+    assert foam.processor_cyclic_faces(base / "np2" / "cfd") == 0
+    assert "processorCyclic" not in log2
+    U0 = foam.read_vector_field(base / "serial" / "cfd" / "0" / "U")
+    scale = np.linalg.norm(serial - serial.mean(axis=0))
+    change = np.linalg.norm(serial - U0) / scale
+    diff = np.linalg.norm(par - serial) / scale
+    # The two differ by the linear solvers' tolerances only (GAMG's coarse levels differ by rank):
+    # p to relTol 0.05 and U to 1e-6 give 5.1e-5 of the fluctuations here; the cut periodic pair
+    # gave 6.6e-3 (measured with pipe_case.split returning (2, 1, 1)). 1e-3 sits between, and the
+    # flow must have changed (by 0.27 in these steps).
+    assert change > 1e-2, change
+    assert diff < 1e-3, (diff, change)
+    # Global continuity (the net flux out of the periodic domain) at round-off on both, per
+    # corrector (the cut pair on the demo mesh: 6e-7).
+    for log in (log1, log2):
+        glob = [abs(float(x)) for x in re.findall(r"continuity errors : sum local = [^,]+, global = ([0-9.eE+-]+)", log)]
+        assert len(glob) == 2 * STEPS and max(glob) < 1e-14, glob
+
+
+def test_a_cut_periodic_pair_is_named(base):
+    _, log, _ = run_copy(base, "np2_x", 2, split=(2, 1, 1))
+    assert foam.processor_cyclic_faces(base / "np2_x" / "cfd") > 0
+    assert re.search(r"the decomposition cuts a periodic \(cyclic\) pair: \d+ processorCyclic faces", log), log[-2000:]
