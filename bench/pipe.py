@@ -211,7 +211,7 @@ def main(argv=None):
         f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
         f"Final pressure corrector: local continuity error {runs[B]['continuity']:.2e} against the particles' volume "
         f"source {runs[B]['volume_source']:.2e} (both dt times the volume mean, over the {B}-exchange run; ratio "
-        f"{runs[B]['continuity'] / max(runs[B]['volume_source'], 1e-300):.2f}).\n"
+        f"{runs[B]['continuity'] / max(runs[B]['volume_source'], 1e-300):.2g}).\n"
         f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
         f"{time.time() - t0:.0f} s.\n"
         + ("Scheme lagged: the DEM steps and the CFD step overlap, so the split by phase does not add up (only the "

@@ -178,6 +178,12 @@ def failure_reason(text):
     return rest[-1] if rest else "no output"
 
 
+def axis_cut(summary):
+    """Whether a finished case ran on several ranks cut across the pipe's axis (its summary, from
+    before the cross-section decomposition, records none)."""
+    return "failed" not in summary and summary.get("settings", {}).get("ncfd", 1) > 1 and "decomposition" not in summary
+
+
 def run_case(out, s, log=print, matrix="MATRIX"):
     """Run one case and write its summary; returns the summary."""
     folder = out / "runs" / s["name"]
@@ -204,7 +210,7 @@ def run_case(out, s, log=print, matrix="MATRIX"):
                "courant_max": courant, "wall_seconds": seconds,
                "seconds_per_tplus": seconds / (s["spinup"] + s["average"]), "memory_mib": mib,
                "command": f"python3 -m jkrflow.les_study {matrix} -o {out} (case {s['name']})",
-               "stats": stats}
+               "decomposition": list(pipe_case.split(s["ncfd"])), "stats": stats}
     write_summary(out / "summaries" / f"{s['name']}.json", summary)
     return summary
 
@@ -602,6 +608,7 @@ def main(argv=None):
                          "change to pipe_stats), then report")
     ap.add_argument("--readme", help="also write the table's main columns and the trend into this README, between "
                                      "its <!-- les_study:table --> and <!-- les_study:trend --> markers")
+    ap.add_argument("--only", nargs="+", metavar="NAME", help="run (or list) only these cases")
     ap.add_argument("--report", action="store_true",
                     help="write the table and the figures from the finished cases only, run nothing")
     a = ap.parse_args(argv)
@@ -610,8 +617,15 @@ def main(argv=None):
         cases = settings(json.loads(pathlib.Path(a.matrix).read_text()))
     except (OSError, ValueError) as err:
         raise SystemExit(f"jkrflow.les_study: {a.matrix}: {err}")
+    if a.only:
+        unknown = sorted(set(a.only) - {s["name"] for s in cases})
+        if unknown:
+            raise SystemExit(f"jkrflow.les_study: --only: no such case in {a.matrix}: {', '.join(unknown)}")
     done = {s["name"] for s in cases if (out / "summaries" / f"{s['name']}.json").exists()}
-    todo = [s for s in cases if s["name"] not in done]
+    # A case on several ranks whose summary has no decomposition was cut across the pipe's axis
+    # (before 2026-12-17), which OpenFOAM v1912 does not solve as the serial case: rerun it.
+    stale = {n for n in done if axis_cut(json.loads((out / "summaries" / f"{n}.json").read_text()))}
+    todo = [s for s in cases if (s["name"] not in done or s["name"] in stale) and (not a.only or s["name"] in a.only)]
     for s in cases:
         if s["name"] in done:
             differ = settings_differ(json.loads((out / "summaries" / f"{s['name']}.json").read_text()), s)
@@ -622,7 +636,8 @@ def main(argv=None):
     if a.dry_run:
         print(f"les_study: {len(cases)} cases, {len(done)} done, {len(todo)} to run", flush=True)
         for s in cases:
-            print(f"  {'done' if s['name'] in done else 'todo'}  {s['name']}: {s}")
+            state = "todo" if s["name"] not in done else ("rerun (axis cut)" if s["name"] in stale else "done")
+            print(f"  {state}  {s['name']}: {s}")
         return
     if a.restat:
         for s in cases:

@@ -255,3 +255,12 @@ def test_failed_cases_in_the_table_readme_and_trend_without_a_solver(tmp_path):
     assert les_study.re_tau_uncertainty(s) == 3.0
     s["stats"].update(re_tau_stderr_correlated=4.0)
     assert les_study.re_tau_uncertainty(s) == 4.0
+
+
+def test_a_case_cut_across_the_axis_is_rerun():
+    # Summaries of two-rank cases from before the cross-section decomposition record none: they were
+    # cut across the axis (processorCyclic), and a resume reruns them; one-rank and failed ones stand.
+    assert les_study.axis_cut({"settings": {"ncfd": 2}, "stats": {}})
+    assert not les_study.axis_cut({"settings": {"ncfd": 2}, "decomposition": [1, 2, 1], "stats": {}})
+    assert not les_study.axis_cut({"settings": {"ncfd": 1}, "stats": {}})
+    assert not les_study.axis_cut({"settings": {"ncfd": 2}, "failed": "x"})
