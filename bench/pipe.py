@@ -12,7 +12,7 @@ and projected to t+ = 100 (160 CFD steps per t+). Peak memory is the largest sum
 sizes of lmp and lesDemFoam seen during the runs.
 
     PYTHONPATH=python /usr/bin/python3 bench/pipe.py [--mesh demo|coarse|medium] [--dem N] [--cfd M]
-        [--exchanges A B] [--solvers fast|fast_pfinal0.01|study] [--scheme sequential|lagged] [--spinup T] [--keep DIR] [-o OUT]
+        [--exchanges A B] [--solvers fast|fast_pfinal0.05|study] [--scheme sequential|lagged] [--spinup T] [--keep DIR] [-o OUT]
 
 The demo is spun up for T = 0.3 t+ on 2 CFD ranks first (single phase); the big meshes start
 from the perturbed mean profile (jkrflow.pipe_flow), T = 0 (a spin-up of them is hours). Writes

@@ -9,7 +9,7 @@ defaults: cells [N_theta, N_r, N_x], expansion (radial grading), length (L/D), s
 linear, limitedLinear: a TVD-bounded central scheme), sgs (WALE, none), steps_per_tplus (CFD steps
 per D/U: 160 is the paper's time step), spinup and average (t+), Re, ncfd (CFD ranks), solvers
 (pipe_case.SOLVERS: "study", the default here, which every summary before the key ran, "fast",
-pipe_case's default, or "fast_pfinal0.01", the default before), series ("mesh" marks the cases of one refinement path: the table fits and
+pipe_case's default, or "fast_pfinal0.05"), series ("mesh" marks the cases of one refinement path: the table fits and
 extrapolates the error over them).
 
 Each case runs in OUT/runs/NAME and leaves OUT/summaries/NAME.json: its settings, the flow

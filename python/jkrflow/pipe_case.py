@@ -233,27 +233,29 @@ def foam_header(cls, obj):
 # solved to 1e-10 on the demo mesh and 1e-9 on the medium one, on the pipe's own LES): the fvSolution
 # solvers block, and whether the mesh's cells are renumbered (renumberMesh, after blockMesh) so that
 # GAMG's agglomeration follows the bandwidth-reduced order (half the p iterations on these O-grids).
-#   "fast" (default): renumbered; p GAMG GaussSeidel to relTol 0.05 on both correctors (tolerance
-#       1e-6); U symGaussSeidel 1e-6. On the medium mesh 7.1 s per step against the study's 26.6,
-#       error 3.9e-5 of the fluctuations after 6 steps against the study's 1.0e-4
-#       (bench/tables/cfd_settings_medium.md).
-#   "fast_pfinal0.01": the default before, the final corrector to relTol 0.01 (8.6 s, 2.7e-5); the
-#       LES study's case m89k_LUST_WALE_fast_pfinal0.01 and the medium runs 1-6 of
-#       bench/tables/pipe_medium_2x2_fast_runs.md ran it.
+#   "fast" (default): renumbered; p GAMG GaussSeidel to relTol 0.05 on the first corrector and 0.01
+#       on the final one (tolerance 1e-6); U symGaussSeidel 1e-6. On the medium mesh 8.6 s per step
+#       against the study's 26.6, error 2.7e-5 of the fluctuations after 6 steps against the
+#       study's 1.0e-4 (bench/tables/cfd_settings_medium.md); coupled, the final corrector's local
+#       continuity error is 2 % of the particles' volume source there (examples/pipe/README.md).
+#   "fast_pfinal0.05": the final corrector to relTol 0.05 as well: 7.1 s per step, error 3.9e-5,
+#       but coupled on the medium mesh a continuity error of 14 % of the particles' volume source;
+#       for single-phase runs (the LES study's m89k_LUST_WALE_fast_pfinal0.05 gave the statistics
+#       of "fast").
 #   "study": what the LES study (bench/les_study) ran: not renumbered, the final corrector solved
 #       to 1e-6 absolute (relTol 0).
 SOLVERS = {
     "fast": ("""solvers
 {
     p      { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }
-    pFinal { $p; }
+    pFinal { $p; relTol 0.01; }
     "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
 }
 """, True),
-    "fast_pfinal0.01": ("""solvers
+    "fast_pfinal0.05": ("""solvers
 {
     p      { solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.05; }
-    pFinal { $p; relTol 0.01; }
+    pFinal { $p; }
     "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
 }
 """, True),
@@ -560,9 +562,9 @@ def main(argv=None):
     ap.add_argument("--damping", choices=sorted(DAMPING), default="hertz",
                     help="the contact damping's stiffness (default hertz, the paper's eq. 16)")
     ap.add_argument("--solvers", choices=sorted(SOLVERS), default="fast",
-                    help="the CFD linear solver settings (default fast: renumbered mesh, both p correctors to relTol "
-                         "0.05; fast_pfinal0.01: the final one to relTol 0.01; study: the LES study's, the final "
-                         "corrector to 1e-6 absolute)")
+                    help="the CFD linear solver settings (default fast: renumbered mesh, p correctors to relTol "
+                         "0.05 and 0.01; fast_pfinal0.05: the final one to 0.05 too (single phase); study: the LES "
+                         "study's, the final corrector to 1e-6 absolute)")
     a = ap.parse_args(argv)
     base, mesh_name, title = Groups(), DEFAULT_MESH, "custom"
     if a.row is not None:

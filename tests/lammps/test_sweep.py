@@ -108,13 +108,13 @@ def test_bad_sweep_entries_are_named(spec, message):
 
 
 def test_an_edited_solvers_preset_gives_another_spin_up_and_an_outdated_summary(monkeypatch):
-    # 'fast' changed its final corrector once (relTol 0.01 -> 0.05): a spin-up or summary made with
+    # "fast" changed its final corrector once (relTol 0.01 -> 0.05 and back): a spin-up or summary made with
     # the preset's old text must not be taken for the new one's.
     run = sweep.expand({"scale": {"mesh": "demo", "tplus": 5}, "runs": [{"name": "a"}]})[0]
     key, summary = sweep.flow_key(run), {"settings": sweep.settings_of(run)}
     assert sweep.differences(summary, run) == []
     text, renumber = sweep.pipe_case.SOLVERS["fast"]
-    monkeypatch.setitem(sweep.pipe_case.SOLVERS, "fast", (text.replace("pFinal { $p; }", "pFinal { $p; relTol 0.01; }"), renumber))
+    monkeypatch.setitem(sweep.pipe_case.SOLVERS, "fast", (text.replace("relTol 0.01;", "relTol 0.05;"), renumber))
     assert sweep.flow_key(run) != key and sweep.flow_key(run).startswith(key.split("fast-")[0] + "fast-")
     assert sweep.differences(summary, run) == ["solvers_id"]
 
