@@ -188,7 +188,8 @@ def main(argv=None):
     root = (a.keep or pathlib.Path(tmp.name)) / a.mesh
     base = root / "spunup"
     p = pipe_case.physical(groups)
-    if not (base / "done").exists():
+    tag = f"{a.spinup} {pipe_case.prepared_tag(a.ncfd, 'study')}"   # a kept spin-up of other ranks or decomposition is redone
+    if not (base / "done").exists() or (base / "done").read_text() != tag:
         if base.exists():
             shutil.rmtree(base)
         # The base is in blockMesh's cell order (the study's settings): the renumber variants
@@ -205,7 +206,7 @@ def main(argv=None):
         solve(cfd, a.ncfd, env, cfd / "log.spinup")
         if a.ncfd > 1:
             foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
-        (base / "done").touch()
+        (base / "done").write_text(tag)
     start = latest(base / "cfd")
     end = float(start) + a.steps * p["dt_cfd"]
     names = ["reference"] + [n for n in VARIANTS if n != "reference" and (not a.only or n in a.only)]
@@ -214,7 +215,8 @@ def main(argv=None):
         what, block, renumber = VARIANTS[name]
         case = root / name
         cfd = case / "cfd"
-        stamp = json.dumps({"block": block, "renumber": renumber, "start": start, "steps": a.steps, "ncfd": a.ncfd})
+        stamp = json.dumps({"block": block, "renumber": renumber, "start": start, "steps": a.steps, "ncfd": a.ncfd,
+                            "decomposition": list(pipe_case.split(a.ncfd))})
         if name == "reference" and a.reuse_reference and (case / "done").exists() and (case / "done").read_text() == stamp:
             final = latest(cfd)
             centres, order = cell_order(cfd, final)

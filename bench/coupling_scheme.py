@@ -35,7 +35,7 @@ import numpy as np
 REPO = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "bench"))
 import pipe as pipe_bench   # noqa: E402  (bench/pipe.py: the demo's preparation)
-from jkrflow import foam, h5, lammps, particles, pipe_demo   # noqa: E402
+from jkrflow import foam, h5, lammps, particles, pipe_case, pipe_demo   # noqa: E402
 
 VARIANTS = (("sequential", "sequential", 0.0, None), ("lagged", "lagged", 0.0, None),
             ("sequential, nudged", "sequential", 1e-6, None), ("sequential, seed 2019", "sequential", 0.0, 2019))
@@ -90,7 +90,7 @@ def main(argv=None):
     tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-scheme-bench-")
     work = a.keep or pathlib.Path(tmp.name)
     base = work / "demo"
-    marker = base / f"prepared_for_{a.cfd}_cfd_ranks_fast"
+    marker = base / f"prepared_for_{pipe_case.prepared_tag(a.cfd, 'fast')}"
     t0 = time.time()
     if marker.exists():
         p = json.loads((base / "params.json").read_text())["physical"]

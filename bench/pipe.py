@@ -130,6 +130,8 @@ def coupled(case, exchanges, ndem, env, start, scheme="sequential"):
                        r"particle volume source : sum local = ([0-9.eE+-]+)", proc.stdout)
     cont = [float(c) for c, _ in pairs]
     source = [float(v) for _, v in pairs]
+    if not pairs:   # one-way (no volume source): every corrector's report
+        cont = [float(c) for c in re.findall(r"time step continuity errors : sum local = ([0-9.eE+-]+)", proc.stdout)]
     timing = (case / "cfd" / "jkrflow_timing.dat").read_text().split("\n")[1].split()
     _, cwait, locate, alpha, solve, sample = map(float, timing)
     return {"exchanges": nx, "loop": loop, "exchange": exch, "wait": wait, "pack": pack, "cfd_wait": cwait,
@@ -168,7 +170,7 @@ def main(argv=None):
     mem.start()
     print(f"bench/pipe.py: {a.mesh}, {a.dem} DEM + {a.cfd} CFD ranks, runs of {A} and {B} exchanges in {case}", flush=True)
     t0 = time.time()
-    marker = case / f"prepared_for_{a.cfd}_cfd_ranks_{a.solvers}"   # holds the prepared field's time
+    marker = case / f"prepared_for_{pipe_case.prepared_tag(a.cfd, a.solvers)}"   # holds the prepared field's time
     if a.keep and marker.exists():   # a kept case of the same decomposition and solvers: reused
         p = json.loads((case / "params.json").read_text())["physical"]
         print("  reusing the prepared case", flush=True)
@@ -209,9 +211,11 @@ def main(argv=None):
         f"{d['pack']:.3f} s, locate {d['locate']:.3f} s, alpha_f + source {d['alpha']:.3f} s, sampling {d['sample']:.3f} s, "
         f"other CFD-side work and messages {msgs:.3f} s; the DEM side waits {d['wait'] / d['loop'] * 100:.0f} % of the interval, the CFD side "
         f"{d['cfd_wait'] / d['loop'] * 100:.0f} %; coupling overhead {coupling / d['loop'] * 100:.1f} %.\n"
-        f"Final pressure corrector: local continuity error {runs[B]['continuity']:.2e} against the particles' volume "
-        f"source {runs[B]['volume_source']:.2e} (both dt times the volume mean, over the {B}-exchange run; ratio "
-        f"{runs[B]['continuity'] / max(runs[B]['volume_source'], 1e-300):.2g}).\n"
+        + (f"Final pressure corrector: local continuity error {runs[B]['continuity']:.2e} against the particles' volume "
+           f"source {runs[B]['volume_source']:.2e} (both dt times the volume mean, over the {B}-exchange run from "
+           f"particles at rest: the source is still growing; ratio {runs[B]['continuity'] / max(runs[B]['volume_source'], 1e-300):.2g}).\n"
+           if runs[B]["volume_source"] == runs[B]["volume_source"] else
+           f"Local continuity error {runs[B]['continuity']:.2e} (no particle volume source: one-way).\n") +
         f"Peak memory (lmp + lesDemFoam resident): {mem.peak / 2**30:.1f} GiB. Set-up and both runs: "
         f"{time.time() - t0:.0f} s.\n"
         + ("Scheme lagged: the DEM steps and the CFD step overlap, so the split by phase does not add up (only the "

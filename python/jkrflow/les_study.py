@@ -2,7 +2,7 @@
 SGS model and time step, each run from the initial field through a spin-up and an averaging
 window, with one table of accuracy against cost and the profiles overlaid.
 
-    /usr/bin/python3 -m jkrflow.les_study MATRIX.json -o OUT [--dry-run | --report | --restat] [--readme FILE]
+    /usr/bin/python3 -m jkrflow.les_study MATRIX.json -o OUT [--only NAME ...] [--dry-run | --report | --restat] [--readme FILE]
 
 MATRIX.json: {"defaults": {...}, "cases": [{"name": ..., ...}, ...]}; a case's keys override the
 defaults: cells [N_theta, N_r, N_x], expansion (radial grading), length (L/D), scheme (LUST,
@@ -15,8 +15,12 @@ extrapolates the error over them).
 Each case runs in OUT/runs/NAME and leaves OUT/summaries/NAME.json: its settings, the flow
 statistics of jkrflow.pipe_stats (Re_tau from the wall shear stress with its correlated error,
 the U+ and u_x,rms+ profiles, U_c/U_b), the largest Courant number, the wall time per t+ and the
-peak memory of the solver. A case whose summary exists is skipped (resume after a stop: the
-summaries are small, commit them; the run folders are not); a summary whose settings differ from
+peak memory of the solver and the decomposition (several ranks: the cross-section cut,
+pipe_case.decompose). A case whose summary exists is skipped (resume after a stop: the
+summaries are small, commit them; the run folders are not), except a case on several ranks whose
+summary records no decomposition: it was cut across the pipe's axis, which OpenFOAM v1912 does not
+solve as the serial case, and is rerun. --only runs only the cases named (its summary replaced only
+when it is such a stale one); a summary whose settings differ from
 its matrix entry (an edited case) stops the study with the keys that differ. A case whose solver stops with an error (an unstable setting) leaves a summary that
 says so, and the study goes on; delete that summary to retry it. Then OUT/table.md, OUT/table.csv,
 OUT/profiles.png and, for a mesh series, OUT/trend.png are written from every summary, with the
@@ -608,7 +612,8 @@ def main(argv=None):
                          "change to pipe_stats), then report")
     ap.add_argument("--readme", help="also write the table's main columns and the trend into this README, between "
                                      "its <!-- les_study:table --> and <!-- les_study:trend --> markers")
-    ap.add_argument("--only", nargs="+", metavar="NAME", help="run (or list) only these cases")
+    ap.add_argument("--only", nargs="+", metavar="NAME", help="run only these cases (of those without a summary, or "
+                    "whose summary is stale)")
     ap.add_argument("--report", action="store_true",
                     help="write the table and the figures from the finished cases only, run nothing")
     a = ap.parse_args(argv)

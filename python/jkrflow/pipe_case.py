@@ -269,13 +269,29 @@ SOLVERS = {
 }
 
 
+def solvers_id(name):
+    """A preset's name with a fingerprint of its fvSolution text: a preset edited between a spin-up
+    or summary and a resume (as 'fast' was when its final corrector went from relTol 0.01 to 0.05
+    and back) gives another spin-up and a summary that no longer matches, not a silent mix."""
+    import hashlib
+    text, renumber = SOLVERS[name]
+    return f"{name}-{hashlib.sha1((text + str(renumber)).encode()).hexdigest()[:8]}"
+
+
+def prepared_tag(ncfd, solvers):
+    """What a kept, prepared case was made for: its ranks, their decomposition and the solvers'
+    fingerprint (a bench reuses a kept case only when all three match)."""
+    return f"{ncfd}_cfd_ranks_{'x'.join(map(str, split(ncfd)))}_{solvers_id(solvers)}"
+
+
 def split(ncfd):
     """The ranks per direction of the pipe's decomposition: the cross-section (y, z) is cut, never
     the axis. A cut across x puts the two halves of the periodic inlet/outlet pair on different
     ranks (processorCyclic patches), and OpenFOAM v1912 is then not the serial solver: on the demo
     mesh, 6 PISO steps split along x differed from serial by 1.3e-2 of the velocity fluctuations
     (the flow changed by 0.23 in them), with a net continuity error of 6e-7 per step, independent of
-    the pressure tolerance; split across y they agree to 3e-12 (tests/openfoam/test_pipe_parallel.py)."""
+    the pressure tolerance; split across y they agree to 3e-12 (tests/openfoam/test_pipe_parallel.py).
+    Any ncfd: the largest divisor b <= sqrt(ncfd) of it, (1, ncfd/b, b)."""
     if ncfd < 1:
         raise ValueError(f"ncfd must be >= 1 (got {ncfd})")
     b = max(d for d in range(1, int(math.isqrt(ncfd)) + 1) if ncfd % d == 0)
@@ -284,9 +300,13 @@ def split(ncfd):
 
 def decompose_par_dict(ncfd):
     nx, ny, nz = split(ncfd)
+    # simple sorts on coordinates turned by a small angle (delta 0.001), so a cut plane of y or z
+    # that is not a grid line still parts some inlet cells from their outlet twins: the constraint
+    # puts each cyclic face pair's cells on one rank whatever the method does.
     return foam_header("dictionary", "decomposeParDict") + f"""numberOfSubdomains {ncfd};
 method          simple;         // Debian's v1912 scotch is a stub (checked)
-coeffs          {{ n ({nx} {ny} {nz}); }}   // the cross-section only: every periodic pair on one rank
+coeffs          {{ n ({nx} {ny} {nz}); }}   // the cross-section only
+constraints     {{ periodic {{ type preservePatches; patches (inlet outlet); }} }}   // every periodic pair on one rank
 """
 
 

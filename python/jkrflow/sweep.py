@@ -39,7 +39,6 @@ import csv
 import ctypes
 import dataclasses
 import datetime
-import hashlib
 import itertools
 import json
 import os
@@ -167,11 +166,7 @@ def mesh_of(s):
 
 
 def solvers_id(name):
-    """A preset's name with a fingerprint of its fvSolution text: a preset edited between a spin-up
-    or summary and a resume (as 'fast' was when its final corrector went from relTol 0.01 to 0.05)
-    gives another spin-up and a summary that no longer matches, not a silent mix of the two."""
-    text, renumber = pipe_case.SOLVERS[name]
-    return f"{name}-{hashlib.sha1((text + str(renumber)).encode()).hexdigest()[:8]}"
+    return pipe_case.solvers_id(name)
 
 
 def flow_key(s):
@@ -190,6 +185,7 @@ def settings_of(s):
     fingerprint among them."""
     out = {k: s[k] for k in sorted(s) if k != "name"}
     out["solvers_id"] = solvers_id(s["solvers"])
+    out["decomposition"] = list(pipe_case.split(s["cfd"]))
     return out
 
 

@@ -4,8 +4,9 @@ latestTime), decomposed as pipe_case.decompose does it (the cross-section cut, e
 on one rank), against the same steps on 1 rank. A decomposition that cuts the periodic pair
 (processorCyclic patches, OpenFOAM v1912) differs from serial by 6.6e-3 of the velocity
 fluctuations on this mesh after 6 steps (1.3e-2 on the demo mesh, spun up, where it also left a
-net continuity error of 6e-7 per step whatever the pressure tolerance): such a case must be named
-in the solver's log."""
+net continuity error of 6e-7 per step whatever the pressure tolerance; 9.4e-3 on the tiny channel
+of test_lesdemfoam.py cut across x, against 2.9e-5 cut across y): such a case must be named in
+the solver's log."""
 import json
 import os
 import re
@@ -48,19 +49,33 @@ def base(tmp_path_factory):
     return root
 
 
+def hand_written(n, split):
+    """A decomposeParDict as a user might write it: simple, without the periodic constraint."""
+    return (pipe_case.foam_header("dictionary", "decomposeParDict") + f"numberOfSubdomains {n};\nmethod simple;\n"
+            f"coeffs {{ n ({split[0]} {split[1]} {split[2]}); }}\n")
+
+
 def run_copy(base, name, n, split=None):
     case = base / name
     shutil.copytree(base / "base", case)
     cfd = case / "cfd"
     if split is None:
-        pipe_case.decompose(cfd, n)
-    else:   # a hand-written decomposition (what a user might write)
-        (cfd / "system" / "decomposeParDict").write_text(
-            pipe_case.decompose_par_dict(n).replace("n (1 2 1);", f"n ({split[0]} {split[1]} {split[2]});"))
+        pipe_case.decompose(cfd, n, latest=True)   # as the sweep and the benches call it
+    else:
+        (cfd / "system" / "decomposeParDict").write_text(hand_written(n, split))
         foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
     log = solve(cfd, n)
     last = foam.time_folders(cfd)[-1]
     return foam.read_vector_field(last / "U"), log, last.name
+
+
+@pytest.fixture(scope="module")
+def serial(base):
+    return run_copy(base, "serial", 1)
+
+
+def difference(a, b, ref):
+    return np.linalg.norm(a - b) / np.linalg.norm(ref - ref.mean(axis=0))
 
 
 def test_the_decomposition_cuts_the_cross_section_only():
@@ -69,19 +84,17 @@ def test_the_decomposition_cuts_the_cross_section_only():
         pipe_case.split(0)
 
 
-def test_two_ranks_give_the_serial_solution(base):
-    serial, log1, t1 = run_copy(base, "serial", 1)
+def test_two_ranks_give_the_serial_solution(base, serial):
+    serial, log1, t1 = serial
     par, log2, t2 = run_copy(base, "np2", 2)
     assert t1 == t2 and len(re.findall(r"^ExecutionTime", log2, re.M)) == STEPS
     assert foam.processor_cyclic_faces(base / "np2" / "cfd") == 0
     assert "processorCyclic" not in log2
-    U0 = foam.read_vector_field(base / "serial" / "cfd" / "0" / "U")
-    scale = np.linalg.norm(serial - serial.mean(axis=0))
-    change = np.linalg.norm(serial - U0) / scale
-    diff = np.linalg.norm(par - serial) / scale
+    change = difference(serial, foam.read_vector_field(base / "serial" / "cfd" / "0" / "U"), serial)
+    diff = difference(par, serial, serial)
     # The two differ by the linear solvers' tolerances only (GAMG's coarse levels differ by rank):
-    # p to relTol 0.05 and U to 1e-6 give 5.1e-5 of the fluctuations here; the cut periodic pair
-    # gave 6.6e-3 (measured with pipe_case.split returning (2, 1, 1)). 1e-3 sits between, and the
+    # p to relTol 0.05 and 0.01 and U to 1e-6 give 2.5e-5 of the fluctuations here; the cut
+    # periodic pair gives 6.6e-3 (test_a_cut_periodic_pair_is_named). 1e-3 sits between, and the
     # flow must have changed (by 0.27 in these steps).
     assert change > 1e-2, change
     assert diff < 1e-3, (diff, change)
@@ -92,7 +105,22 @@ def test_two_ranks_give_the_serial_solution(base):
         assert len(glob) == 2 * STEPS and max(glob) < 1e-14, glob
 
 
-def test_a_cut_periodic_pair_is_named(base):
-    _, log, _ = run_copy(base, "np2_x", 2, split=(2, 1, 1))
+def test_a_cut_periodic_pair_is_named(base, serial):
+    cut, log, _ = run_copy(base, "np2_x", 2, split=(2, 1, 1))
     assert foam.processor_cyclic_faces(base / "np2_x" / "cfd") > 0
     assert re.search(r"the decomposition cuts a periodic \(cyclic\) pair: \d+ processorCyclic faces", log), log[-2000:]
+    # The premise of the warning, rechecked: cut across the axis, OpenFOAM v1912 is not the serial
+    # solver (if a later OpenFOAM is, this fails and the warning and the docs should go).
+    assert difference(cut, serial[0], serial[0]) > 1e-3
+
+
+@pytest.mark.parametrize("ncfd", [3, 8])
+def test_no_periodic_pair_is_cut_on_more_ranks(base, ncfd):
+    # simple turns its coordinates by 0.001 rad, so a cut of y or z off a grid line (3 or 4 parts)
+    # parts some inlet cells from their outlet twins unless the dictionary's preservePatches
+    # constraint keeps each pair together (without it: cut faces on this mesh for ncfd 8).
+    case = base / f"np{ncfd}"
+    shutil.copytree(base / "base", case)
+    pipe_case.decompose(case / "cfd", ncfd)
+    assert len(list((case / "cfd").glob("processor*"))) == ncfd
+    assert foam.processor_cyclic_faces(case / "cfd") == 0
