@@ -165,10 +165,6 @@ def mesh_of(s):
     return dataclasses.replace(mesh, expansion=float(s["expansion"])) if s["expansion"] else mesh
 
 
-def solvers_id(name):
-    return pipe_case.solvers_id(name)
-
-
 def flow_key(s):
     """The spin-up a run starts from: one per flow (Re, mesh, L/D, solvers and their fingerprint,
     spin-up length, the seed of the initial perturbation). It is spun up at the paper's CFD step, also for a run with
@@ -177,14 +173,14 @@ def flow_key(s):
     m = mesh_of(s)
     seed = "" if s["flow_seed"] == RUN_KEYS["flow_seed"] else f"_seed{s['flow_seed']}"
     return (f"Re{s['groups']['Re']:g}_{m.n_theta}x{m.n_r}x{m.n_x}_q{m.expansion:g}_L{m.length_over_d:g}"
-            f"_{solvers_id(s['solvers'])}_t{s['spinup']:g}{seed}")
+            f"_{pipe_case.solvers_id(s['solvers'])}_t{s['spinup']:g}{seed}")
 
 
 def settings_of(s):
     """What a summary records of its run's settings (and compares on resume), the solvers'
     fingerprint among them."""
     out = {k: s[k] for k in sorted(s) if k != "name"}
-    out["solvers_id"] = solvers_id(s["solvers"])
+    out["solvers_id"] = pipe_case.solvers_id(s["solvers"])
     out["decomposition"] = list(pipe_case.split(s["cfd"]))
     return out
 
