@@ -12,6 +12,9 @@
      coeff_tol t        (keep a particle's lift and torque coefficients while |w|^2, |omega_f|^2,
                          |Omega|^2 stay within a relative t of those they were computed at; default 1e-2, 0: at every change)
      buoyancy gx gy gz  (add the Archimedes force -rho_f V_p g; default none)
+     drag_integration explicit | exponential
+                        (Verlet's kick of the force, stable for dt < 2 tau_p; or the relaxation
+                         solved exactly over the step, stable at any dt/tau_p; default explicit)
 ------------------------------------------------------------------------- */
 
 #include "fix_fluid_force.h"
@@ -58,7 +61,7 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), keep_restored_coefficients(false), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
+    dt_fraction(0.1), integration(jkrflow::drag::Integration::explicit_verlet), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), keep_restored_coefficients(false), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
     re_max_local(0.0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -96,6 +99,13 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
       need(iarg, 1);
       dt_fraction = num(iarg + 1);
       if (!(dt_fraction > 0.0)) error->all(FLERR, "fix fluid/force: dt_fraction = {} must be > 0", dt_fraction);
+      iarg += 2;
+    } else if (strcmp(key, "drag_integration") == 0) {
+      need(iarg, 1);
+      const char *v = arg[iarg + 1];
+      if (strcmp(v, "explicit") == 0) integration = drag::Integration::explicit_verlet;
+      else if (strcmp(v, "exponential") == 0) integration = drag::Integration::exponential;
+      else error->all(FLERR, "fix fluid/force: unknown drag_integration {} (expected explicit or exponential)", v);
       iarg += 2;
     } else if (strcmp(key, "coeff_tol") == 0) {
       need(iarg, 1);
@@ -143,7 +153,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
       }
     } else {
       error->all(FLERR, "fix fluid/force: unknown keyword {} (expected rho, mu, drag, lift_shear, lift_rotation, "
-                 "torque, field, alpha, dt_fraction, coeff_tol, buoyancy)", key);
+                 "torque, field, alpha, dt_fraction, coeff_tol, buoyancy, drag_integration)", key);
     }
   }
   if (rho_f < 0.0 && mu < 0.0) error->all(FLERR, "fix fluid/force: missing fluid density 'rho' and viscosity 'mu'");
@@ -209,6 +219,7 @@ void FixFluidForce::init()
       error->all(FLERR, "fix fluid/force: fix {} must have a per-atom array of at least {} columns "
                  "(u_f, omega_f, alpha_f)", source_id, (int) SRC_COLS);
   }
+  if (integration == drag::Integration::exponential) check_force_order();
   if (prescribed && field.kind == field::Kind::turbulent_pipe && comm->me == 0) {
     // The mean profile's bulk velocity, by the midpoint rule over the cross-section.
     const int n = 4000;
@@ -224,8 +235,9 @@ void FixFluidForce::init()
   }
 }
 
-/* The drag and the fluid torque are integrated explicitly: a time step above twice the shortest
-   response time is unstable (an error), above dt_fraction of it inaccurate (a warning). */
+/* Integrated explicitly, the drag and the fluid torque are unstable at a time step of twice the
+   shortest response time or more (an error) and inaccurate above dt_fraction of it (a warning).
+   The exponential scheme is stable at any step: it only reports the ratio. */
 
 void FixFluidForce::check_time_step()
 {
@@ -246,10 +258,16 @@ void FixFluidForce::check_time_step()
   MPI_Allreduce(&tmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   if (!(all < HUGE_VAL)) return;
   const double dt = update->dt;
+  if (integration == drag::Integration::exponential) {
+    if (comm->me == 0)
+      utils::logmesg(lmp, "fix fluid/force: drag integrated exponentially: time step {:.4g} = {:.4g} of the shortest "
+                     "particle response time {:.4g}\n", dt, dt / all, all);
+    return;
+  }
   if (dt >= 2.0 * all)
     error->all(FLERR, "fix fluid/force: time step {:.4g} is at least twice the shortest particle response time "
                "{:.4g} (rho_p d^2/(18 mu), or /(60 mu) for the spin): the explicit drag is unstable; use "
-               "timestep <= {:.4g}", dt, all, dt_fraction * all);
+               "drag_integration exponential or timestep <= {:.4g}", dt, all, dt_fraction * all);
   if (dt > dt_fraction * all && comm->me == 0)
     error->warning(FLERR, "fix fluid/force: time step {:.4g} exceeds {:g} of the shortest particle response time "
                    "{:.4g}: the drag relaxation is resolved with only {:.1f} steps", dt, dt_fraction, all, all / dt);
@@ -297,6 +315,7 @@ void FixFluidForce::post_force(int)
     case SCHILLER_NAUMANN: eval_drag<SCHILLER_NAUMANN>(); break;
     default: eval_drag<BSO>(); break;
   }
+  if (integration == drag::Integration::exponential) relax_exponential();
   if (!in_setup) nsum++;
   // The largest Re_p since the last check against the lift fits' bound: one reduction every
   // RE_CHECK_EVERY steps (and at the first step of a run) until it has warned.
@@ -356,8 +375,9 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
   // A step adds its force to the interval sums. setup() of a fresh interval (open 1): the half of
   // this force that kicks in the interval's first step; setup() within an interval (open 0): the
   // force is the last one already counted.
-  const int open = STEP ? 2 : (nsum == 0 ? 1 : 0);
-  const double inv_n = STEP ? 1.0 / (nsum + 1) : (nsum > 0 ? 1.0 / nsum : 0.0);
+  int open;
+  double inv_n;
+  interval_weights(STEP, open, inv_n);
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit_)) continue;
@@ -467,6 +487,73 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
   nrefresh += refreshed;
   nlift += lifted;
   if (LIFT) re_max_local = MAX(re_max_local, std::sqrt(re2max) / nu);
+}
+
+// How this force enters the interval sums: a step adds it (open 2); setup() of a fresh interval
+// (open 1) counts the half that kicks in the interval's first step; setup() within an interval
+// (open 0) swaps it for the last step's second half. inv_n: 1 / the steps the average is over.
+void FixFluidForce::interval_weights(bool step, int &open, double &inv_n) const
+{
+  open = step ? 2 : (nsum == 0 ? 1 : 0);
+  inv_n = step ? 1.0 / (nsum + 1) : (nsum > 0 ? 1.0 / nsum : 0.0);
+}
+
+// drag_integration exponential (models/drag_integration.h): scale each particle's total force by
+// phi(dt k/m) and its total torque by phi(dt c_t/I), with what the other styles put in f and torque
+// before this fix; the fluid force and torque become the difference, which is what the interval
+// sums (and so the fluid) receive. setup()'s force kicks only the half step before the first drift:
+// it relaxes over dt/2.
+void FixFluidForce::relax_exponential()
+{
+  double **f = atom->f, **torque = atom->torque, **out = array_atom, **sum = fsum;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const int *mask = atom->mask;
+  const double dt = in_setup ? 0.5 * update->dt : update->dt;
+  const bool spin = fluid_torque;
+  int open;
+  double inv_n;
+  interval_weights(!in_setup, open, inv_n);
+  const double w = open == 2 ? 1.0 : 0.5;   // the weight this force has in the sums
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *o = out[i], *sm = sum[i];
+    const double phi = drag::relaxation_factor(dt * o[K] / rmass[i]);
+    for (int c = 0; c < 3; c++) {
+      const double F = o[FX + c], other = f[i][c] - F;
+      const double Fe = drag::exponential_fluid_force(phi, F, other);
+      f[i][c] = other + Fe;
+      sm[c] += w * (Fe - F);
+      o[FX + c] = Fe;
+      o[AVG + c] = (sm[c] - 0.5 * Fe) * inv_n;
+      total[c] += Fe - F;
+    }
+    if (spin) {
+      const double r = radius[i];
+      const double inertia = 0.4 * rmass[i] * r * r;   // a solid sphere, as fix nve/sphere
+      const double phi_r = drag::relaxation_factor(dt * lift_cache[i].torque / inertia);
+      for (int c = 0; c < 3; c++) {
+        const double T = o[TQ + c], other = torque[i][c] - T;
+        const double Te = drag::exponential_fluid_force(phi_r, T, other);
+        torque[i][c] = other + Te;
+        o[TQ + c] = Te;
+      }
+    }
+  }
+}
+
+// The exponential scheme scales the total force, so every other force must be in f when this fix
+// runs: a fix that adds its force later (post_force fixes run in the order they are defined) would
+// be kicked unscaled.
+void FixFluidForce::check_force_order()
+{
+  int me = -1;
+  for (int j = 0; j < modify->nfix; j++) {
+    if (modify->fix[j] == this) { me = j; continue; }
+    if (me >= 0 && (modify->fmask[j] & POST_FORCE) && comm->me == 0)
+      error->warning(FLERR, "fix fluid/force: fix {} ({}) is defined after fix {} and adds its force later: with "
+                     "drag_integration exponential its force is not part of the relaxation; define fix {} after it",
+                     modify->fix[j]->id, modify->fix[j]->style, id, id);
+  }
 }
 
 void FixFluidForce::bad_alpha(int i, double alpha)

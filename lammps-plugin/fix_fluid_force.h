@@ -6,6 +6,7 @@
 #pragma once
 
 #include "models/drag.h"
+#include "models/drag_integration.h"
 #include "models/fluid_field.h"
 #include "models/lift.h"
 
@@ -69,6 +70,7 @@ class FixFluidForce : public Fix {
   char *source_id;
   class Fix *source;
   double dt_fraction;              // warn above this fraction of the shortest response time
+  jkrflow::drag::Integration integration;   // drag_integration explicit | exponential
   bool buoyancy;                   // add -rho_f V_p g
   double gravity[3];
   jkrflow::drag::BSO bso_prescribed;
@@ -96,6 +98,9 @@ class FixFluidForce : public Fix {
   template <int DRAG> void eval_drag();
   template <int DRAG, bool SRC, bool LIFT> void eval_in();
   template <int DRAG, bool SRC, bool LIFT, bool STEP> void eval();
+  void interval_weights(bool step, int &open, double &inv_n) const;
+  void relax_exponential();
+  void check_force_order();
   void bad_alpha(int i, double alpha);
   void report_non_finite();
   void check_time_step();

@@ -369,3 +369,115 @@ def test_restart_files_of_the_earlier_layouts_are_read(tmp_path):
 def test_coeff_tol_out_of_range_is_named(tmp_path):
     with pytest.raises(RuntimeError, match="coeff_tol = 0.5 must be in"):
         run(tmp_path, terms="drag bso coeff_tol 0.5", dt=1e-6, nsteps=1, field="uniform 1 0 0")
+
+
+# --- drag_integration exponential (models/drag_integration.h)
+
+EXP = "drag stokes lift_shear no lift_rotation no torque no drag_integration exponential"
+
+
+def _first_step_error(h):
+    # Exponential: the half-step velocities (those that move the particle) relax exactly, and the
+    # printed full-step velocity is the mean of two of them: its error is largest at the first step,
+    # e^{-h/2} (1 - e^{-h/2})^2 / 2 of the initial slip (<= h^2/8).
+    return math.exp(-h / 2) * (1.0 - math.exp(-h / 2)) ** 2 / 2
+
+
+@pytest.mark.parametrize("h", [0.01, 10.0])
+@pytest.mark.parametrize("what", ["slip", "spin"])
+def test_exponential_drag_relaxes_at_any_time_step(tmp_path, h, what):
+    # Released at rest in a uniform stream, v = U (1 - e^{-t/tau_p}); or spinning in still fluid,
+    # omega = omega_0 e^{-t/tau_r}; dt = h tau. At h = 10 within 0.5 % at every step (the explicit
+    # scheme is refused there); at every h the largest error is _first_step_error(h) to 1e-9.
+    if what == "slip":
+        tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+        kw = dict(field="uniform 1.0 0.0 0.0", terms=EXP)
+        col, exact = 2, lambda t: 1.0 - math.exp(-t / tau)
+    else:
+        tau = theory.spin_response_time(1e-5, 2500.0, 1.8e-5)
+        kw = dict(field="uniform 0 0 0", wx=1.0, terms=EXP.replace("torque no", "torque yes"))
+        col, exact = 5, lambda t: math.exp(-t / tau)
+    n = max(5, math.ceil(5 / h))
+    out, rows = run(tmp_path, dt=h * tau, nsteps=n, every=1, **kw)
+    assert "drag integrated exponentially" in out
+    assert len(rows) == n + 1
+    errors = [abs(r[col] - exact(r[1])) for r in rows[1:]]
+    assert max(errors) == pytest.approx(_first_step_error(h), rel=1e-6, abs=1e-12)
+    if h >= 10:
+        assert max(errors) < 0.005
+        with pytest.raises(RuntimeError, match="explicit drag is unstable; use drag_integration exponential"):
+            run(tmp_path / "explicit", dt=h * tau, nsteps=n, every=1, **dict(kw, terms=kw["terms"].replace(
+                "exponential", "explicit")))
+
+
+def test_exponential_drag_settles_at_the_terminal_velocity_and_hands_the_fluid_its_impulse(tmp_path):
+    # Settling under gravity at dt = 10 tau_p: the Stokes terminal velocity g tau_p to 1e-9 (the
+    # scheme's fixed point is exact); the interval average is the fluid's impulse, N dt F_avg =
+    # m v_N + N dt m g (gravity's share is the rest), to 1e-9.
+    d, rho_p, mu = 1e-5, 2500.0, 1.8e-5
+    tau = theory.response_time(d, rho_p, mu)
+    n = 40
+    extra = "fix grav all gravity 9.81 vector 0 0 -1"
+    text_terms = EXP
+    out, rows = run(tmp_path, dt=10 * tau, nsteps=n, every=n, extra=extra, terms=text_terms, field="uniform 0 0 0")
+    assert -rows[-1][4] == pytest.approx(9.81 * tau, rel=1e-9, abs=0)
+    text = ONE.replace("${extra}", extra + "\nvariable favg equal f_ff[1][6]").replace(
+        "thermo_style custom step time v_vx1", "thermo_style custom step time v_favg v_vx1")
+    p = dict(y0=0.0, d=d, rho_p=rho_p, vx=0.0, wx=0.0, rho_f=1.2, mu=mu, terms=EXP, field="uniform 0 0 0",
+             dt=10 * tau, nsteps=n, every=n)
+    last = lammps.run(text, tmp_path / "impulse", p).split("Loop time")[0].strip().splitlines()[-1].split()
+    favg, vz = float(last[2]), float(last[5])
+    m = theory.sphere_mass(d, rho_p)
+    assert n * 10 * tau * favg == pytest.approx(m * vz + n * 10 * tau * m * 9.81, rel=1e-9, abs=0)
+
+
+def test_exponential_drag_warns_about_forces_added_after_it(tmp_path):
+    # fix gravity defined after fix fluid/force adds its force after the relaxation: a warning names
+    # it, and the particle settles at 1/phi(10) ~ 10 times the terminal velocity (why it matters).
+    tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
+    text = ONE.replace("${extra}", "").replace("thermo_style", "fix grav all gravity 9.81 vector 0 0 -1\nthermo_style")
+    p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=0.0, wx=0.0, rho_f=1.2, mu=1.8e-5, terms=EXP, field="uniform 0 0 0",
+             dt=10 * tau, nsteps=40, every=40)
+    out = lammps.run(text, tmp_path, p)
+    assert "WARNING: fix fluid/force: fix grav (gravity) is defined after fix ff" in out
+    vz = -float(out.split("Loop time")[0].strip().splitlines()[-1].split()[4])
+    assert vz > 5 * 9.81 * tau
+
+
+def test_bad_drag_integration_is_named(tmp_path):
+    with pytest.raises(RuntimeError, match="unknown drag_integration implicit"):
+        run(tmp_path, terms="drag stokes drag_integration implicit", dt=1e-6, nsteps=1, field="uniform 1 0 0")
+
+
+def test_responsive_particles_collide_at_the_cases_time_step_with_either_integration(tmp_path):
+    # Two St_e = 0.01 spheres of the paper's groups (Re 10 000, eps 5e-3, lambda 500, Ad 0.05,
+    # e 0.3: jkrflow.pipe_case.physical) at the case's DEM time step, one thrown at the other at
+    # U/10 in still air: dt/tau_p = 1/(80 000 St_e) = 1.25e-3, so the explicit scheme runs too;
+    # the exponential one gives the same collision (velocities after it within 1 % of the
+    # explicit run's, both schemes first order in h there).
+    from jkrflow import pipe_case
+    p = pipe_case.physical(pipe_case.Groups(St_e=0.01, lam=500.0, Ad=0.05))
+    assert p["dt_dem"] / p["tau_p"] == pytest.approx(1.25e-3, rel=1e-9)
+    d = p["d_p"]
+    res = {}
+    for scheme in ("explicit", "exponential"):
+        text = ONE.replace("${extra}", "").replace("region      box block -1 1 -1 1 -1 1",
+                                                   f"region      box block {-5 * d} {5 * d} {-5 * d} {5 * d} {-5 * d} {5 * d}")
+        text = text.replace("create_atoms 1 single 0.0 ${y0} 0.0",
+                            f"create_atoms 1 single 0.0 0.0 0.0\ncreate_atoms 1 single {-1.01 * d} 0.0 0.0")
+        text = text.replace("fix         integrate all nve/sphere",
+                            f"comm_modify vel yes\nneighbor {0.3 * d} bin\npair_style jkr/rolling\n"
+                            f"pair_coeff * * E {p['E_p']} nu {p['nu_p']} e {p['e']} mu {p['mu_s']} gamma {p['gamma']} hysteresis {p['hysteresis']}\n"
+                            "fix         integrate all nve/sphere")
+        text = text.replace("set         atom 1 vx ${vx}", f"set         atom 2 vx {0.1 * p['U']}")
+        text = text.replace("thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
+                            "variable vx2 equal vx[2]\nthermo_style custom step time v_vx1 v_vx2 pe")
+        kw = dict(y0=0.0, d=d, rho_p=p["rho_p"], vx=0.0, wx=0.0, rho_f=p["rho_f"], mu=p["mu_f"],
+                  terms=f"drag bso drag_integration {scheme}", field="uniform 0 0 0", dt=p["dt_dem"],
+                  nsteps=2000, every=2000)
+        out = lammps.run(text, tmp_path / scheme, kw)
+        last = [float(x) for x in out.split("Loop time")[0].strip().splitlines()[-1].split()]
+        res[scheme] = last
+        assert last[2] > 0.0   # particle 1 was hit
+    assert res["exponential"][2] == pytest.approx(res["explicit"][2], rel=0.01)
+    assert res["exponential"][3] == pytest.approx(res["explicit"][3], rel=0.01)

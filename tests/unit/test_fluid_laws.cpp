@@ -1,6 +1,7 @@
 // The fluid-force laws of models/drag.h, models/lift.h and models/fluid_field.h against published
 // values and limits (Benyahia-Syamlal-O'Brien, Schiller-Naumann, Loth-Dorgan, Dennis, Reichardt, Blasius).
 #include "models/drag.h"
+#include "models/drag_integration.h"
 #include "models/fluid_field.h"
 #include "models/lift.h"
 
@@ -45,6 +46,30 @@ TEST(Drag, BsoIsContinuousInRe)
     const double ReT = c.Re_switch;   // Re_T1 (dilute) or Re_T2
     EXPECT_NEAR(drag::bso(c, ReT * (1 + 1e-12)), drag::bso(c, ReT * (1 - 1e-12)), 1e-9) << "phi " << phi;
   }
+}
+
+TEST(DragIntegration, RelaxationFactorIsTheExactStepOfLinearRelaxation)
+{
+  // phi(h) = (1 - e^{-h})/h: a kick of dt phi F/m from slip w leaves w e^{-h} (F = k w, h = dt k/m).
+  for (double h : {1e-12, 1e-6, 0.01, 1.0, 2.0, 10.0, 1e3}) {
+    const double after = 1.0 - h * drag::relaxation_factor(h);   // slip 1, one kick
+    EXPECT_NEAR(after, std::exp(-h), 1e-15 + 1e-13 * std::exp(-h)) << h;
+  }
+  EXPECT_EQ(drag::relaxation_factor(0.0), 1.0);                  // no drag: Verlet's own kick
+  EXPECT_NEAR(drag::relaxation_factor(1e-300), 1.0, 1e-15);      // no 0/0 near zero
+  EXPECT_NEAR(drag::relaxation_factor(1e6), 1e-6, 1e-21);        // 1/h for h >> 1
+  EXPECT_TRUE(std::isfinite(drag::relaxation_factor(1e308)));
+}
+
+TEST(DragIntegration, ExponentialForceKeepsTheTotalKickAndTheFixedPoint)
+{
+  // The fluid force is what makes the total kick phi (F_f + F_n): with F_n = -F_f (terminal
+  // velocity) it is -F_n, the drag that balances; with F_n = 0 it is phi F_f.
+  const double phi = drag::relaxation_factor(10.0);
+  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 3.0, 0.0) + 0.0, phi * 3.0);
+  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 3.0, -3.0), 3.0);
+  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 2.0, 5.0) + 5.0, phi * 7.0);
+  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(1.0, 2.0, 5.0), 2.0);   // phi = 1: unchanged
 }
 
 TEST(Lift, SaffmanWithJStarOne)
