@@ -68,12 +68,13 @@ def atoms(positions):
 
 
 def coupled(tmp_path, positions, L, peerargs="", ncfd=1, nprocs=1, every=10, two_way="yes", dt=TAU / 1000,
-            nsteps=2000, extra="", set_v=""):
+            nsteps=2000, extra="", set_v="", terms=""):
     args = peerargs.split()
     v = dict(L=L, bin=L / 4, peer=PEER, nargs=len(args),
              peerargs=" ".join(args) if args else "", ncfd=ncfd, every=every, two_way=two_way, dt=dt,
              nsteps=nsteps, px=nprocs)
     text = (COUPLED + extra + TAIL).replace("${atoms}", atoms(positions) + "\n" + set_v)
+    text = text.replace("torque no\n", f"torque no {terms}\n", 1)
     if not args:
         text = text.replace("args ${nargs} ${peerargs} ", "")
         del v["nargs"], v["peerargs"]
@@ -157,6 +158,36 @@ def test_two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
     up, uf = np.mean(fin[:, 4]), fluid[-1, 1]
     mean = v0 * loading / (1 + loading)
     assert up == pytest.approx(mean, rel=0.01, abs=0) and uf == pytest.approx(mean, rel=0.01, abs=0)
+
+
+def test_exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(tmp_path):
+    # drag_integration exponential at dt = 5 tau_p (the explicit scheme is refused there), mass
+    # loading 0.05, an exchange every 2 steps: total momentum (particles + fluid) is conserved to
+    # 1e-10 relative at every exchange, and both phases end at the momentum-weighted mean
+    # v0 loading/(1 + loading) (to 1e-6: the slip shrinks by about the loading per exchange).
+    # (The stand-in fluid is explicit, so a loading near 1 would swap the two phases' velocities
+    # every exchange: that is the fluid side's limit, lesDemFoam's implicit exchange has none.)
+    n, loading, v0 = 16, 0.05, 0.1
+    L = two_way_box(n, loading)
+    dt, every, nsteps = 5 * TAU, 2, 40
+    log = tmp_path / "fluid.log"
+    out, fin = coupled(tmp_path, slab_positions(n, L), L, peerargs=f"--log {log}", every=every, dt=dt,
+                       nsteps=nsteps, set_v=f"velocity all set {v0} 0 0", terms="drag_integration exponential")
+    assert "drag integrated exponentially" in out
+    fluid = np.loadtxt(log)
+    Vf = L**3 - n * math.pi / 6 * D**3
+    m = theory.sphere_mass(D, RHO_P)
+    rows = dict(thermo_rows(out))
+    P0 = n * m * v0
+    checked = 0
+    for s, uf in zip(fluid[:, 0].astype(int), fluid[:, 1]):
+        if s in rows:
+            assert rows[s] + RHO_F * Vf * uf == pytest.approx(P0, rel=1e-10, abs=0), f"step {s}"
+            checked += 1
+    assert checked >= nsteps // every
+    mean = v0 * loading / (1 + loading)
+    assert np.mean(fin[:, 4]) == pytest.approx(mean, rel=1e-6, abs=0)
+    assert fluid[-1, 1] == pytest.approx(mean, rel=1e-6, abs=0)
 
 
 @pytest.mark.parametrize("nprocs,ncfd", [(2, 1), (1, 2), (2, 2)])
