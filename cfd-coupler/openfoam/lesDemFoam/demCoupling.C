@@ -141,6 +141,7 @@ Foam::demCoupling::demCoupling
             << " is not one of: divided centred" << exit(FatalIOError);
     }
     centred_ = volumeFraction == "centred";
+    smoothing_.reset(new particleSmoothing(mesh, props));
     const word sampling = props.lookupOrDefault<word>("sampling", "local");
     if (sampling != "local" && sampling != "full")
     {
@@ -184,7 +185,9 @@ Foam::demCoupling::demCoupling
             << endl;
     }
     Info<< "demCouplingProperties: momentumCoupling " << coupling << "; volumeFraction " << volumeFraction
-        << "; alphaMin " << alphaMin_
+        << "; alphaMin " << alphaMin_ << "; smoothing { width " << smoothing_->width() << "; steps "
+        << smoothing_->steps() << "; tolerance " << smoothing_->tolerance() << "; }"
+        << (smoothing_->active() ? "" : " (width 0: off)")
         << "; continuityCorrection " << Switch(continuityCorrection_) << "; sampling "
         << (localSampling_ ? "local" : "full") << nl << endl;
 
@@ -453,6 +456,22 @@ void Foam::demCoupling::receive()
     }
 
     const scalarField& V = mesh_.V().field();
+    if (smoothing_->active())
+    {
+        // Per volume, spread by the filter (each integral kept), back to per cell
+        Vp /= V;
+        Kp /= V;
+        smoothing_->smooth(Vp);
+        smoothing_->smooth(Kp);
+        Vp *= V;
+        Kp *= V;
+        for (direction d = 0; d < 3; d++)
+        {
+            scalarField Fd(Fp.component(d)/V);
+            smoothing_->smooth(Fd);
+            Fp.replace(d, Fd*V);
+        }
+    }
     scalarField& a = alpha_.primitiveFieldRef();
     label floored = 0;
     forAll(a, c)

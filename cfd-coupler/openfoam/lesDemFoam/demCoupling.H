@@ -25,6 +25,7 @@ SourceFiles
 #include "fvCFD.H"
 #include "meshSearch.H"
 #include "cellFacePlanes.H"
+#include "particleSmoothing.H"
 
 #include "jkrflow/coupler/session.h"
 
@@ -85,6 +86,9 @@ class demCoupling
 
     //- alpha_f is floored here (with a count in the log)
     scalar alphaMin_;
+
+    //- The filter of the particle fields (constant/demCouplingProperties, smoothing: off by default)
+    autoPtr<particleSmoothing> smoothing_;
 
     //- Wall time (s) of this rank: locating, alpha_f and source, sampling (interpolation), and
     //  the DEM side's wait at the first exchange (not counted: it builds the search tree)
