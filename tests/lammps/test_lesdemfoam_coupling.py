@@ -94,8 +94,8 @@ boundaryField   { ".*" { type cyclic; } }
 
 
 def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple=None, les=False, nut=True,
-              ddt="backward", props="", grad=None):
-    # pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors); ddt: the time
+              ddt="backward", props="", grad=None, cells=8):
+    # cells: per direction (the case's 8); pimple: a PIMPLE dictionary to use instead of the case's (PISO, 2 correctors); ddt: the time
     # scheme (the case's, the pipe's, is backward)
     case = d / "case"
     shutil.copytree(CASE, case)
@@ -105,6 +105,9 @@ def make_case(d, U=(0, 0, 0), ncfd=1, coupling="implicit", channel=False, pimple
         fv.write_text(re.sub(r"gradSchemes\s*\{[^}]*\}", f"gradSchemes {{ default {grad}; }}", fv.read_text()))
     if channel:
         to_channel(case, channel if isinstance(channel, str) else "wall")
+    if cells != 8:
+        bm = case / "system" / "blockMeshDict"
+        bm.write_text(bm.read_text().replace("(8 8 8)", f"({cells} {cells} {cells})"))
     if pimple:
         fs = case / "system" / "fvSolution"
         fs.write_text(re.sub(r"PIMPLE\s*\{[^}]*\}", pimple, fs.read_text()))
@@ -136,10 +139,10 @@ def atoms(spheres):
 
 def run(d, spheres, ncfd=1, nprocs=1, two_way="yes", U=(0, 0, 0), dt=1e-5, every=10, nsteps=200, velocity="",
         prescribed=False, coupling="implicit", channel=False, pimple=None, les=False, rho_p=RHO_P, nut=True,
-        ddt="backward", props="", forces=None, grad=None, extra="", scheme=None):
+        ddt="backward", props="", forces=None, grad=None, extra="", scheme=None, mesh_cells=8):
     d.mkdir(parents=True, exist_ok=True)
     if not prescribed:
-        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt, props, grad)
+        make_case(d, U, ncfd, coupling, channel, pimple, les, nut, ddt, props, grad, mesh_cells)
     text = INPUT.replace("${atoms}", atoms(spheres) + "\n" + velocity).replace(
         "${field}", PRESCRIBED if prescribed else COUPLED)
     if forces:
@@ -556,3 +559,37 @@ def test_a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
     # the error carries the solver's exit status and its own last lines (OpenFOAM's FATAL ERROR)
     assert "exited with status 1; its last lines on stderr" in msg and "waiting for answer to the setup" in msg
     assert "nut" in msg[msg.find("its last lines"):]
+
+
+def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1):
+    # One sphere of d = 100 um in the periodic 1 mm box of cells^3 cells (24^3: 42 um cells, 2.4 per
+    # diameter), the fluid streaming at 5 cm/s, BSO drag, two-way, one exchange: the drag
+    # coefficient k, the alpha_f it was computed at, and the slip.
+    smoothing = "" if width is None else "smoothing { width %r; %s}\n" % (width, "" if steps is None else f"steps {steps}; ")
+    extra = ('print "JKRFLOW_RESULT k $(f_ff[1][10]:%.17g) alpha $(f_cpl[1][7]:%.17g) '
+             'w $(f_cpl[1][1]-vx[1]:%.17g)"\n')
+    out, _, dat = run(tmp_path, [(5.1e-4, 4.9e-4, 5.05e-4, d)], U=(0.05, 0, 0), nsteps=20, every=10,
+                      forces="drag bso lift_shear no lift_rotation no torque no", props=smoothing,
+                      extra=extra, mesh_cells=cells, ncfd=ncfd)
+    r = lammps.results(out)
+    return r, dat, out
+
+
+@pytest.mark.parametrize("ncfd", [1, 2])
+def test_smoothing_gives_a_particle_larger_than_its_cells_its_single_particle_drag(tmp_path, ncfd):
+    # Cells of 42 um against d_p = 100 um: the divided volume overfills the particle's cell (alpha_f
+    # floored at alphaMin 0.05) and its drag is ~200 times the single-particle drag. Smoothed with a
+    # filter width of 5 d_p the particle feels its single-particle drag 3 pi mu d F(0, Re) within
+    # 5 % (the issue's target: alpha_f must exceed 0.99, where BSO takes its dilute branch), and the
+    # particle volume on the mesh is V_p to 1e-12 (round-off) at every exchange. (The default 3
+    # backward-Euler steps: one step's kernel keeps more in the centre cell, 1.8 times the drag
+    # here; bench/smoothing.py.) On 2 CFD ranks (the particle at the processor boundary, x = 0.5 mm)
+    # the same.
+    vp = math.pi / 6 * 1e-4 ** 3
+    raw, _, _ = _lone_particle(tmp_path / "raw", None)
+    single = lambda r: 3 * math.pi * MU * 1e-4 * theory.bso_drag(0.0, RHO_F * abs(r["w"]) * 1e-4 / (2 * MU))
+    assert raw["k"] / single(raw) > 10 and raw["alpha"] < 0.1
+    sm, dat, out = _lone_particle(tmp_path / "smooth", 5e-4, ncfd=ncfd)
+    assert "smoothing { width 0.0005" in out
+    assert sm["k"] / single(sm) == pytest.approx(1.0, abs=0.05)
+    assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)

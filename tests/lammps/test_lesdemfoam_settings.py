@@ -204,6 +204,17 @@ def test_unknown_volume_fraction_method_is_named(tmp_path):
     assert "volumeFraction nearest is not one of: divided centred" in err
 
 
+@pytest.mark.parametrize("props,message", [
+    ("smoothing { width -1e-4; }", "smoothing width -0.0001 must be >= 0"),
+    ("smoothing { width 1e-4; steps 0; }", "smoothing steps 0 must be >= 1"),
+    ("smoothing { width 1e-4; tolerance 2; }", "smoothing tolerance 2 must be in (0, 1)"),
+])
+def test_bad_smoothing_settings_are_named(tmp_path, props, message):
+    case(tmp_path, props=props + "\n")
+    err = lmp_error(tmp_path, FRESH, STRADDLING, run="run 10")
+    assert message in err
+
+
 # --- the implicit momentum source ---------------------------------------------------------------
 
 def test_implicit_source_is_minus_the_particles_force_at_the_current_velocity(tmp_path):
