@@ -26,6 +26,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -62,7 +63,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
     dt_fraction(0.1), integration(jkrflow::drag::Integration::explicit_verlet), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), keep_restored_coefficients(false), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
-    re_max_local(0.0)
+    re_max_local(0.0), warned_order(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -508,7 +509,7 @@ void FixFluidForce::relax_exponential()
   double **f = atom->f, **torque = atom->torque, **out = array_atom, **sum = fsum;
   const double *rmass = atom->rmass, *radius = atom->radius;
   const int *mask = atom->mask;
-  const double dt = in_setup ? 0.5 * update->dt : update->dt;
+  const double dt = (in_setup ? 0.5 * update->dt : update->dt) * force->ftm2v;   // (dt F/m is a velocity)
   const bool spin = fluid_torque;
   int open;
   double inv_n;
@@ -519,9 +520,9 @@ void FixFluidForce::relax_exponential()
     double *o = out[i], *sm = sum[i];
     const double phi = drag::relaxation_factor(dt * o[K] / rmass[i]);
     for (int c = 0; c < 3; c++) {
-      const double F = o[FX + c], other = f[i][c] - F;
-      const double Fe = drag::exponential_fluid_force(phi, F, other);
-      f[i][c] = other + Fe;
+      const double F = o[FX + c], all = f[i][c];
+      const double Fe = drag::exponential_fluid_force(phi, F, all);
+      f[i][c] = phi * all;
       sm[c] += w * (Fe - F);
       o[FX + c] = Fe;
       o[AVG + c] = (sm[c] - 0.5 * Fe) * inv_n;
@@ -532,10 +533,9 @@ void FixFluidForce::relax_exponential()
       const double inertia = 0.4 * rmass[i] * r * r;   // a solid sphere, as fix nve/sphere
       const double phi_r = drag::relaxation_factor(dt * lift_cache[i].torque / inertia);
       for (int c = 0; c < 3; c++) {
-        const double T = o[TQ + c], other = torque[i][c] - T;
-        const double Te = drag::exponential_fluid_force(phi_r, T, other);
-        torque[i][c] = other + Te;
-        o[TQ + c] = Te;
+        const double T = o[TQ + c], all = torque[i][c];
+        torque[i][c] = phi_r * all;
+        o[TQ + c] = drag::exponential_fluid_force(phi_r, T, all);
       }
     }
   }
@@ -546,10 +546,13 @@ void FixFluidForce::relax_exponential()
 // be kicked unscaled.
 void FixFluidForce::check_force_order()
 {
+  if (warned_order) return;
   int me = -1;
   for (int j = 0; j < modify->nfix; j++) {
     if (modify->fix[j] == this) { me = j; continue; }
-    if (me >= 0 && (modify->fmask[j] & POST_FORCE) && comm->me == 0)
+    if (me < 0 || !(modify->fmask[j] & POST_FORCE)) continue;
+    warned_order = true;
+    if (comm->me == 0)
       error->warning(FLERR, "fix fluid/force: fix {} ({}) is defined after fix {} and adds its force later: with "
                      "drag_integration exponential its force is not part of the relaxation; define fix {} after it",
                      modify->fix[j]->id, modify->fix[j]->style, id, id);
@@ -695,7 +698,8 @@ static constexpr double RESTART_MARKER_V2 = 7.0e300;
 
 double FixFluidForce::terms_code() const
 {
-  return (lift_shear ? 1.0 : 0.0) + (lift_rotation ? 2.0 : 0.0) + (fluid_torque ? 4.0 : 0.0);
+  return (lift_shear ? 1.0 : 0.0) + (lift_rotation ? 2.0 : 0.0) + (fluid_torque ? 4.0 : 0.0) +
+         (integration == drag::Integration::exponential ? 8.0 : 0.0);
 }
 
 void FixFluidForce::write_restart(FILE *fp)
@@ -721,7 +725,8 @@ void FixFluidForce::restart(char *buf)
       b[0] == RESTART_MARKER && b[2] == rho_f && b[3] == mu && b[4] == terms_code() && b[5] == coeff_tol;
   if (marked && !keep_restored_coefficients && comm->me == 0)
     error->warning(FLERR, "fix fluid/force: {}: the lift and torque coefficients are recomputed",
-                   b[0] == RESTART_MARKER ? "rho, mu, the lift and torque terms or coeff_tol differ from the restart file's"
+                   b[0] == RESTART_MARKER ? "rho, mu, the lift and torque terms, coeff_tol or drag_integration differ from "
+                                            "the restart file's (its stored force starts the run)"
                                           : "the restart file keeps them in an older layout");
 }
 

@@ -93,6 +93,7 @@ class FixFluidForce : public Fix {
   bool warned_re, first_step;
   bool in_setup;                   // post_force called from setup()
   double re_max_local;             // largest Re_p of this rank's particles since the last check
+  bool warned_order;               // check_force_order has warned
   static constexpr int RE_CHECK_EVERY = 100;
 
   template <int DRAG> void eval_drag();

@@ -23,13 +23,15 @@ enum class Integration { explicit_verlet, exponential };
 /// (the particle reaches its terminal slip within the step).
 inline double relaxation_factor(double h) { return h > 0.0 ? -std::expm1(-h) / h : 1.0; }
 
-/// The fluid force a step applies under the exponential scheme, for one component: what makes
-/// Verlet's kick of the total (fluid + other) force the exact relaxation, phi (F_fluid + F_other)
-/// - F_other. It is what the fluid receives back, so the momentum of particles and fluid together
-/// is kept: the share (phi - 1) F_other is the drag that opposes the other forces within the step.
-inline double exponential_fluid_force(double phi, double F_fluid, double F_other)
+/// The fluid force a step applies under the exponential scheme, for one component, from the law's
+/// fluid force F_fluid and the particle's total force F_total (fluid + other): what makes Verlet's
+/// kick of the total the exact relaxation, phi F_total - F_other = F_fluid - (1 - phi) F_total
+/// (written so that phi = 1 returns F_fluid bit for bit). It is what the fluid receives back, so
+/// the momentum of particles and fluid together is kept: the share (phi - 1) F_other is the drag
+/// that opposes the other forces within the step.
+inline double exponential_fluid_force(double phi, double F_fluid, double F_total)
 {
-  return phi * (F_fluid + F_other) - F_other;
+  return F_fluid - (1.0 - phi) * F_total;
 }
 
 }  // namespace drag

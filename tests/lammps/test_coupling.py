@@ -160,9 +160,11 @@ def test_two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
     assert up == pytest.approx(mean, rel=0.01, abs=0) and uf == pytest.approx(mean, rel=0.01, abs=0)
 
 
-def test_exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(tmp_path):
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(tmp_path, nprocs):
     # drag_integration exponential at dt = 5 tau_p (the explicit scheme is refused there), mass
-    # loading 0.05, an exchange every 2 steps: total momentum (particles + fluid) is conserved to
+    # loading 0.05, an exchange every 2 steps, on 1 and 2 DEM ranks: total momentum (particles +
+    # fluid) is conserved to
     # 1e-10 relative at every exchange, and both phases end at the momentum-weighted mean
     # v0 loading/(1 + loading) (to 1e-6: the slip shrinks by about the loading per exchange).
     # (The stand-in fluid is explicit, so a loading near 1 would swap the two phases' velocities
@@ -172,7 +174,8 @@ def test_exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(
     dt, every, nsteps = 5 * TAU, 2, 40
     log = tmp_path / "fluid.log"
     out, fin = coupled(tmp_path, slab_positions(n, L), L, peerargs=f"--log {log}", every=every, dt=dt,
-                       nsteps=nsteps, set_v=f"velocity all set {v0} 0 0", terms="drag_integration exponential")
+                       nsteps=nsteps, set_v=f"velocity all set {v0} 0 0", terms="drag_integration exponential",
+                       nprocs=nprocs)
     assert "drag integrated exponentially" in out
     fluid = np.loadtxt(log)
     Vf = L**3 - n * math.pi / 6 * D**3

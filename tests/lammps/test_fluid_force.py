@@ -388,7 +388,7 @@ def _first_step_error(h):
 def test_exponential_drag_relaxes_at_any_time_step(tmp_path, h, what):
     # Released at rest in a uniform stream, v = U (1 - e^{-t/tau_p}); or spinning in still fluid,
     # omega = omega_0 e^{-t/tau_r}; dt = h tau. At h = 10 within 0.5 % at every step (the explicit
-    # scheme is refused there); at every h the largest error is _first_step_error(h) to 1e-9.
+    # scheme is refused there); at every h the largest error is _first_step_error(h) to 1e-6.
     if what == "slip":
         tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
         kw = dict(field="uniform 1.0 0.0 0.0", terms=EXP)
@@ -481,3 +481,62 @@ def test_responsive_particles_collide_at_the_cases_time_step_with_either_integra
         assert last[2] > 0.0   # particle 1 was hit
     assert res["exponential"][2] == pytest.approx(res["explicit"][2], rel=0.01)
     assert res["exponential"][3] == pytest.approx(res["explicit"][3], rel=0.01)
+
+
+def _overdamped_pair(tmp_path, scheme, nsteps, every):
+    # Two spheres of the paper's groups at St_e = 5e-6 (Re 10 000, eps 5e-3, lambda 500, Ad 0.05:
+    # jkrflow.pipe_case.physical), of diameters d and 1.5 d, pressed together to twice the JKR
+    # zero-force overlap, in still air, at the case's DEM step: h = dt/tau_p = 2.5 for the smaller.
+    from jkrflow import pipe_case
+    p = pipe_case.physical(pipe_case.Groups(St_e=5e-6, lam=500.0, Ad=0.05))
+    d1, d2 = p["d_p"], 1.5 * p["d_p"]
+    R = d1 * d2 / (2 * (d1 + d2))
+    E = theory.effective_modulus(p["E_p"], p["nu_p"], p["E_p"], p["nu_p"])
+    _, a0, _ = theory.jkr_scales(R, E, p["gamma"])
+    delta0 = a0**2 / (3 * R)
+    gap = (d1 + d2) / 2 - 2 * delta0
+    text = ONE.replace("${extra}", "").replace("region      box block -1 1 -1 1 -1 1",
+                                               f"region      box block {-5 * d2} {5 * d2} {-5 * d2} {5 * d2} {-5 * d2} {5 * d2}")
+    text = text.replace("create_atoms 1 single 0.0 ${y0} 0.0",
+                        f"create_atoms 1 single 0.0 0.0 0.0\ncreate_atoms 1 single {gap!r} 0.0 0.0")
+    text = text.replace("set         type 1 diameter ${d}", f"set         atom 1 diameter {d1!r}\nset         atom 2 diameter {d2!r}")
+    text = text.replace("fix         integrate all nve/sphere",
+                        f"comm_modify vel yes\nneighbor {0.3 * d1} bin\npair_style jkr/rolling\n"
+                        f"pair_coeff * * E {p['E_p']} nu {p['nu_p']} e {p['e']} mu {p['mu_s']} gamma {p['gamma']} hysteresis 0\n"
+                        "fix         integrate all nve/sphere")
+    text = text.replace("thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
+                        "compute rad all property/atom radius\n"
+                        "variable ov equal (c_rad[1]+c_rad[2]-(x[2]-x[1]))\n"
+                        "variable pm equal mass[1]*vx[1]+mass[2]*vx[2]\n"
+                        "variable pf equal f_ff[1][4]+f_ff[2][4]\n"
+                        "variable p1 equal abs(mass[1]*vx[1])\n"
+                        "thermo_style custom step time v_ov v_pm v_pf v_p1")
+    kw = dict(y0=0.0, d=d1, rho_p=p["rho_p"], vx=0.0, wx=0.0, rho_f=p["rho_f"], mu=p["mu_f"],
+              terms=f"drag stokes lift_shear no lift_rotation no torque no drag_integration {scheme}",
+              field="uniform 0 0 0", dt=p["dt_dem"], nsteps=nsteps, every=every)
+    out = lammps.run(text, tmp_path, kw)
+    rows = []
+    for line in out.split("Loop time")[0].splitlines():
+        w = line.split()
+        if len(w) == 6 and w[0].isdigit():
+            rows.append([float(x) for x in w])
+    return rows, delta0, p
+
+
+def test_exponential_drag_relaxes_an_overdamped_adhesive_contact(tmp_path):
+    # h = 2.5: the explicit scheme is refused. With the exponential one the pressed pair moves
+    # apart without overshoot (inertia is negligible: the overlap falls monotonically) to the JKR
+    # zero-force overlap a0^2/(3R) within 1 % (relaxation time k_drag/k_contact ~ 3700 steps,
+    # run 20 000); particles' momentum plus the fluid's impulse stay 0 (the contact's share that
+    # the two phi hand the fluid differs, 1e-9 of one particle's momentum).
+    with pytest.raises(RuntimeError, match="explicit drag is unstable"):
+        _overdamped_pair(tmp_path / "explicit", "explicit", 10, 10)
+    rows, delta0, p = _overdamped_pair(tmp_path / "exp", "exponential", 20000, 500)
+    assert p["dt_dem"] / p["tau_p"] == pytest.approx(2.5, rel=1e-9)
+    ov = [r[2] for r in rows]
+    assert ov[0] == pytest.approx(2 * delta0, rel=1e-9)
+    assert all(b <= a for a, b in zip(ov, ov[1:]))
+    assert ov[-1] == pytest.approx(delta0, rel=0.01)
+    for r in rows[1:5]:
+        n = r[0]
+        assert abs(r[3] - n * p["dt_dem"] * r[4]) <= 1e-9 * r[5], n

@@ -466,18 +466,27 @@ def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     assert abs(vp[-1] - uf[-1]) < 1e-3 * 0.1
 
 
-def test_unstable_explicit_step_is_warned_about(tmp_path):
-    # The same lattice with explicit coupling at a CFD step of 2 tau: K dt > 1 (K from the
-    # interval's mean force over the end-of-step slip), so the solver warns, naming the setting to
-    # change, at the first step (two steps run: it diverges after that).
-    spheres, tau = stokes_lattice()
-    out, _, _ = run(tmp_path, spheres, dt=tau / 1000, every=2000, nsteps=4000, velocity="velocity all set 0.1 0 0",
-                    coupling="explicit")
+@pytest.mark.parametrize("loading", [1.0, 4.0])
+def test_unstable_explicit_step_is_warned_about(tmp_path, loading):
+    # The lattice with explicit coupling at a CFD step T = 2 tau. Over T the particles relax towards
+    # the fluid frozen at the exchange, so the slip changes by e^{-x} - loading (1 - e^{-x}) per step
+    # (x = T/tau): the exchange's gain is K T = loading (1 - e^{-x}), with K the response of the
+    # interval's mean drag, k phi(x) (fix cfd/couple sends it). Loading 1: K T = 0.86, the slip
+    # shrinks by 0.73 a step with a change of sign: no warning, and it decays. Loading 4: K T = 3.5
+    # (> 1), the slip grows 3.3 times a step: the solver warns at the first step, naming the setting.
+    spheres, tau = stokes_lattice(loading=loading)
+    out, fin, dat = run(tmp_path, spheres, dt=tau / 1000, every=2000, nsteps=8000 if loading == 1 else 4000,
+                        velocity="velocity all set 0.1 0 0", coupling="explicit")
     import re
     m = re.search(r"explicit momentum coupling: the CFD step times the particles' relaxation rate K reaches "
                   r"([0-9.eE+-]+) \(> 1\)", out)
-    assert m and float(m.group(1)) > 1.5
-    assert "Use momentumCoupling implicit" in out
+    if loading == 1:
+        assert m is None
+        uf = dat[-1, 6] / (RHO_F * (L**3 - dat[-1, 2]))
+        assert abs(np.mean(fin[:, 4]) - uf) < 0.73**3 * 0.1
+    else:
+        assert m and float(m.group(1)) == pytest.approx(loading * (1 - math.exp(-2)), rel=0.02)
+        assert "Use momentumCoupling implicit" in out
 
 
 def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
@@ -561,14 +570,14 @@ def test_a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
     assert "nut" in msg[msg.find("its last lines"):]
 
 
-def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1):
+def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1, nsteps=20):
     # One sphere of d = 100 um in the periodic 1 mm box of cells^3 cells (24^3: 42 um cells, 2.4 per
-    # diameter), the fluid streaming at 5 cm/s, BSO drag, two-way, one exchange: the drag
+    # diameter), the fluid streaming at 1 cm/s (Re ~ 0.03), BSO drag, two-way: the drag
     # coefficient k, the alpha_f it was computed at, and the slip.
     smoothing = "" if width is None else "smoothing { width %r; %s}\n" % (width, "" if steps is None else f"steps {steps}; ")
     extra = ('print "JKRFLOW_RESULT k $(f_ff[1][10]:%.17g) alpha $(f_cpl[1][7]:%.17g) '
              'w $(f_cpl[1][1]-vx[1]:%.17g)"\n')
-    out, _, dat = run(tmp_path, [(5.1e-4, 4.9e-4, 5.05e-4, d)], U=(0.05, 0, 0), nsteps=20, every=10,
+    out, _, dat = run(tmp_path, [(5.1e-4, 4.9e-4, 5.05e-4, d)], U=(0.01, 0, 0), nsteps=nsteps, every=10,
                       forces="drag bso lift_shear no lift_rotation no torque no", props=smoothing,
                       extra=extra, mesh_cells=cells, ncfd=ncfd)
     r = lammps.results(out)

@@ -63,13 +63,14 @@ TEST(DragIntegration, RelaxationFactorIsTheExactStepOfLinearRelaxation)
 
 TEST(DragIntegration, ExponentialForceKeepsTheTotalKickAndTheFixedPoint)
 {
-  // The fluid force is what makes the total kick phi (F_f + F_n): with F_n = -F_f (terminal
-  // velocity) it is -F_n, the drag that balances; with F_n = 0 it is phi F_f.
+  // The fluid force (from the law's F_f and the total F_f + F_n) is what makes the total kick
+  // phi (F_f + F_n): with F_n = -F_f (terminal velocity, total 0) it is F_f, the drag that
+  // balances; with F_n = 0 it is phi F_f; phi = 1 returns F_f exactly.
   const double phi = drag::relaxation_factor(10.0);
-  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 3.0, 0.0) + 0.0, phi * 3.0);
-  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 3.0, -3.0), 3.0);
-  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 2.0, 5.0) + 5.0, phi * 7.0);
-  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(1.0, 2.0, 5.0), 2.0);   // phi = 1: unchanged
+  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 3.0, 3.0), phi * 3.0);
+  EXPECT_EQ(drag::exponential_fluid_force(phi, 3.0, 0.0), 3.0);
+  EXPECT_DOUBLE_EQ(drag::exponential_fluid_force(phi, 2.0, 7.0) + 5.0, phi * 7.0);
+  EXPECT_EQ(drag::exponential_fluid_force(1.0, 2.0, 1e300), 2.0);
 }
 
 TEST(Lift, SaffmanWithJStarOne)

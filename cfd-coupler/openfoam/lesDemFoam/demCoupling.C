@@ -461,14 +461,14 @@ void Foam::demCoupling::receive()
         // Per volume, spread by the filter (each integral kept), back to per cell
         Vp /= V;
         Kp /= V;
-        smoothing_->smooth(Vp);
-        smoothing_->smooth(Kp);
+        smoothing_->smooth(Vp, true);
+        smoothing_->smooth(Kp, true);
         Vp *= V;
         Kp *= V;
         for (direction d = 0; d < 3; d++)
         {
             scalarField Fd(Fp.component(d)/V);
-            smoothing_->smooth(Fd);
+            smoothing_->smooth(Fd, false);
             Fp.replace(d, Fd*V);
         }
     }
@@ -513,9 +513,10 @@ void Foam::demCoupling::sources
         const scalar rho = setup_.rho_f;
         const scalar dt = setup_.steps_per_exchange*setup_.dt_dem;
         const vectorField& f = fParticles_.primitiveField();   // force on particles per volume
-        const scalarField& k = kParticles_.primitiveField();   // their drag coefficients per volume
-        // The fluid's drag relaxation rate K = sum(k)/(rho_f V): the physical one, bounded by the
-        // drag law (no division by a slip that may vanish).
+        const scalarField& k = kParticles_.primitiveField();   // their drag responses per volume
+        // The fluid's drag relaxation rate K = sum(k')/(rho_f V), k' = k phi(dt k/m) the response of
+        // a particle's interval-averaged drag to the fluid velocity (fix cfd/couple computes it):
+        // bounded by the drag law, no division by a slip that may vanish.
         forAll(S, c)
         {
             const scalar Kc = k[c]/rho;
@@ -531,8 +532,9 @@ void Foam::demCoupling::sources
                 S[c] = -f[c]/rho;
             }
         }
-        // Explicit: the fluid's relaxation per CFD step K dt (the exchange oscillates past 1 and
-        // diverges near 2)
+        // Explicit: the exchange's gain per CFD step K dt = loading (1 - e^{-dt/tau_p}); the slip
+        // changes by 1 - (1 + 1/loading) K dt per step: it oscillates past K dt ~ 1 and diverges
+        // when (1 + loading)(1 - e^{-dt/tau_p}) > 2
         const scalar worst = implicit_ ? 0 : gMax(k)/rho*dt;
         if (worst > 1 && !warnedExplicit_)
         {

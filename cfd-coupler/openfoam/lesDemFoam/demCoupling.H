@@ -62,7 +62,7 @@ class demCoupling
 
     //- Fluid volume fraction of the particles' divided volumes, the particles' interval-averaged
     //  fluid force per unit volume (the fluid's momentum source is minus it), and the sum of their
-    //  drag coefficients k (F_drag = k (u_f - v)) per unit volume
+    //  drag responses k phi(dt k/m) (F_drag = k (u_f - v); fix cfd/couple) per unit volume
     volScalarField alpha_;
     volVectorField fParticles_;
     volScalarField kParticles_;

@@ -14,12 +14,12 @@ Foam::particleSmoothing::particleSmoothing(const fvMesh& mesh, const dictionary&
     mesh_(mesh),
     width_(0),
     steps_(3),
-    tolerance_(1e-14)
+    tolerance_(1e-8)
 {
     const dictionary dict(props.subOrEmptyDict("smoothing"));
     width_ = dict.lookupOrDefault<scalar>("width", 0);
     steps_ = dict.lookupOrDefault<label>("steps", 3);
-    tolerance_ = dict.lookupOrDefault<scalar>("tolerance", 1e-14);
+    tolerance_ = dict.lookupOrDefault<scalar>("tolerance", 1e-8);
     if (!(width_ >= 0) || !std::isfinite(width_))
     {
         FatalIOErrorInFunction(props) << "smoothing width " << width_ << " must be >= 0 (m; 0: no smoothing)"
@@ -37,9 +37,11 @@ Foam::particleSmoothing::particleSmoothing(const fvMesh& mesh, const dictionary&
 }
 
 
-void Foam::particleSmoothing::smooth(scalarField& f) const
+void Foam::particleSmoothing::smooth(scalarField& f, bool nonNegative) const
 {
     if (!active()) return;
+    const scalarField& V = mesh_.V().field();
+    const scalar before = gSum(f*V);
     if (!psi_.valid())
     {
         psi_.reset
@@ -85,4 +87,16 @@ void Foam::particleSmoothing::smooth(scalarField& f) const
         eq.solve(controls);
     }
     f = psi.primitiveField();
+    // The integral to round-off whatever the solver's tolerance: a non-negative field (a volume, a
+    // drag coefficient) is scaled, which keeps it non-negative; any other gets the defect spread
+    // uniformly over the mesh's volume.
+    const scalar after = gSum(f*V);
+    if (nonNegative)
+    {
+        if (after > 0) f *= before/after;
+    }
+    else
+    {
+        f += (before - after)/gSum(V);
+    }
 }

@@ -14,7 +14,7 @@ Description
     (e^{-r/l}/r), a few approach the Gaussian. The Laplacian is Gauss linear uncorrected, whose
     matrix is an M-matrix on any mesh, so a non-negative field stays non-negative; with
     zero-gradient walls and coupled patches the integral of each field is kept to the linear
-    solver's tolerance (a test: to round-off).
+    solver's tolerance, and then to round-off by a correction (smooth()).
 
     constant/demCouplingProperties:
     \verbatim
@@ -22,7 +22,7 @@ Description
     {
         width     0;       // delta (m); 0: no smoothing (the default)
         steps     3;       // backward-Euler steps
-        tolerance 1e-14;   // of the PCG solves
+        tolerance 1e-8;    // of the PCG solves
     }
     \endverbatim
 
@@ -56,8 +56,9 @@ public:
     label steps() const { return steps_; }
     scalar tolerance() const { return tolerance_; }
 
-    //- Smooth a cell field in place (values per cell volume: the integral sum(f V) is kept)
-    void smooth(scalarField& f) const;
+    //- Smooth a cell field in place (values per cell volume: the integral sum(f V) is kept to
+    //  round-off; nonNegative: a field >= 0, which stays so)
+    void smooth(scalarField& f, bool nonNegative) const;
 };
 
 } // End namespace Foam
