@@ -54,7 +54,7 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
 
 FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), ncfd(1), fluid(nullptr), two_way(true), lagged(false), vorticity_sent(true), timeout(300.0), margin(-1.0), inter(MPI_COMM_NULL),
-    any_unsampled(false), last_exchange(-1), restored(false), keyval(MPI_KEYVAL_INVALID), dt_started(0.0),
+    any_unsampled(false), last_exchange(-1), written_step(-1), written_time(0.0), restored(false), keyval(MPI_KEYVAL_INVALID), dt_started(0.0),
     t_exchange(0.0), nexchange(0), base_exchanges(0), base_exchange(0.0), base_wait(0.0), base_pack(0.0)
 {
   for (double &v : restored_state) v = -1.0;
@@ -368,10 +368,21 @@ void FixCfdCouple::pre_force(int)
   }
 }
 
+// A restart file LAMMPS writes at this step (restart N) gets the solver's fields first, before
+// the file is opened: a solver that fails while it writes then leaves the last restart file
+// whole, not one cut short in its middle.
 void FixCfdCouple::end_of_step()
 {
   exchange(true);
   fluid->reset_average();
+  if (session && output->restart_flag && output->next_restart == update->ntimestep) {
+    try {
+      written_time = session->write(update->ntimestep).time;
+      written_step = update->ntimestep;
+    } catch (const cpl::CouplingError &e) {
+      coupling_error(e.what());
+    }
+  }
 }
 
 // The coupled state goes with each restart file: at a multiple of N the CFD side writes its fields
@@ -382,10 +393,10 @@ void FixCfdCouple::write_restart(FILE *fp)
   double state[5] = {double(nevery), double(update->ntimestep), double(last_exchange), -1.0, update->dt};
   if (session && last_exchange == update->ntimestep && update->ntimestep % nevery == 0) {
     try {
-      const cpl::Ack a = session->write(update->ntimestep);
-      state[3] = a.time;
+      // Written at end_of_step for LAMMPS's restart output; now for write_restart.
+      state[3] = written_step == update->ntimestep ? written_time : session->write(update->ntimestep).time;
       if (comm->me == 0)
-        utils::logmesg(lmp, "fix cfd/couple: the solver wrote its fields at time {:.10g} with step {}\n", a.time,
+        utils::logmesg(lmp, "fix cfd/couple: the solver wrote its fields at time {:.10g} with step {}\n", state[3],
                        update->ntimestep);
     } catch (const cpl::CouplingError &e) {
       coupling_error(e.what());

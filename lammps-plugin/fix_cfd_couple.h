@@ -65,6 +65,8 @@ class FixCfdCouple : public Fix {
   std::vector<char> unsampled;         // per atom: created since the last exchange (no sample yet)
   bool any_unsampled;                  // this rank has such atoms
   bigint last_exchange;                // the DEM step of the last exchange (-1: none)
+  bigint written_step;                 // the step whose fields the solver wrote ahead of a restart file (-1: none)
+  double written_time;                 // their CFD time
   // The coupled state of a restart file this run continues from (restart()): every N, the step
   // the restart was written at, the step of the fluid's state then, the CFD time written with it
   // (< 0: none), the time step

@@ -118,6 +118,11 @@ if(JKRFLOW_BUILD_OPENFOAM)
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_demo.py)
   set_tests_properties(lammps.pipe_demo PROPERTIES TIMEOUT 900
     ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  # Faults at random points of a coupled run (tests/faults/campaign.py, one trial of each)
+  add_test(NAME faults.campaign_short
+           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/faults/test_faults.py)
+  set_tests_properties(faults.campaign_short PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
   # jkrflow.sweep: a two-run micro sweep, killed and resumed
   add_test(NAME lammps.sweep
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_sweep.py)

@@ -224,6 +224,9 @@ int main(int argc, char **argv)
   // runtime, seeing this process end, tears the job down.
   if (report.status != 0) usleep(300000);
   if (report.signal != 0) {
+    // Also on the terminal: when the DEM side is gone (killed), nobody reads the report.
+    std::fprintf(stderr, "jkrflow-launch: solver rank %d (pid %ld) was ended by signal %d (%s)\n", report.rank,
+                 report.pid, report.signal, strsignal(report.signal));
     const struct rlimit no_core {0, 0};
     setrlimit(RLIMIT_CORE, &no_core);   // the solver's core file, if any, is the one to keep
     signal(report.signal, SIG_DFL);

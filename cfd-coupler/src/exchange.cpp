@@ -17,8 +17,8 @@ void wait_or_throw(MPI_Request &request, double timeout_s, const char *what)
   waited += MPI_Wtime() - t0;
   if (!ok && !peer_failure().empty()) throw CouplingError(std::string("while ") + what + ", " + peer_failure());
   if (!ok)
-    throw CouplingError(std::string("no answer from the peer within ") + std::to_string(timeout_s) + " s while " +
-                        what + " (did it die?)");
+    throw CouplingError(std::string("no answer from the peer within ") + format_seconds(timeout_s) + " s while " +
+                        what + " (" + silence_reason() + ")");
 }
 }  // namespace
 

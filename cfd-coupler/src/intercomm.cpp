@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <cstdio>
 #include <fstream>
 
 #include <algorithm>
@@ -183,6 +184,30 @@ bool peers_alive()
 
 void watch_processes(const std::vector<long> &pids) { watched = pids; }
 std::string peer_failure() { return failure; }
+
+std::string silence_reason()
+{
+  std::string out;
+  for (long pid : watched) {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const std::size_t close = line.rfind(')');
+    if (close == std::string::npos || close + 2 >= line.size()) continue;
+    const char state = line[close + 2];
+    if (state == 'T' || state == 't')
+      out += (out.empty() ? "" : "; ") + std::string("the peer process ") + std::to_string(pid) +
+             " is stopped (SIGSTOP, a debugger or a suspended job)";
+  }
+  return out.empty() ? "did it die?" : out;
+}
+
+std::string format_seconds(double s)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
 
 void forget_launch_reports() { remove_reports(); }
 
@@ -387,7 +412,7 @@ void exchange_processes(MPI_Comm inter, MPI_Comm local, double timeout_s, std::s
   MPI_Irecv(&npeer, 1, MPI_INT, 0, tag_processes, inter, &recv);
   if (!wait_for(recv, timeout_s)) {
     error = !peer_failure().empty() ? "just after the handshake, " + peer_failure()
-                                    : "the peer sent no process list within " + std::to_string(timeout_s) +
+                                    : "the peer sent no process list within " + format_seconds(timeout_s) +
                                           " s after the handshake";
     return;
   }
@@ -435,7 +460,7 @@ Hello handshake(MPI_Comm inter, MPI_Comm local, Role my_role, double timeout_s, 
     MPI_Irecv(&peer, n, MPI_INT32_T, 0, tag_hello, inter, &recv);
     if (!wait_for(recv, timeout_s)) {
       error = !peer_failure().empty() ? "during the handshake, " + peer_failure()
-                                      : "no answer from the peer within " + std::to_string(timeout_s) +
+                                      : "no answer from the peer within " + format_seconds(timeout_s) +
                                             " s during the handshake (did it start, or did it die?)";
     } else if (peer.magic != protocol_magic) {
       error = "the peer is not a jkrflow program (bad handshake magic)";

@@ -18,7 +18,8 @@ void send_root(const void *buf, int n, MPI_Datatype type, int tag, MPI_Comm inte
   MPI_Isend(const_cast<void *>(buf), n, type, 0, tag, inter, &r);
   if (!wait_for(r, timeout)) {
     if (!peer_failure().empty()) throw CouplingError(std::string("while sending ") + what + ", " + peer_failure());
-    throw CouplingError(std::string("the peer did not take ") + what + " within " + std::to_string(timeout) + " s");
+    throw CouplingError(std::string("the peer did not take ") + what + " within " + format_seconds(timeout) + " s (" +
+                        silence_reason() + ")");
   }
 }
 void recv_root(void *buf, int n, MPI_Datatype type, int tag, MPI_Comm inter, double timeout, const char *what)
@@ -27,8 +28,8 @@ void recv_root(void *buf, int n, MPI_Datatype type, int tag, MPI_Comm inter, dou
   MPI_Irecv(buf, n, type, 0, tag, inter, &r);
   if (!wait_for(r, timeout)) {
     if (!peer_failure().empty()) throw CouplingError(std::string("while waiting for ") + what + ", " + peer_failure());
-    throw CouplingError(std::string("no ") + what + " from the peer within " + std::to_string(timeout) +
-                        " s (did it die?)");
+    throw CouplingError(std::string("no ") + what + " from the peer within " + format_seconds(timeout) + " s (" +
+                        silence_reason() + ")");
   }
 }
 // Broadcast within one side, waiting without spinning (the root may be waiting on the peer).

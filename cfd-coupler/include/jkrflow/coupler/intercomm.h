@@ -61,6 +61,12 @@ bool wait_for(MPI_Request &request, double timeout_s, MPI_Status *status = MPI_S
 void watch_processes(const std::vector<long> &pids);
 /// Why the last wait gave up early (a watched process ended), or empty.
 std::string peer_failure();
+/// After a wait timed out: why the peer may be silent, for the message. The watched peer
+/// processes that are stopped ("the peer process N is stopped (SIGSTOP, a debugger or a
+/// suspended job)"), or "did it die?" when none is.
+std::string silence_reason();
+/// A number of seconds as %g (10, not 10.000000).
+std::string format_seconds(double s);
 
 /// The solver ranks' reports (launch_report.h) of the current spawn, described: the rank that
 /// failed by itself (an exit status) before those ended by a signal, then the lowest rank
