@@ -10,7 +10,6 @@
 
 #include "errors.h"
 #include "fix_fluid_force.h"
-#include "models/drag_integration.h"
 
 #include "jkrflow/coupler/intercomm.h"
 #include "jkrflow/coupler/session.h"
@@ -19,7 +18,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -430,24 +428,20 @@ void FixCfdCouple::exchange(bool advance)
   // multiple of N) hands over its impulse all the same: scale the average by its steps / N.
   const double scale = advance ? double(fluid->average_steps()) / nevery : 0.0;
   const int W = cpl::particle_width, S = cpl::sample_width;
-  // The implicit source's coefficient: how the interval-averaged drag responds to the fluid
-  // velocity over one CFD step T = N dt. A particle relaxing at rate k/m over T gives
-  // k (u_f - v_0) phi(T k/m) (models/drag_integration.h), so the response is k phi(T k/m): k for
-  // T << tau_p, m/T for T >> tau_p (the particle then follows the fluid within the step, whatever
-  // the DEM integration).
-  const double T = nevery * update->dt * force->ftm2v;
-  const double *rmass = atom->rmass;
+  // The implicit source's coefficient is the drag law's k, the full rate at which a particle held
+  // in place (deposited, in a wall-attached agglomerate) takes the fluid's momentum: stable for
+  // any CFD step. A free particle that relaxes within the step (N dt >> tau_p) responds less,
+  // k phi(N dt k/m), but using that would make the exchange with held particles unstable above
+  // N dt k/m ~ 1.6 (a review); the cost is the implicit exchange's momentum lag there.
   std::vector<int> local;   // atoms of the group, in record order
   records.clear();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     local.push_back(i);
-    const double k = favg[i][FixFluidForce::KAVG];
-    const double k_response = k * jkrflow::drag::relaxation_factor(T * k / rmass[i]);
     const double rec[W] = {double(atom->tag[i]), x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2],
                            atom->radius[i],
                            scale * favg[i][FixFluidForce::AVG], scale * favg[i][FixFluidForce::AVG + 1],
-                           scale * favg[i][FixFluidForce::AVG + 2], scale * k_response};
+                           scale * favg[i][FixFluidForce::AVG + 2], scale * favg[i][FixFluidForce::KAVG]};
     records.insert(records.end(), rec, rec + W);
   }
   try {

@@ -466,27 +466,21 @@ def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     assert abs(vp[-1] - uf[-1]) < 1e-3 * 0.1
 
 
-@pytest.mark.parametrize("loading", [1.0, 4.0])
-def test_unstable_explicit_step_is_warned_about(tmp_path, loading):
-    # The lattice with explicit coupling at a CFD step T = 2 tau. Over T the particles relax towards
-    # the fluid frozen at the exchange, so the slip changes by e^{-x} - loading (1 - e^{-x}) per step
-    # (x = T/tau): the exchange's gain is K T = loading (1 - e^{-x}), with K the response of the
-    # interval's mean drag, k phi(x) (fix cfd/couple sends it). Loading 1: K T = 0.86, the slip
-    # shrinks by 0.73 a step with a change of sign: no warning, and it decays. Loading 4: K T = 3.5
-    # (> 1), the slip grows 3.3 times a step: the solver warns at the first step, naming the setting.
-    spheres, tau = stokes_lattice(loading=loading)
-    out, fin, dat = run(tmp_path, spheres, dt=tau / 1000, every=2000, nsteps=8000 if loading == 1 else 4000,
-                        velocity="velocity all set 0.1 0 0", coupling="explicit")
+def test_unstable_explicit_step_is_warned_about(tmp_path):
+    # The lattice with explicit coupling at a CFD step of 2 tau, loading 1: K dt/alpha_f = 2 (K =
+    # sum(k)/(rho_f V), the rate at which particles held in place take the fluid's momentum), so
+    # the solver warns at the first step, naming the setting to change. (These particles are free:
+    # over the step they relax towards the fluid, and with Euler the slip changes by
+    # e^-2 - (1 - e^-2) = -0.73 a step; held ones would make it diverge. The warning is the safe
+    # bound.)
+    spheres, tau = stokes_lattice()
+    out, _, _ = run(tmp_path, spheres, dt=tau / 1000, every=2000, nsteps=4000, velocity="velocity all set 0.1 0 0",
+                    coupling="explicit")
     import re
-    m = re.search(r"explicit momentum coupling: the CFD step times the particles' relaxation rate K reaches "
-                  r"([0-9.eE+-]+) \(> 1\)", out)
-    if loading == 1:
-        assert m is None
-        uf = dat[-1, 6] / (RHO_F * (L**3 - dat[-1, 2]))
-        assert abs(np.mean(fin[:, 4]) - uf) < 0.73**3 * 0.1
-    else:
-        assert m and float(m.group(1)) == pytest.approx(loading * (1 - math.exp(-2)), rel=0.02)
-        assert "Use momentumCoupling implicit" in out
+    m = re.search(r"explicit momentum coupling: the CFD step times the particles' relaxation rate K/alpha_f "
+                  r"reaches ([0-9.eE+-]+) \(> 1\)", out)
+    assert m and float(m.group(1)) == pytest.approx(2.0, rel=0.01)
+    assert "Use momentumCoupling implicit" in out
 
 
 def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
@@ -588,17 +582,20 @@ def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1, nsteps
 def test_smoothing_gives_a_particle_larger_than_its_cells_its_single_particle_drag(tmp_path, ncfd):
     # Cells of 42 um against d_p = 100 um: the divided volume overfills the particle's cell (alpha_f
     # floored at alphaMin 0.05) and its drag is ~200 times the single-particle drag. Smoothed with a
-    # filter width of 5 d_p the particle feels its single-particle drag 3 pi mu d F(0, Re) within
-    # 5 % (the issue's target: alpha_f must exceed 0.99, where BSO takes its dilute branch), and the
-    # particle volume on the mesh is V_p to 1e-12 (round-off) at every exchange. (The default 3
-    # backward-Euler steps: one step's kernel keeps more in the centre cell, 1.8 times the drag
-    # here; bench/smoothing.py.) On 2 CFD ranks (the particle at the processor boundary, x = 0.5 mm)
-    # the same.
+    # filter width of 5 d_p the particle samples alpha_f > 0.99 (where BSO takes its dilute branch,
+    # F = 1 + 3 Re/8) and its drag coefficient k = 3 pi mu d alpha_f^2 F is within 5 % of the
+    # single-particle Stokes drag 3 pi mu d (Re_p = 0.03: F - 1 = 1 %; the issue's target). The
+    # particle volume on the mesh is V_p to 1e-12 (round-off) at every exchange. On 2 CFD ranks
+    # (the particle across the processor boundary, x = 0.5 mm) the same. (The default 3
+    # backward-Euler steps: one step's kernel keeps more in the centre cell, 1.8 times the drag;
+    # bench/smoothing.py. What this does not cover: the particle's own wake, spread over the
+    # filter, slows the fluid it samples over ~30 CFD steps; the README's Smoothing.)
     vp = math.pi / 6 * 1e-4 ** 3
+    stokes = 3 * math.pi * MU * 1e-4
     raw, _, _ = _lone_particle(tmp_path / "raw", None)
-    single = lambda r: 3 * math.pi * MU * 1e-4 * theory.bso_drag(0.0, RHO_F * abs(r["w"]) * 1e-4 / (2 * MU))
-    assert raw["k"] / single(raw) > 10 and raw["alpha"] < 0.1
+    assert raw["k"] / stokes > 10 and raw["alpha"] < 0.1
     sm, dat, out = _lone_particle(tmp_path / "smooth", 5e-4, ncfd=ncfd)
     assert "smoothing { width 0.0005" in out
-    assert sm["k"] / single(sm) == pytest.approx(1.0, abs=0.05)
+    assert sm["alpha"] > 0.99
+    assert sm["k"] / stokes == pytest.approx(1.0, abs=0.05)
     assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)

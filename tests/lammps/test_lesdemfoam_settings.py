@@ -208,6 +208,8 @@ def test_unknown_volume_fraction_method_is_named(tmp_path):
     ("smoothing { width -1e-4; }", "smoothing width -0.0001 must be >= 0"),
     ("smoothing { width 1e-4; steps 0; }", "smoothing steps 0 must be >= 1"),
     ("smoothing { width 1e-4; tolerance 2; }", "smoothing tolerance 2 must be in (0, 1)"),
+    ("smoothing 1e-4;", "smoothing must be a dictionary"),
+    ("smoothing { widht 1e-4; }", "smoothing: unknown entry widht"),
 ])
 def test_bad_smoothing_settings_are_named(tmp_path, props, message):
     case(tmp_path, props=props + "\n")

@@ -460,16 +460,19 @@ void Foam::demCoupling::receive()
     {
         // Per volume, spread by the filter (each integral kept), back to per cell
         Vp /= V;
-        Kp /= V;
         smoothing_->smooth(Vp, true);
-        smoothing_->smooth(Kp, true);
         Vp *= V;
-        Kp *= V;
-        for (direction d = 0; d < 3; d++)
+        if (setup_.two_way)   // one-way: the fluid takes no source, nothing else to spread
         {
-            scalarField Fd(Fp.component(d)/V);
-            smoothing_->smooth(Fd, false);
-            Fp.replace(d, Fd*V);
+            Kp /= V;
+            smoothing_->smooth(Kp, true);
+            Kp *= V;
+            for (direction d = 0; d < 3; d++)
+            {
+                scalarField Fd(Fp.component(d)/V);
+                smoothing_->smooth(Fd, false);
+                Fp.replace(d, Fd*V);
+            }
         }
     }
     scalarField& a = alpha_.primitiveFieldRef();
@@ -513,10 +516,11 @@ void Foam::demCoupling::sources
         const scalar rho = setup_.rho_f;
         const scalar dt = setup_.steps_per_exchange*setup_.dt_dem;
         const vectorField& f = fParticles_.primitiveField();   // force on particles per volume
-        const scalarField& k = kParticles_.primitiveField();   // their drag responses per volume
-        // The fluid's drag relaxation rate K = sum(k')/(rho_f V), k' = k phi(dt k/m) the response of
-        // a particle's interval-averaged drag to the fluid velocity (fix cfd/couple computes it):
-        // bounded by the drag law, no division by a slip that may vanish.
+        const scalarField& k = kParticles_.primitiveField();   // their drag coefficients per volume
+        // The fluid's drag relaxation rate K = sum(k)/(rho_f V): the physical one, bounded by the
+        // drag law (no division by a slip that may vanish); the full rate at which particles held
+        // in place take the fluid's momentum (free ones that follow the fluid within the step take
+        // less, but a smaller K would make the exchange with held ones unstable).
         forAll(S, c)
         {
             const scalar Kc = k[c]/rho;
@@ -532,15 +536,16 @@ void Foam::demCoupling::sources
                 S[c] = -f[c]/rho;
             }
         }
-        // Explicit: the exchange's gain per CFD step K dt = loading (1 - e^{-dt/tau_p}); the slip
-        // changes by 1 - (1 + 1/loading) K dt per step: it oscillates past K dt ~ 1 and diverges
-        // when (1 + loading)(1 - e^{-dt/tau_p}) > 2
-        const scalar worst = implicit_ ? 0 : gMax(k)/rho*dt;
+        // Explicit: U relaxes towards particles held in place at K/alpha_f per unit time (the
+        // momentum equation is in alpha_f U), so with Euler in time a step of K dt/alpha_f above 1
+        // overshoots and above 2 diverges (free particles that follow the fluid within the step
+        // are gentler: this is the safe bound)
+        const scalar worst = implicit_ ? 0 : gMax(k/alpha_.primitiveField())/rho*dt;
         if (worst > 1 && !warnedExplicit_)
         {
             warnedExplicit_ = true;
             WarningInFunction
-                << "explicit momentum coupling: the CFD step times the particles' relaxation rate K"
+                << "explicit momentum coupling: the CFD step times the particles' relaxation rate K/alpha_f"
                 << " reaches " << worst << " (> 1) in a cell: the exchange oscillates and diverges near 2."
                 << " Use momentumCoupling implicit (constant/demCouplingProperties) or a smaller CFD step"
                 << " (fix cfd/couple every)." << endl;

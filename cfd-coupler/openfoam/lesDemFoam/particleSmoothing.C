@@ -16,7 +16,20 @@ Foam::particleSmoothing::particleSmoothing(const fvMesh& mesh, const dictionary&
     steps_(3),
     tolerance_(1e-8)
 {
+    if (props.found("smoothing") && !props.isDict("smoothing"))
+    {
+        FatalIOErrorInFunction(props) << "smoothing must be a dictionary: smoothing { width W; } (m)"
+            << exit(FatalIOError);
+    }
     const dictionary dict(props.subOrEmptyDict("smoothing"));
+    for (const word& key : dict.toc())
+    {
+        if (key != "width" && key != "steps" && key != "tolerance")
+        {
+            FatalIOErrorInFunction(dict) << "smoothing: unknown entry " << key
+                << " (expected width, steps, tolerance)" << exit(FatalIOError);
+        }
+    }
     width_ = dict.lookupOrDefault<scalar>("width", 0);
     steps_ = dict.lookupOrDefault<label>("steps", 3);
     tolerance_ = dict.lookupOrDefault<scalar>("tolerance", 1e-8);
@@ -84,19 +97,26 @@ void Foam::particleSmoothing::smooth(scalarField& f, bool nonNegative) const
         (
             fvm::Sp(dimensionedScalar("one", dimless, 1.0), psi) - laplacian->fvmLaplacian(gamma_(), psi) == previous
         );
-        eq.solve(controls);
+        const SolverPerformance<scalar> perf = eq.solve(controls);
+        if (!perf.converged())
+        {
+            WarningInFunction << "smoothing: the diffusion solve did not reach tolerance " << tolerance_
+                << " (residual " << perf.finalResidual() << " after " << perf.nIterations()
+                << " iterations); the integral is still corrected" << endl;
+        }
     }
     f = psi.primitiveField();
     // The integral to round-off whatever the solver's tolerance: a non-negative field (a volume, a
     // drag coefficient) is scaled, which keeps it non-negative; any other gets the defect spread
     // uniformly over the mesh's volume.
-    const scalar after = gSum(f*V);
     if (nonNegative)
     {
+        f = max(f, scalar(0));   // the solve's tolerance can leave -1e-8 far from the particles
+        const scalar after = gSum(f*V);
         if (after > 0) f *= before/after;
     }
     else
     {
-        f += (before - after)/gSum(V);
+        f += (before - gSum(f*V))/gSum(V);
     }
 }

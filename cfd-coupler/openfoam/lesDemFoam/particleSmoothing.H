@@ -9,12 +9,14 @@ Description
     J. Comput. Phys. 238:1: deposit on the mesh, then diffuse implicitly).
 
     The diffusion dq/dtau = laplacian(q) run to tau = delta^2/(16 ln 2) spreads each deposit
-    with the variance per direction of a Gaussian of full width at half maximum delta. It is
-    taken in `steps` backward-Euler steps: one step's kernel is singular at its centre in 3-D
-    (e^{-r/l}/r), a few approach the Gaussian. The Laplacian is Gauss linear uncorrected, whose
-    matrix is an M-matrix on any mesh, so a non-negative field stays non-negative; with
-    zero-gradient walls and coupled patches the integral of each field is kept to the linear
-    solver's tolerance, and then to round-off by a correction (smooth()).
+    with the variance per direction of a Gaussian of full width at half maximum delta (delta is a
+    variance-equivalent width: the 3-step kernel, ~(1 + r/l) e^{-r/l}, l = delta/sqrt(48 ln 2), is
+    peakier, its own FWHM ~0.58 delta). It is taken in `steps` backward-Euler steps: one step's
+    kernel is singular at its centre in 3-D (e^{-r/l}/r), a few approach the Gaussian. The
+    Laplacian is Gauss linear uncorrected, whose matrix is an M-matrix on any mesh (non-negative
+    fields stay so up to the solve's tolerance, then are clipped at 0); with zero-gradient walls
+    and conformal coupled patches the integral of each field is kept to the solver's tolerance,
+    and then to round-off by a correction (smooth()).
 
     constant/demCouplingProperties:
     \verbatim
