@@ -581,7 +581,8 @@ def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1, nsteps
 @pytest.mark.parametrize("ncfd", [1, 2])
 def test_smoothing_gives_a_particle_larger_than_its_cells_its_single_particle_drag(tmp_path, ncfd):
     # Cells of 42 um against d_p = 100 um: the divided volume overfills the particle's cell (alpha_f
-    # floored at alphaMin 0.05) and its drag is ~200 times the single-particle drag. Smoothed with a
+    # floored at alphaMin 0.05) and its drag is ~200 times the single-particle drag: the solver
+    # warns once, naming smoothing. Smoothed with a
     # filter width of 5 d_p the particle samples alpha_f > 0.99 (where BSO takes its dilute branch,
     # F = 1 + 3 Re/8) and its drag coefficient k = 3 pi mu d alpha_f^2 F is within 5 % of the
     # single-particle Stokes drag 3 pi mu d (Re_p = 0.03: F - 1 = 1 %; the target). The
@@ -592,10 +593,11 @@ def test_smoothing_gives_a_particle_larger_than_its_cells_its_single_particle_dr
     # filter, slows the fluid it samples over ~30 CFD steps; the README's Smoothing.)
     vp = math.pi / 6 * 1e-4 ** 3
     stokes = 3 * math.pi * MU * 1e-4
-    raw, _, _ = _lone_particle(tmp_path / "raw", None)
+    raw, _, raw_out = _lone_particle(tmp_path / "raw", None)
     assert raw["k"] / stokes > 10 and raw["alpha"] < 0.1
+    assert raw_out.count("1 particles are larger than the cells that hold their centres") == 1   # warned once
     sm, dat, out = _lone_particle(tmp_path / "smooth", 5e-4, ncfd=ncfd)
     assert "smoothing { width 0.0005" in out
-    assert sm["alpha"] > 0.99
+    assert sm["alpha"] > 0.99 and "larger than the cells" not in out
     assert sm["k"] / stokes == pytest.approx(1.0, abs=0.05)
     assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)

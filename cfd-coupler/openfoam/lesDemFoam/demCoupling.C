@@ -336,6 +336,8 @@ void Foam::demCoupling::receive()
     vectorField Fp(mesh_.nCells(), Foam::vector::zero);
     std::vector<int> found(n, 0);
     std::vector<std::pair<Foam::vector, scalar>> near;
+    label larger = 0;   // particles whose volume exceeds their centre cell's
+    const scalarField& Vcell = mesh_.V().field();
 
     // Points are located after a tiny shift in a fixed, irrational direction: a point exactly on
     // a face (a sphere centred on a processor boundary, say) then has one cell on one rank, not
@@ -380,6 +382,7 @@ void Foam::demCoupling::receive()
         if (c0 >= 0) rememberCell(id, c0);
 
         const double vSub = 4.0/3.0*M_PI*rad*rad*rad/nSub;
+        if (c0 >= 0 && nSub*vSub > Vcell[c0]) larger++;
         // The force and the drag coefficient go with the sub-volumes, like the volume.
         const Foam::vector fSub = Foam::vector(r[cpl::p_fx], r[cpl::p_fy], r[cpl::p_fz])/nSub;
         const double kSub = r[cpl::p_k]/nSub;
@@ -496,6 +499,19 @@ void Foam::demCoupling::receive()
     if (floored)
     {
         WarningInFunction << floored << " cells with alpha_f below " << alphaMin_ << " floored to it" << endl;
+    }
+    if (!warnedLarge_ && !smoothing_->active())
+    {
+        reduce(larger, sumOp<label>());
+        if (larger)
+        {
+            warnedLarge_ = true;
+            WarningInFunction << larger << " particles are larger than the cells that hold their centres: their"
+                << " divided volume fills those cells, alpha_f there falls well below 1 and the drag law raises"
+                << " their drag (a lone particle's, several times). Spread it with"
+                << " smoothing { width W; } in constant/demCouplingProperties, W ~ 5 particle diameters"
+                << " (cfd-coupler/openfoam/README.md, Smoothing). Warned once." << endl;
+        }
     }
 }
 

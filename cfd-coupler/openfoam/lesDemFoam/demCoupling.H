@@ -74,6 +74,8 @@ class demCoupling
     //  stable for any CFD step; momentum is conserved to K (U^n+1 - U^n) dt per step
     bool implicit_;
     mutable bool warnedExplicit_ = false;
+    //- Warned that particles are larger than their cells (without smoothing)
+    bool warnedLarge_ = false;
 
     //- Take the continuity residual off the momentum predictor (continuityCorrection, UEqn.H)
     bool continuityCorrection_;
