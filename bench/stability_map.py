@@ -181,7 +181,7 @@ def wall_scene(work, lam, Ad):
         if all((q[0] - a) ** 2 + (q[1] - b) ** 2 + (q[2] - c) ** 2 > (1.05 * d) ** 2 for a, b, c in pts):
             pts.append(q)
     dt = p["dt_dem"]
-    R_, m = d / 2, theory.sphere_mass(d, p["rho_p"])
+    R_, m = d / 4, theory.sphere_mass(d, p["rho_p"]) / 2   # the pair's (shorter) collision, as the pair style checks
     t_c = theory.hertz_collision_time(R_, theory.effective_modulus(p["E_p"], p["nu_p"], p["E_p"], p["nu_p"]), m, 0.3 * p["U"])
     dt = min(dt, t_c / 50)
     nsteps = int(min(2 * p["tau_p"], 0.02 * p["tau_e"]) / dt)

@@ -14,6 +14,7 @@
 ------------------------------------------------------------------------- */
 #include "compute_agglomerate.h"
 
+#include "atom_checks.h"
 #include "errors.h"
 #include "fix_wall_jkr.h"
 #include "lammps_compat.h"
@@ -131,6 +132,7 @@ ComputeAgglomerate::~ComputeAgglomerate()
 
 void ComputeAgglomerate::init()
 {
+  jkrflow::warn_if_empty(lmp, "compute agglomerate", igroup);
   pair = dynamic_cast<PairJKRRolling *>(force->pair_match("jkr/rolling", 1));
   if (!pair) error->all(FLERR, "compute agglomerate requires pair_style jkr/rolling (its contacts define the agglomerates)");
   if (atom->map_style == Atom::MAP_NONE)

@@ -21,6 +21,7 @@
 
 #include "models/lift.h"
 
+#include "atom_checks.h"
 #include "errors.h"
 
 #include "atom.h"
@@ -212,6 +213,7 @@ int FixFluidForce::setmask() { return POST_FORCE; }
 
 void FixFluidForce::init()
 {
+  jkrflow::warn_if_empty(lmp, "fix fluid/force", igroup);
   if (!prescribed) {
     const int ifix = modify->find_fix(source_id);
     if (ifix < 0) error->all(FLERR, "fix fluid/force: fluid-sample fix {} does not exist", source_id);
@@ -281,6 +283,7 @@ void FixFluidForce::check_time_step()
 // force opens an interval (its half counts) unless an interval is under way (a run continues).
 void FixFluidForce::setup(int vflag)
 {
+  jkrflow::check_atoms(lmp, "fix fluid/force", groupbit);
   check_time_step();
   first_step = true;
   nrefresh = nlift = 0.0;

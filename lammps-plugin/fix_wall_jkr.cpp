@@ -14,6 +14,7 @@
 
 #include "pair_jkr_rolling.h"
 
+#include "atom_checks.h"
 #include "errors.h"
 #include "material_input.h"
 
@@ -115,6 +116,7 @@ int FixWallJKR::setmask() { return POST_FORCE; }
 
 void FixWallJKR::init()
 {
+  jkrflow::warn_if_empty(lmp, "fix wall/jkr", igroup);
   auto *pair = dynamic_cast<PairJKRRolling *>(force->pair);
   if (!pair)
     error->all(FLERR, "fix wall/jkr requires pair_style jkr/rolling (it gives the particles' E and nu)");
@@ -187,6 +189,7 @@ void FixWallJKR::check_start()
 
 void FixWallJKR::setup(int vflag)
 {
+  jkrflow::check_atoms(lmp, "fix wall/jkr", groupbit);
   check_start();
   post_force(vflag);
 }

@@ -10,6 +10,7 @@
 
 #include "pair_jkr_rolling.h"
 
+#include "atom_checks.h"
 #include "errors.h"
 
 #include "atom.h"
@@ -146,6 +147,8 @@ void PairJKRRolling::coeff(int narg, char **arg)
 
 void PairJKRRolling::init_style()
 {
+  // Before the neighbor lists, which an infinite radius or position would break
+  jkrflow::check_atoms(lmp, "pair jkr/rolling", 1);   // every atom (group all)
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "pair_style jkr/rolling requires atom attributes radius, rmass, omega and torque (atom_style sphere)");
   if (comm->ghost_velocity == 0)
@@ -323,6 +326,12 @@ void PairJKRRolling::check_initial_overlaps()
   MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   tagint ids[2] = {wi, wj};
   MPI_Bcast(ids, 2, MPI_LMP_TAGINT, top.rank, world);
+  // Beyond half of r_i + r_j (for equal spheres: a centre inside the other sphere) the contact
+  // laws, which assume an overlap far below the radius, describe nothing: positions, not physics.
+  if (top.v > 0.5)
+    error->all(FLERR, "pair jkr/rolling: atoms {} and {} start overlapping by {:.3g} of r_i + r_j (more than "
+               "half: Hertz and JKR hold for overlaps far below the radius); fix the initial positions "
+               "({} contacts start deeper than the equilibrium overlap)", ids[0], ids[1], top.v, total);
   if (total > 0 && comm->me == 0)
     error->warning(FLERR, "pair jkr/rolling: {} contacts start deeper than the equilibrium overlap; the deepest, "
                    "atoms {} and {}, overlaps by {:.3g} of r_i + r_j: they will push apart at the first steps",

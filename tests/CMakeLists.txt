@@ -89,7 +89,7 @@ add_test(NAME lammps.bad_coefficient_is_named
 set_tests_properties(lammps.bad_coefficient_is_named PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "Young's modulus E = -1 must be > 0")
 # One CTest entry per pytest file (LAMMPS start-up dominates: ~0.3 s per run here, ~5 s in a chroot).
-foreach(name collision scenes rolling parallel_restart fluid_force agglomerate hdf5 coupling)
+foreach(name collision scenes rolling parallel_restart fluid_force agglomerate hdf5 coupling bad_input)
   add_test(NAME lammps.${name}
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_${name}.py)
   set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 900)
@@ -141,6 +141,10 @@ if(JKRFLOW_BUILD_OPENFOAM)
   set_tests_properties(docs.readme_commands PROPERTIES TIMEOUT 3000
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;JKRFLOW_BUILD_DIR=${CMAKE_BINARY_DIR};JKRFLOW_LMP=${LAMMPS_EXECUTABLE}")
 endif()
+
+# doc/bad_input.md against the tests it names
+add_test(NAME docs.bad_input_table
+         COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_bad_input_doc.py)
 
 # --- python/
 add_test(NAME python.unit COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

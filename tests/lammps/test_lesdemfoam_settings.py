@@ -205,16 +205,44 @@ def test_unknown_volume_fraction_method_is_named(tmp_path):
 
 
 @pytest.mark.parametrize("props,message", [
+    ("momentumCoupling semiImplicit;", "momentumCoupling semiImplicit is not one of: explicit implicit"),
+    ("sampling partial;", "sampling partial is not one of: local full"),
+    ("alphaMin 0;", "alphaMin 0 must be in (0, 1)"),
+    ("alphaMin 1.5;", "alphaMin 1.5 must be in (0, 1)"),
+    ("momentumCoupleing explicit;", "unknown entry momentumCoupleing (expected momentumCoupling, alphaMin"),
     ("smoothing { width -1e-4; }", "smoothing width -0.0001 must be >= 0"),
     ("smoothing { width 1e-4; steps 0; }", "smoothing steps 0 must be >= 1"),
     ("smoothing { width 1e-4; tolerance 2; }", "smoothing tolerance 2 must be in (0, 1)"),
     ("smoothing 1e-4;", "smoothing must be a dictionary"),
     ("smoothing { widht 1e-4; }", "smoothing: unknown entry widht"),
 ])
-def test_bad_smoothing_settings_are_named(tmp_path, props, message):
+def test_bad_coupling_properties_are_named(tmp_path, props, message):
     case(tmp_path, props=props + "\n")
     err = lmp_error(tmp_path, FRESH, STRADDLING, run="run 10")
     assert message in err
+
+
+def test_a_viscosity_other_than_the_dem_sides_is_refused(tmp_path):
+    # constant/transportProperties with nu 1e-5 against fix fluid/force's mu/rho = 1.5e-5: the
+    # solver refuses the setup, and LAMMPS ends naming both values.
+    c = case(tmp_path)
+    tp = c / "constant" / "transportProperties"
+    text = tp.read_text()
+    tp.write_text(re.sub(r"^nu\s+[^;]*;", "nu              1e-05;", text, flags=re.M))
+    assert tp.read_text() != text
+    err = lmp_error(tmp_path, FRESH, STRADDLING, run="run 10")
+    assert "the kinematic viscosity nu = " in err and "differs from mu/rho" in err
+
+
+def test_a_mesh_shorter_than_the_box_is_refused(tmp_path):
+    # A mesh of 0.9 mm along the periodic x against the LAMMPS box of 1 mm: refused, naming both.
+    c = case(tmp_path)
+    bm = c / "system" / "blockMeshDict"
+    bm.write_text(bm.read_text().replace("vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1));",
+                                         "vertices ((0 0 0) (0.9 0 0) (0.9 1 0) (0 1 0) (0 0 1) (0.9 0 1) (0.9 1 1) (0 1 1));"))
+    foam.run("blockMesh", c)
+    err = lmp_error(tmp_path, FRESH, STRADDLING, run="run 10")
+    assert "along the periodic direction x, the LAMMPS box" in err
 
 
 # --- the implicit momentum source ---------------------------------------------------------------

@@ -125,6 +125,21 @@ Foam::demCoupling::demCoupling
     (
         IOobject("demCouplingProperties", mesh.time().constant(), mesh, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE)
     );
+    // A misspelt entry would otherwise leave its default in force without a word.
+    const wordList known
+    {
+        "FoamFile", "momentumCoupling", "alphaMin", "continuityCorrection", "volumeFraction", "sampling", "smoothing"
+    };
+    for (const word& key : props.toc())
+    {
+        if (!known.found(key))
+        {
+            std::string expected;
+            for (label k = 1; k < known.size(); k++) expected += (k > 1 ? ", " : "") + known[k];
+            FatalIOErrorInFunction(props) << "unknown entry " << key << " (expected " << expected.c_str() << ")"
+                << exit(FatalIOError);
+        }
+    }
     const word coupling = props.lookupOrDefault<word>("momentumCoupling", "implicit");
     if (coupling != "implicit" && coupling != "explicit")
     {
@@ -133,6 +148,10 @@ Foam::demCoupling::demCoupling
     }
     implicit_ = coupling == "implicit";
     alphaMin_ = props.lookupOrDefault<scalar>("alphaMin", 0.05);
+    if (!(alphaMin_ > 0 && alphaMin_ < 1))
+    {
+        FatalIOErrorInFunction(props) << "alphaMin " << alphaMin_ << " must be in (0, 1)" << exit(FatalIOError);
+    }
     continuityCorrection_ = props.lookupOrDefault<Switch>("continuityCorrection", true);
     const word volumeFraction = props.lookupOrDefault<word>("volumeFraction", "divided");
     if (volumeFraction != "divided" && volumeFraction != "centred")
