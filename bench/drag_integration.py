@@ -56,21 +56,6 @@ run         ${n}
 """
 
 
-def rows_of(out):
-    rows, on = [], False
-    for line in out.splitlines():
-        w = line.split()
-        if w[:2] == ["Step", "Time"]:
-            on = True
-            continue
-        if on:
-            try:
-                rows.append([float(x) for x in w])
-            except ValueError:
-                on = False
-    return rows
-
-
 def scene(work, scheme, h, kind):
     tau = theory.response_time(D, RHO_P, MU)
     tau_r = theory.spin_response_time(D, RHO_P, MU)
@@ -88,7 +73,7 @@ def scene(work, scheme, h, kind):
         if "at least twice the shortest particle response time" in str(exc):
             return None
         raise
-    rows = rows_of(out)
+    rows = lammps.thermo_rows(out)
     m = theory.sphere_mass(D, RHO_P)
     if kind == "relaxation":
         err = max(abs(r[2] - (1.0 - math.exp(-r[1] / tau))) for r in rows[1:])

@@ -88,18 +88,6 @@ def outcome(work, text, v):
     return ("warns" if warns else "runs"), (warns[0] if warns else ""), out
 
 
-def rows_of(out):
-    rows = []
-    for line in out.split("Loop time")[0].splitlines():
-        w = line.split()
-        if w and w[0].isdigit():
-            try:
-                rows.append([float(x) for x in w])
-            except ValueError:
-                pass
-    return np.array(rows)
-
-
 def contact_scene(work, lam, Ad, resolved):
     g = pipe_case.Groups(St_e=1.0, lam=lam, Ad=Ad, phi=0.1)
     p = pipe_case.physical(g)
@@ -122,7 +110,7 @@ def contact_scene(work, lam, Ad, resolved):
     res, msg, out = outcome(work, text, v)
     if res == "stops":
         return res, msg, "", dt
-    r = rows_of(out)
+    r = np.array(lammps.thermo_rows(out))
     e = r[:, 1]
     finite = np.all(np.isfinite(r))
     rise = (np.max(e) - e[0]) / e[0]
@@ -144,7 +132,7 @@ def drag_scene(work, St_e, scheme):
     res, msg, out = outcome(work, text, v)
     if res == "stops":
         return res, msg, f"h = {p['dt_dem'] / p['tau_p']:.3g}"
-    r = rows_of(out)
+    r = np.array(lammps.thermo_rows(out))
     vmax = np.max(r[:, 4])
     ok = np.all(np.isfinite(r)) and vmax <= p["U"] * (1 + 1e-9)
     return res, msg, f"h = {p['dt_dem'] / p['tau_p']:.3g}, v_max/U = {vmax / p['U']:.4f}{'' if ok else ' (overshoot or NaN)'}"
@@ -164,7 +152,7 @@ def dense_scene(work):
     res, msg, out = outcome(work, text, v)
     if res == "stops":
         return res, msg, ""
-    r = rows_of(out)
+    r = np.array(lammps.thermo_rows(out))
     return res, msg, "finite" if np.all(np.isfinite(r)) else "NaN"
 
 
@@ -200,7 +188,7 @@ def wall_scene(work, lam, Ad):
     res, msg, out = outcome(work, text, v)
     if res == "stops":
         return res, msg, ""
-    r = rows_of(out)
+    r = np.array(lammps.thermo_rows(out))
     return res, msg, ("finite" if np.all(np.isfinite(r)) else "NaN") + f", {nsteps} steps of {dt:.2g} s"
 
 

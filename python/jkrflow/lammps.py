@@ -80,3 +80,19 @@ def loop_time(output):
     if not m:
         raise RuntimeError("lmp output has no 'Loop time' line")
     return float(m[-1][0]), int(m[-1][1])
+
+
+def thermo_rows(output, run=0):
+    """The numeric thermo rows of the run-th run of a LAMMPS output (0: the first), as lists of
+    floats: the lines after a thermo header that parse as numbers, up to its 'Loop time'."""
+    part = output.split("Loop time")[run] if run < output.count("Loop time") else output.split("Loop time")[-1]
+    rows = []
+    for line in part.splitlines():
+        w = line.split()
+        if not w or not w[0].lstrip("-").isdigit():
+            continue
+        try:
+            rows.append([float(x) for x in w])
+        except ValueError:
+            pass
+    return rows
