@@ -23,7 +23,7 @@ inline void check_atoms(LAMMPS_NS::LAMMPS *lmp, const char *who, int groupbit)
   const double *radius = atom->radius_flag ? atom->radius : nullptr, *rmass = atom->rmass_flag ? atom->rmass : nullptr;
   long bad = -1;
   int what = 0;
-  for (int i = 0; i < atom->nlocal && bad < 0; i++) {
+  for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     int w = 0;
     for (int c = 0; c < 3 && !w; c++) {
@@ -33,7 +33,7 @@ inline void check_atoms(LAMMPS_NS::LAMMPS *lmp, const char *who, int groupbit)
     }
     if (!w && radius && !(radius[i] > 0.0 && std::isfinite(radius[i]))) w = 4;
     if (!w && rmass && !(rmass[i] > 0.0 && std::isfinite(rmass[i]))) w = 5;
-    if (w) {
+    if (w && (bad < 0 || long(atom->tag[i]) < bad)) {
       bad = long(atom->tag[i]);
       what = w;
     }
@@ -60,11 +60,14 @@ inline void check_atoms(LAMMPS_NS::LAMMPS *lmp, const char *who, int groupbit)
 namespace jkrflow {
 
 // An empty group is most often a typo in a group command: a style given one does nothing, which
-// a run would not show. A warning, at each init (a group may fill later: inserted particles).
-inline void warn_if_empty(LAMMPS_NS::LAMMPS *lmp, const char *who, int igroup)
+// a run would not show. A warning, once per style (a group may fill later: inserted particles).
+inline void warn_if_empty(LAMMPS_NS::LAMMPS *lmp, const char *who, int igroup, bool &warned)
 {
+  if (warned) return;
   const LAMMPS_NS::bigint n = lmp->group->count(igroup);
-  if (n == 0 && lmp->comm->me == 0)
+  if (n > 0) return;
+  warned = true;
+  if (lmp->comm->me == 0)
     lmp->error->warning(FLERR, "{}: group {} holds no atoms: this style does nothing until it does", who,
                         lmp->group->names[igroup]);
 }

@@ -132,7 +132,7 @@ ComputeAgglomerate::~ComputeAgglomerate()
 
 void ComputeAgglomerate::init()
 {
-  jkrflow::warn_if_empty(lmp, "compute agglomerate", igroup);
+  jkrflow::warn_if_empty(lmp, "compute agglomerate", igroup, warned_empty);
   pair = dynamic_cast<PairJKRRolling *>(force->pair_match("jkr/rolling", 1));
   if (!pair) error->all(FLERR, "compute agglomerate requires pair_style jkr/rolling (its contacts define the agglomerates)");
   if (atom->map_style == Atom::MAP_NONE)

@@ -42,6 +42,7 @@ class ComputeAgglomerate : public Compute {
   const jkrflow::agglomerate::Radial &radial_sections() const { return radial; }
 
  private:
+  bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
   class PairJKRRolling *pair;
   std::vector<std::string> wall_ids;   // fix wall/jkr IDs; empty with 'auto': all of them
   std::vector<class FixWallJKR *> walls;

@@ -144,7 +144,7 @@ int FixCfdCouple::setmask() { return PRE_FORCE | END_OF_STEP; }
 
 void FixCfdCouple::init()
 {
-  jkrflow::warn_if_empty(lmp, "fix cfd/couple", igroup);
+  jkrflow::warn_if_empty(lmp, "fix cfd/couple", igroup, warned_empty);
   const int i = modify->find_fix(force_id);
   if (i < 0) error->all(FLERR, "fix cfd/couple: no fix with ID '{}' (force keyword)", force_id);
   fluid = dynamic_cast<FixFluidForce *>(modify->fix[i]);

@@ -47,6 +47,7 @@ class FixCfdCouple : public Fix {
   void shutdown();
 
  private:
+  bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
   std::string command;                 // solver executable and its arguments (split on blanks)
   std::vector<std::string> extra_args; // the 'args' keyword's words
   std::string case_dir;

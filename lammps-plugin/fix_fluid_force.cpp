@@ -213,7 +213,7 @@ int FixFluidForce::setmask() { return POST_FORCE; }
 
 void FixFluidForce::init()
 {
-  jkrflow::warn_if_empty(lmp, "fix fluid/force", igroup);
+  jkrflow::warn_if_empty(lmp, "fix fluid/force", igroup, warned_empty);
   if (!prescribed) {
     const int ifix = modify->find_fix(source_id);
     if (ifix < 0) error->all(FLERR, "fix fluid/force: fluid-sample fix {} does not exist", source_id);

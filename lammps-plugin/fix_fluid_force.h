@@ -60,6 +60,7 @@ class FixFluidForce : public Fix {
   enum { SRC_U = 0, SRC_W = 3, SRC_ALPHA = 6, SRC_COLS = 7 };
 
  private:
+  bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
   enum DragLaw { NONE, STOKES, SCHILLER_NAUMANN, BSO };
   double rho_f, mu, nu;
   int drag_law;

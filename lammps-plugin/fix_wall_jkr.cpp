@@ -116,7 +116,7 @@ int FixWallJKR::setmask() { return POST_FORCE; }
 
 void FixWallJKR::init()
 {
-  jkrflow::warn_if_empty(lmp, "fix wall/jkr", igroup);
+  jkrflow::warn_if_empty(lmp, "fix wall/jkr", igroup, warned_empty);
   auto *pair = dynamic_cast<PairJKRRolling *>(force->pair);
   if (!pair)
     error->all(FLERR, "fix wall/jkr requires pair_style jkr/rolling (it gives the particles' E and nu)");

@@ -44,6 +44,7 @@ class FixWallJKR : public Fix {
   int maxsize_restart() override;
 
  private:
+  bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
   enum { PLANE, CYLINDER };
   int wallstyle;
   int axis;                  // PLANE: normal direction; CYLINDER: axis direction (0, 1, 2)

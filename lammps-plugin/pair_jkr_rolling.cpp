@@ -295,8 +295,8 @@ void PairJKRRolling::check_initial_overlaps()
   const double *radius = atom->radius;
   const int *type = atom->type;
   int count = 0;
-  double worst = 0.0;
-  tagint wi = 0, wj = 0;
+  double worst = 0.0, deepest = 0.0;
+  tagint wi = 0, wj = 0, di = 0, dj = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
@@ -313,6 +313,12 @@ void PairJKRRolling::check_initial_overlaps()
       if (delta <= deq) continue;
       count++;
       const double depth = delta / (radius[i] + radius[j]);
+      const double inside = delta / std::min(radius[i], radius[j]);
+      if (inside > deepest) {
+        deepest = inside;
+        di = atom->tag[i];
+        dj = atom->tag[j];
+      }
       if (depth > worst) {
         worst = depth;
         wi = atom->tag[i];
@@ -326,12 +332,17 @@ void PairJKRRolling::check_initial_overlaps()
   MPI_Allreduce(&mine, &top, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   tagint ids[2] = {wi, wj};
   MPI_Bcast(ids, 2, MPI_LMP_TAGINT, top.rank, world);
-  // Beyond half of r_i + r_j (for equal spheres: a centre inside the other sphere) the contact
-  // laws, which assume an overlap far below the radius, describe nothing: positions, not physics.
-  if (top.v > 0.5)
-    error->all(FLERR, "pair jkr/rolling: atoms {} and {} start overlapping by {:.3g} of r_i + r_j (more than "
-               "half: Hertz and JKR hold for overlaps far below the radius); fix the initial positions "
-               "({} contacts start deeper than the equilibrium overlap)", ids[0], ids[1], top.v, total);
+  // Beyond the smaller radius (the smaller sphere's centre inside the other) the contact laws,
+  // which assume an overlap far below the radius, describe nothing: positions, not physics.
+  struct { double v; int rank; } deep_mine = {deepest, comm->me}, deep;
+  MPI_Allreduce(&deep_mine, &deep, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (deep.v > 1.0) {
+    tagint dids[2] = {di, dj};
+    MPI_Bcast(dids, 2, MPI_LMP_TAGINT, deep.rank, world);
+    error->all(FLERR, "pair jkr/rolling: atoms {} and {} start overlapping by {:.3g} of the smaller radius (its "
+               "centre inside the other sphere: Hertz and JKR hold for overlaps far below the radius); fix the "
+               "initial positions, or exclude pairs that are one body (neigh_modify exclude)", dids[0], dids[1], deep.v);
+  }
   if (total > 0 && comm->me == 0)
     error->warning(FLERR, "pair jkr/rolling: {} contacts start deeper than the equilibrium overlap; the deepest, "
                    "atoms {} and {}, overlaps by {:.3g} of r_i + r_j: they will push apart at the first steps",

@@ -36,8 +36,11 @@ namespace {
 volatile sig_atomic_t child_pid = 0;
 const int passed_on[] = {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2};
 
+volatile sig_atomic_t forwarded = 0;   // a signal this launcher passed on to the solver
+
 void forward(int sig)
 {
+  forwarded = sig;
   if (child_pid > 0) kill(pid_t(child_pid), sig);
 }
 
@@ -220,13 +223,15 @@ int main(int argc, char **argv)
   report.signal = WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : 0;
   report.lines.assign(last.begin(), last.end());
   write_report(dir, report);
+  // Also on the terminal, at once (the MPI runtime may end this process soon): when the DEM side
+  // is gone, nobody reads the report. Not for a signal passed on from the runtime's teardown.
+  if (report.signal != 0 && report.signal != forwarded)
+    std::fprintf(stderr, "jkrflow-launch: solver rank %d (pid %ld) was ended by signal %d (%s)\n", report.rank,
+                 report.pid, report.signal, strsignal(report.signal));
   // A failure: give the DEM side (polling every 0.1 s) time to read the report before the MPI
   // runtime, seeing this process end, tears the job down.
   if (report.status != 0) usleep(300000);
   if (report.signal != 0) {
-    // Also on the terminal: when the DEM side is gone (killed), nobody reads the report.
-    std::fprintf(stderr, "jkrflow-launch: solver rank %d (pid %ld) was ended by signal %d (%s)\n", report.rank,
-                 report.pid, report.signal, strsignal(report.signal));
     const struct rlimit no_core {0, 0};
     setrlimit(RLIMIT_CORE, &no_core);   // the solver's core file, if any, is the one to keep
     signal(report.signal, SIG_DFL);

@@ -148,8 +148,9 @@ def solver_pid(d, wait=60):
 
 
 EXPECTED = {
-    "kill_cfd": r"solver rank 0 \(pid \d+\) was ended by signal 9",
-    "stall_cfd": rf"within {TIMEOUT} s .*the peer process \d+ is stopped",
+    # LAMMPS's own error line (the launcher's report on stderr says the same without "ERROR")
+    "kill_cfd": r"ERROR[^\n]*solver rank 0 \(pid \d+\) was ended by signal 9",
+    "stall_cfd": rf"ERROR[^\n]*within {TIMEOUT} s [^\n]*the peer process \d+ is stopped",
     # kill_dem: nothing is left to name it. Open MPI's daemon, which loses its lifeline to LAMMPS,
     # SIGKILLs the solver within about a second, before the solver's own watch of the DEM
     # processes (every 0.1 s) reports: the check is that the solver is gone.
@@ -157,12 +158,37 @@ EXPECTED = {
 }
 
 
+def kill_all(d, proc=None):
+    """SIGKILL what is left of a trial: LAMMPS's process group, then every process working in d."""
+    if proc is not None:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except OSError:
+            pass
+    for pid, _ in trial_processes(d):
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+
+
 def trial(d, fault, delay):
     """One trial in the fresh folder d; returns a dict of the checks (True, False or None for n/a)
-    and notes."""
+    and notes. Whatever happens, nothing of it is left running."""
     d.mkdir(parents=True)
+    procs = []
+    try:
+        return _trial(d, fault, delay, procs)
+    finally:
+        for p in procs:
+            kill_all(d, p)
+        kill_all(d)
+
+
+def _trial(d, fault, delay, procs):
     scene.make_case(d, U=(0.05, 0.02, 0))
     proc = start(d)
+    procs.append(proc)
     res = {"fault": fault, "delay": delay}
     dat = d / "case" / "jkrflow.dat"
     deadline = time.time() + 120
@@ -210,11 +236,7 @@ def trial(d, fault, delay):
         time.sleep(0.1)
     left = trial_processes(d)
     res["no_orphans"] = not left
-    for pid, _ in left:   # clean up for the next trial
-        try:
-            os.kill(pid, signal.SIGKILL)
-        except OSError:
-            pass
+    kill_all(d)   # clean up for the next trial
     if left:
         res["note"] = res.get("note", "") + f" left: {left}"
     # The HDF5 file: every record whose thermo line was printed (the thermo lines read now).
@@ -236,6 +258,7 @@ def trial(d, fault, delay):
         last = files[-1]
         r = start(d, h5name="restarted.h5", restart=last.name,
                   nsteps=2 * EVERY, timeout=60, screen="restart_screen.txt")
+        procs.append(r)
         try:
             r.wait(timeout=120)
         except subprocess.TimeoutExpired:
@@ -245,8 +268,6 @@ def trial(d, fault, delay):
         res["restart_step"] = int(last.suffix[1:])
         if r.returncode != 0:
             res["note"] = res.get("note", "") + " restart: " + " | ".join(out.strip().splitlines()[-4:])
-        for pid, _ in trial_processes(d):
-            os.kill(pid, signal.SIGKILL)
     return res
 
 

@@ -97,7 +97,7 @@ CASES = [
     ("data-infinite-spin", "DATA", ("1 0 0 0 0 0 0", "1 0 0 0 1e400 0 0"),
      "pair jkr/rolling: atom 1 has a spin (omega) that is not finite", "error"),
     ("atoms-overlap-deeply", "SET_EXTRA", "set atom 2 x 3.3e-5",
-     "pair jkr/rolling: atoms 1 and 2 start overlapping by 0.7 of r_i + r_j", "error"),
+     "pair jkr/rolling: atoms 1 and 2 start overlapping by 1.4 of the smaller radius", "error"),
     ("atoms-overlap-warning", "SET_EXTRA", "set atom 2 x 3.9e-5", "contacts start deeper than the equilibrium overlap", "warning"),
     # fix wall/jkr
     ("wall-no-wall", "WALL", "fix wall all wall/jkr E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.01 hysteresis 0.5",
@@ -187,3 +187,13 @@ def test_the_base_input_runs_cleanly(tmp_path):
     # case's message is its own.
     out = lammps.run(input_for(None, "", tmp_path), tmp_path, {})
     assert "WARNING" not in out.replace("WARNING: Using 'neigh_modify every 1 delay 0 check yes' setting during minimization", "")
+
+
+def test_a_bad_atom_on_another_rank_is_named(tmp_path):
+    # Two ranks, the box cut in x: atom 2 (on rank 1) has an infinite velocity; every rank takes
+    # part in the check and the error names atom 2 (its rank's lowest bad ID).
+    text = input_for("DATA", ("2 0 0 0 0 0 0", "2 1e400 0 0 0 0 0"), tmp_path)
+    with pytest.raises(RuntimeError) as err:
+        lammps.run(text.replace("read_data   atoms.data", "processors  2 1 1\nread_data   atoms.data"), tmp_path, {},
+                   nprocs=2)
+    assert "pair jkr/rolling: atom 2 has a velocity that is not finite" in str(err.value)
