@@ -1,12 +1,12 @@
 #!/bin/bash
-# Parallel efficiency of the DEM alone on 2 ranks: the dilute anchor scene (20 000 spheres,
-# phi = 1e-2, the folder ANCHORS) with pair_style jkr/rolling, without and with fix fluid/force
+# Parallel efficiency of the DEM alone on 2 ranks: the dilute benchmark scene (20 000 spheres,
+# phi = 1e-2, bench/scenes/) with pair_style jkr/rolling, without and with fix fluid/force
 # (all terms, prescribed shear), on 1 and 2 MPI ranks, interleaved:
 #   bash bench/dem_ranks.sh [OUT]      (env: REPS=3 NSTEPS=2000)
 # Efficiency = T(1 rank) / (2 T(2 ranks)) of the whole loop, with the section split of the
 # 2-rank runs (Comm and the imbalance show there). Writes OUT/dem_ranks.md.
 set -euo pipefail
-source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
+source "$(dirname "$0")/scene_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 median() { sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}'; }
 section() { awk -v s="$1" '$1==s && $2=="|" {print (s=="Other" ? $4 : $5)}' "$2"; }

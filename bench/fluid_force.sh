@@ -1,6 +1,6 @@
 #!/bin/bash
-# Cost of fix fluid/force per particle-step on the dilute anchor scene (20 000 spheres, phi = 1e-2,
-# the folder ANCHORS), 1 rank, with pair_style jkr/rolling, beside the whole dry step of stock LAMMPS
+# Cost of fix fluid/force per particle-step on the dilute benchmark scene (20 000 spheres, phi = 1e-2,
+# bench/scenes/), 1 rank, with pair_style jkr/rolling, beside the whole dry step of stock LAMMPS
 # (granular jkr + rolling sds, no fluid) in the same run:
 #   bash bench/fluid_force.sh [OUT]      (env: REPS=3 NSTEPS=2000 TOLS="0 1e-3 1e-2" NTAU=1)
 # Variants (bench/fluid/): no fluid; BSO drag only; all terms (drag, shear and rotational lift,
@@ -12,7 +12,7 @@
 # profile over NTAU particle response times): fluid force, velocity, spin and position at the end.
 # Writes OUT/fluid_force.md.
 set -euo pipefail
-source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
+source "$(dirname "$0")/scene_setup.sh" "${1:-}" "$(dirname "$0")/fluid"
 TOLS=${TOLS:-0 1e-3 1e-2}; NTAU=${NTAU:-1}
 
 median() { sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}'; }

@@ -1,15 +1,15 @@
 #!/bin/bash
-# pair_style jkr/rolling against stock LAMMPS GRANULAR on the DEM anchor scenes of
-# the folder ANCHORS (same particles, same materials), 1 MPI rank:
-#   bash bench/contact_anchors.sh [OUT]      (env: REPS=3 NSTEPS=2000 SC_NSTEPS=1000)
-# Runs the anchors' in.lammps with their pair files (stock jkr + mindlin + rolling sds, stock
-# jkr, stock hertz) and with jkrflow's (bench/anchors/), and tabulates the Pair time per
-# contact-step (median over REPS) and the ratios to stock. Writes OUT/contact_anchors.md.
+# pair_style jkr/rolling against stock LAMMPS GRANULAR on the DEM benchmark scenes of
+# bench/scenes/ (same particles, same materials, in the same run), 1 MPI rank:
+#   bash bench/contact_cost.sh [OUT]      (env: REPS=3 NSTEPS=2000 SC_NSTEPS=1000)
+# Runs bench/scenes/in.lammps with the stock pair files (jkr + mindlin + rolling sds, jkr,
+# hertz) and with jkrflow's, and tabulates the Pair time per
+# contact-step (median over REPS) and the ratios to stock. Writes OUT/contact_cost.md.
 set -euo pipefail
-source "$(dirname "$0")/anchor_setup.sh" "${1:-}" "$(dirname "$0")/anchors"
+source "$(dirname "$0")/scene_setup.sh" "${1:-}" "$(dirname "$0")/scenes"
 SC_NSTEPS=${SC_NSTEPS:-1000}
 PY=/usr/bin/python3
-$PY "$ANCHORS/gen_scene.py" --layout sc --sc-spacing 0.99 --vrms 0.05 -o "$WORK/sc099.data" >/dev/null
+$PY "$SCENES/make_scene.py" sc099 -o "$WORK/sc099.data" >/dev/null
 
 run_case() {  # scene pair nsteps -> prints "pair_seconds contacts"
   local scene=$1 pair=$2 ns=$3 times=()
@@ -19,8 +19,8 @@ run_case() {  # scene pair nsteps -> prints "pair_seconds contacts"
       -log "$WORK/log.$scene.$pair.$r" -screen none
     times+=("$(awk '/^Pair  /{print $3}' "$WORK/log.$scene.$pair.$r")")
   done
-  # contacts: mean geometric contact count (r < r_i + r_j, the anchors' definition) over the run,
-  # from one untimed diagnostic run (the anchors' diag1.lmp)
+  # contacts: mean geometric contact count (r < r_i + r_j) over the run,
+  # from one untimed diagnostic run (in.lammps with diag 1)
   "$LMP" -nocite -in "$WORK/inputs/in.lammps" -var data "$WORK/$scene.data" -var pair "$pair" \
     -var binsize 0.0 -var nsteps "$ns" -var diag 1 -var dir "$WORK/inputs" -var plugin "$PLUGIN" \
     -log "$WORK/diag.$scene.$pair" -screen none
@@ -48,11 +48,11 @@ PY
 }
 
 {
-  echo "# pair_style jkr/rolling vs stock GRANULAR on the anchor scenes ($(date -I), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), 1 rank, median of $REPS)"
+  echo "# pair_style jkr/rolling vs stock GRANULAR on the benchmark scenes ($(date -I), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), 1 rank, median of $REPS)"
   echo
   echo "| scene | pair | steps | Pair [s] | contacts | ns per contact-step | vs stock jkr+rolling |"
   echo "|---|---|---|---|---|---|---|"
-} > "$OUT/contact_anchors.md"
+} > "$OUT/contact_cost.md"
 for scene in sc099 phi1e-2; do
   ns=$NSTEPS; [ "$scene" = sc099 ] && ns=$SC_NSTEPS
   ref=""
@@ -62,7 +62,7 @@ for scene in sc099 phi1e-2; do
     per=$($PY -c "print(f'{$t/($c*$ns)*1e9:.1f}')")
     [ "$pair" = jkr_roll ] && ref=$per
     ratio=$($PY -c "print(f'{$per/$ref:.2f}')")
-    echo "| $scene | $pair | $ns | $t | $c | $per | $ratio |" | tee -a "$OUT/contact_anchors.md"
+    echo "| $scene | $pair | $ns | $t | $c | $per | $ratio |" | tee -a "$OUT/contact_cost.md"
   done
 done
-echo "wrote $OUT/contact_anchors.md"
+echo "wrote $OUT/contact_cost.md"
