@@ -15,18 +15,19 @@
 #include "compute_agglomerate.h"
 
 #include "atom_checks.h"
+#include "contact_graph.h"
 #include "errors.h"
-#include "fix_wall_jkr.h"
 #include "lammps_compat.h"
-#include "pair_jkr_rolling.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair.h"
 #include "update.h"
 
 #include <algorithm>
@@ -133,19 +134,21 @@ ComputeAgglomerate::~ComputeAgglomerate()
 void ComputeAgglomerate::init()
 {
   jkrflow::warn_if_empty(lmp, "compute agglomerate", igroup, warned_empty);
-  pair = dynamic_cast<PairJKRRolling *>(force->pair_match("jkr/rolling", 1));
+  int dim = 0;
+  pair = force->pair ? static_cast<jkrflow::ContactGraph *>(force->pair->extract("jkrflow_contacts", dim)) : nullptr;
   if (!pair) error->all(FLERR, "compute agglomerate requires pair_style jkr/rolling (its contacts define the agglomerates)");
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "compute agglomerate requires an atom map (atom_modify map array or yes)");
   walls.clear();
   if (walls_auto) {
     for (int i = 0; i < modify->nfix; i++)
-      if (auto *w = dynamic_cast<FixWallJKR *>(modify->fix[i])) walls.push_back(w);
+      if (auto *w = static_cast<jkrflow::WallTouches *>(modify->fix[i]->extract("jkrflow_wall_touches", dim)))
+        walls.push_back(w);
   } else {
     for (const auto &id : wall_ids) {
       const int i = modify->find_fix(id);
       if (i < 0) error->all(FLERR, "compute agglomerate: no fix with ID '{}' (wall keyword)", id);
-      auto *w = dynamic_cast<FixWallJKR *>(modify->fix[i]);
+      auto *w = static_cast<jkrflow::WallTouches *>(modify->fix[i]->extract("jkrflow_wall_touches", dim));
       if (!w) error->all(FLERR, "compute agglomerate: fix '{}' is a {}, not a wall/jkr (wall keyword)", id, modify->fix[i]->style);
       walls.push_back(w);
     }

@@ -5,6 +5,7 @@
 ------------------------------------------------------------------------- */
 #pragma once
 
+#include "contact_graph.h"
 #include "models/agglomerate_stats.h"
 #include "union_find.h"
 
@@ -43,9 +44,9 @@ class ComputeAgglomerate : public Compute {
 
  private:
   bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
-  class PairJKRRolling *pair;
+  jkrflow::ContactGraph *pair;          // the pair style's live contacts (contact_graph.h)
   std::vector<std::string> wall_ids;   // fix wall/jkr IDs; empty with 'auto': all of them
-  std::vector<class FixWallJKR *> walls;
+  std::vector<jkrflow::WallTouches *> walls;
   bool walls_auto;
 
   bool radial_on, by_volume;

@@ -37,7 +37,6 @@ using namespace FixConst;
 namespace cpl = jkrflow::coupler;
 
 namespace {
-enum { SU = 0, SW = 3, SALPHA = 6, NS = 7 };   // per-atom sample: u_f, omega_f, alpha_f
 
 // Live couplers: an MPI_COMM_SELF attribute's delete callback (run first thing in MPI_Finalize)
 // stops them when LAMMPS ends on an error before the fix's destructor: the solver then ends too
@@ -118,13 +117,13 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
   if (!atom->sphere_flag) error->all(FLERR, "fix cfd/couple requires atom_style sphere");
 
   peratom_flag = 1;
-  size_peratom_cols = NS;
+  size_peratom_cols = cpl::sample_columns;
   peratom_freq = 1;
   vector_flag = 1;
   size_vector = 4;
   extvector = 0;
   create_attribute = 1;   // atoms created between exchanges: no fluid force until sampled
-  maxexchange = NS + 1;   // per-atom values in pack_exchange
+  maxexchange = cpl::sample_columns + 1;   // per-atom values in pack_exchange
   restart_global = 1;     // the coupled state a restart file belongs to
   FixCfdCouple::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -361,10 +360,10 @@ void FixCfdCouple::pre_force(int)
   for (int i = 0; i < atom->nlocal; i++) {
     if (!unsampled[i]) continue;
     for (int c = 0; c < 3; c++) {
-      array_atom[i][SU + c] = atom->v[i][c];
-      array_atom[i][SW + c] = 2.0 * atom->omega[i][c];
+      array_atom[i][cpl::col_u + c] = atom->v[i][c];
+      array_atom[i][cpl::col_omega + c] = 2.0 * atom->omega[i][c];
     }
-    array_atom[i][SALPHA] = 1.0;
+    array_atom[i][cpl::col_alpha] = 1.0;
   }
 }
 
@@ -464,10 +463,10 @@ void FixCfdCouple::exchange(bool advance)
                          "(no CFD rank holds it) at step {}", atom->tag[i], x[i][0], x[i][1], x[i][2],
                          update->ntimestep);
     for (int c = 0; c < 3; c++) {
-      array_atom[i][SU + c] = s[cpl::s_ux + c];
-      array_atom[i][SW + c] = s[cpl::s_wx + c];
+      array_atom[i][cpl::col_u + c] = s[cpl::s_ux + c];
+      array_atom[i][cpl::col_omega + c] = s[cpl::s_wx + c];
     }
-    array_atom[i][SALPHA] = s[cpl::s_alpha];
+    array_atom[i][cpl::col_alpha] = s[cpl::s_alpha];
     unsampled[i] = 0;
   }
   any_unsampled = false;
@@ -487,43 +486,43 @@ double FixCfdCouple::compute_vector(int n)
   return t.pack + t.unpack - base_pack;
 }
 
-double FixCfdCouple::memory_usage() { return double(atom->nmax) * (NS * sizeof(double) + 1); }
+double FixCfdCouple::memory_usage() { return double(atom->nmax) * (cpl::sample_columns * sizeof(double) + 1); }
 
 void FixCfdCouple::grow_arrays(int nmax)
 {
-  memory->grow(array_atom, nmax, NS, "cfd/couple:sample");
+  memory->grow(array_atom, nmax, cpl::sample_columns, "cfd/couple:sample");
   unsampled.resize(nmax, 0);
 }
 
 void FixCfdCouple::copy_arrays(int i, int j, int)
 {
-  std::memcpy(array_atom[j], array_atom[i], sizeof(double) * NS);
+  std::memcpy(array_atom[j], array_atom[i], sizeof(double) * cpl::sample_columns);
   unsampled[j] = unsampled[i];
 }
 
 void FixCfdCouple::set_arrays(int i)
 {
-  for (int m = 0; m < NS; m++) array_atom[i][m] = 0.0;
+  for (int m = 0; m < cpl::sample_columns; m++) array_atom[i][m] = 0.0;
   for (int c = 0; c < 3; c++) {
-    array_atom[i][SU + c] = atom->v[i][c];
-    array_atom[i][SW + c] = 2.0 * atom->omega[i][c];
+    array_atom[i][cpl::col_u + c] = atom->v[i][c];
+    array_atom[i][cpl::col_omega + c] = 2.0 * atom->omega[i][c];
   }
-  array_atom[i][SALPHA] = 1.0;
+  array_atom[i][cpl::col_alpha] = 1.0;
   unsampled[i] = 1;
   any_unsampled = true;
 }
 
 int FixCfdCouple::pack_exchange(int i, double *buf)
 {
-  for (int m = 0; m < NS; m++) buf[m] = array_atom[i][m];
-  buf[NS] = unsampled[i];
-  return NS + 1;
+  for (int m = 0; m < cpl::sample_columns; m++) buf[m] = array_atom[i][m];
+  buf[cpl::sample_columns] = unsampled[i];
+  return cpl::sample_columns + 1;
 }
 
 int FixCfdCouple::unpack_exchange(int nlocal, double *buf)
 {
-  for (int m = 0; m < NS; m++) array_atom[nlocal][m] = buf[m];
-  unsampled[nlocal] = buf[NS] != 0.0;
+  for (int m = 0; m < cpl::sample_columns; m++) array_atom[nlocal][m] = buf[m];
+  unsampled[nlocal] = buf[cpl::sample_columns] != 0.0;
   any_unsampled = any_unsampled || unsampled[nlocal];
-  return NS + 1;
+  return cpl::sample_columns + 1;
 }

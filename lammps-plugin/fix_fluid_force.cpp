@@ -38,10 +38,13 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+namespace cpl = jkrflow::coupler;
 using namespace FixConst;
 namespace drag = jkrflow::drag;
 namespace lift = jkrflow::lift;
 namespace field = jkrflow::field;
+namespace fluid = jkrflow::fluid;
+using fluid::Drag;
 
 // A particle's BSO coefficients before its first sample: phi is NaN, which equals no sample's phi,
 // so the first one computes them (and checks its alpha_f) whatever its value.
@@ -61,9 +64,9 @@ static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 }
 
 FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(BSO), lift_shear(true), lift_rotation(true),
+    Fix(lmp, narg, arg), rho_f(-1.0), mu(-1.0), nu(0.0), drag_law(Drag::bso), lift_shear(true), lift_rotation(true),
     fluid_torque(true), prescribed(true), alpha_prescribed(1.0), source_id(nullptr), source(nullptr),
-    dt_fraction(0.1), integration(jkrflow::drag::Integration::explicit_verlet), buoyancy(false), fsum(nullptr), restored(false), computed(false), bso_cache(nullptr), lift_cache(nullptr), coeff_tol(1e-2), keep_restored_coefficients(false), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
+    dt_fraction(0.1), integration(jkrflow::drag::Integration::explicit_verlet), buoyancy(false), fsum(nullptr), restored(false), computed(false), kept(nullptr), coeff_tol(1e-2), keep_restored_coefficients(false), nrefresh(0.0), nlift(0.0), nsum(0), warned_re(false), first_step(true), in_setup(false),
     re_max_local(0.0), warned_order(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -82,11 +85,8 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
     else if (strcmp(key, "drag") == 0) {
       need(iarg, 1);
       const char *v = arg[iarg + 1];
-      if (strcmp(v, "bso") == 0) drag_law = BSO;
-      else if (strcmp(v, "schiller_naumann") == 0) drag_law = SCHILLER_NAUMANN;
-      else if (strcmp(v, "stokes") == 0) drag_law = STOKES;
-      else if (strcmp(v, "none") == 0) drag_law = NONE;
-      else error->all(FLERR, "fix fluid/force: unknown drag law {} (expected bso, schiller_naumann, stokes, none)", v);
+      if (const fluid::DragLaw *law = fluid::find_drag_law(v)) drag_law = law->kind;
+      else error->all(FLERR, "fix fluid/force: unknown drag law {} (expected {})", v, fluid::drag_law_names());
       iarg += 2;
     } else if (strcmp(key, "lift_shear") == 0) { need(iarg, 1); lift_shear = yes_no(lmp, key, arg[iarg + 1]); iarg += 2; }
     else if (strcmp(key, "lift_rotation") == 0) { need(iarg, 1); lift_rotation = yes_no(lmp, key, arg[iarg + 1]); iarg += 2; }
@@ -191,8 +191,8 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-    bso_cache[i] = no_bso_coefficients();
-    lift_cache[i] = jkrflow::lift::Coefficients();
+    kept[i].bso = no_bso_coefficients();
+    kept[i].lift = jkrflow::lift::Coefficients();
   }
 }
 
@@ -203,8 +203,7 @@ FixFluidForce::~FixFluidForce()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(array_atom);
   memory->destroy(fsum);
-  memory->destroy(bso_cache);
-  memory->destroy(lift_cache);
+  memory->destroy(kept);
   delete[] source_id;
   delete[] extlist;
 }
@@ -218,9 +217,9 @@ void FixFluidForce::init()
     const int ifix = modify->find_fix(source_id);
     if (ifix < 0) error->all(FLERR, "fix fluid/force: fluid-sample fix {} does not exist", source_id);
     source = modify->fix[ifix];
-    if (!source->peratom_flag || source->size_peratom_cols < SRC_COLS)
+    if (!source->peratom_flag || source->size_peratom_cols < cpl::sample_columns)
       error->all(FLERR, "fix fluid/force: fix {} must have a per-atom array of at least {} columns "
-                 "(u_f, omega_f, alpha_f)", source_id, (int) SRC_COLS);
+                 "(u_f, omega_f, alpha_f)", source_id, (int) cpl::sample_columns);
   }
   if (integration == drag::Integration::exponential) check_force_order();
   if (prescribed && field.kind == field::Kind::turbulent_pipe && comm->me == 0) {
@@ -246,14 +245,14 @@ void FixFluidForce::check_time_step()
 {
   const double *radius = atom->radius, *rmass = atom->rmass;
   double tmin = HUGE_VAL;
-  double factor = 1.0;   // drag relative to Stokes at zero slip
-  if (drag_law == BSO) factor = prescribed ? alpha_prescribed * alpha_prescribed * bso_prescribed.L0 : 1.0;
+  // drag relative to Stokes at zero slip (fluid_force.h's table); a coupled sample: at alpha_f = 1
+  const double factor = fluid::drag_law(drag_law).zero_slip_factor(prescribed ? alpha_prescribed : 1.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double d = 2.0 * radius[i];
     const double rho_p = rmass[i] / (jkrflow::lift::pi / 6.0 * d * d * d);
     double t = HUGE_VAL;
-    if (drag_law != NONE) t = rho_p * d * d / (18.0 * mu * factor);
+    if (factor > 0.0) t = rho_p * d * d / (18.0 * mu * factor);
     if (fluid_torque) t = MIN(t, rho_p * d * d / (60.0 * mu));
     tmin = MIN(tmin, t);
   }
@@ -314,10 +313,10 @@ void FixFluidForce::post_force(int)
 {
   computed = true;
   switch (drag_law) {
-    case NONE: eval_drag<NONE>(); break;
-    case STOKES: eval_drag<STOKES>(); break;
-    case SCHILLER_NAUMANN: eval_drag<SCHILLER_NAUMANN>(); break;
-    default: eval_drag<BSO>(); break;
+    case Drag::none: eval_drag<Drag::none>(); break;
+    case Drag::stokes: eval_drag<Drag::stokes>(); break;
+    case Drag::schiller_naumann: eval_drag<Drag::schiller_naumann>(); break;
+    default: eval_drag<Drag::bso>(); break;
   }
   if (integration == drag::Integration::exponential) relax_exponential();
   if (!in_setup) nsum++;
@@ -342,20 +341,20 @@ void FixFluidForce::post_force(int)
 // the branches that do not vary within a step are resolved at compile time, so the loop body a
 // coupled run executes holds only its own work (fewer instructions and spills, more iterations in
 // flight).
-template <int DRAG, bool SRC, bool LIFT> void FixFluidForce::eval_in()
+template <Drag DRAG, bool SRC, bool LIFT> void FixFluidForce::eval_in()
 {
   if (in_setup) eval<DRAG, SRC, LIFT, false>();
   else eval<DRAG, SRC, LIFT, true>();
 }
 
-template <int DRAG> void FixFluidForce::eval_drag()
+template <Drag DRAG> void FixFluidForce::eval_drag()
 {
   const bool any_lift = uses_vorticity();   // every lift and torque term reads omega_f
   if (prescribed) any_lift ? eval_in<DRAG, false, true>() : eval_in<DRAG, false, false>();
   else any_lift ? eval_in<DRAG, true, true>() : eval_in<DRAG, true, false>();
 }
 
-template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
+template <Drag DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius;
@@ -363,17 +362,22 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
   const int nlocal = atom->nlocal;
   double **src = SRC ? source->array_atom : nullptr;
   double **out = array_atom, **sum = fsum;
-  const double three_pi_mu = 3.0 * jkrflow::lift::pi * mu;
-  double tot[3] = {0.0, 0.0, 0.0}, ttot = 0.0, re2max = 0.0;
+  double tot[3] = {0.0, 0.0, 0.0}, ttot = 0.0, re_max = 0.0;
   // Members in locals: the stores into f[][] could alias them, which would make the compiler reload
   // them every iteration.
-  const bool do_shear = lift_shear, do_rotation = lift_rotation, do_torque = fluid_torque, do_buoyancy = buoyancy;
-  const double rho = rho_f, mu_f = mu, nu_f = nu, tol = coeff_tol, alpha_p = alpha_prescribed;
-  const double re_factor = rho_f / (2.0 * mu);   // Re = rho alpha |w| d/(2 mu)
-  const double g[3] = {gravity[0], gravity[1], gravity[2]};
-  lift::Coefficients *const cache = lift_cache;
-  drag::BSO *const bso_c = bso_cache;
+  fluid::Fluid fl;
+  fl.set(rho_f, mu);
+  fl.shear = lift_shear;
+  fl.rotation = lift_rotation;
+  fl.torque = fluid_torque;
+  fl.coeff_tol = coeff_tol;
+  fl.buoyancy = buoyancy;
+  for (int c = 0; c < 3; c++) fl.g[c] = gravity[c];
+  const double alpha_p = alpha_prescribed;
+  fluid::Kept *const kp = kept;
+  // A prescribed field has one alpha_f, so one set of BSO coefficients for every particle.
   const drag::BSO bso_p = bso_prescribed;
+  const drag::BSO *const bso_fixed = SRC ? nullptr : &bso_p;
   const int groupbit_ = groupbit;
   long refreshed = 0, lifted = 0;
   // A step adds its force to the interval sums. setup() of a fresh interval (open 1): the half of
@@ -385,76 +389,24 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit_)) continue;
-    double u[3], om[3], alpha;
+    fluid::Result r;
+    double F[3], T[3], u[3], om[3];
+    fluid::Sample smp;
     if (SRC) {
       const double *s = src[i];
-      for (int c = 0; c < 3; c++) {
-        u[c] = s[SRC_U + c];
-        om[c] = s[SRC_W + c];
-      }
-      alpha = s[SRC_ALPHA];
-      // BSO checks alpha when its coefficients change; the other laws do not use it.
-      if (DRAG != BSO && !(alpha > 0.0 && alpha <= 1.0)) bad_alpha(i, alpha);
+      smp = {s + cpl::col_u, s + cpl::col_omega, s[cpl::col_alpha]};
+      if (!(smp.alpha > 0.0 && smp.alpha <= 1.0)) bad_alpha(i, smp.alpha);
     } else {
       field::sample(field, x[i], u, om);
-      alpha = alpha_p;
+      smp = {u, om, alpha_p};
     }
-    const double d = 2.0 * radius[i];
-    const double w[3] = {u[0] - v[i][0], u[1] - v[i][1], u[2] - v[i][2]};
-    double F[3] = {0.0, 0.0, 0.0}, T[3] = {0.0, 0.0, 0.0};
-    const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    if (LIFT) re2max = std::max(re2max, w2 * d * d);   // the largest (Re_p nu)^2 of the step
-
-    double k = 0.0;   // F_d = k (u - v)
-    if (DRAG != NONE) {
-      k = three_pi_mu * d;
-      if (DRAG == BSO) {
-        const double Re = re_factor * alpha * std::sqrt(w2) * d;
-        double Fb;
-        if (!SRC) {
-          Fb = drag::bso(bso_p, Re);
-        } else {
-          // The coefficients depend on phi only, which the source changes once per coupling
-          // interval: recompute them (exp, log, pow) only when it has.
-          drag::BSO &c = bso_c[i];
-          const double phi = 1.0 - alpha;
-          if (c.phi != phi) {
-            if (!(alpha > 0.0 && alpha <= 1.0)) bad_alpha(i, alpha);
-            c = drag::bso_coefficients(phi);
-          }
-          Fb = drag::bso(c, Re);
-        }
-        k *= alpha * alpha * Fb;
-      } else if (DRAG == SCHILLER_NAUMANN) {
-        k *= drag::schiller_naumann(d * std::sqrt(w2) / nu_f);
-      }
-      for (int c = 0; c < 3; c++) F[c] = k * w[c];
-    }
+    fluid::force<DRAG, LIFT>(fl, smp, 2.0 * radius[i], v[i], omega[i], bso_fixed, kp[i], F, T, r);
     if (LIFT) {
-      const double Om[3] = {0.5 * om[0] - omega[i][0], 0.5 * om[1] - omega[i][1], 0.5 * om[2] - omega[i][2]};
-      // The coefficients of the fits (exp, log, sqrt) are recomputed only when what they depend on
-      // has left the window of coeff_tol around the values they were computed at (models/lift.h).
-      // (Both squares are tested whatever the terms: a magnitude no kept term uses has an infinite window.)
-      const double om2 = om[0] * om[0] + om[1] * om[1] + om[2] * om[2];
-      const double Om2 = Om[0] * Om[0] + Om[1] * Om[1] + Om[2] * Om[2];
-      lift::Coefficients &lc = cache[i];
-      if (!lift::holds(lc, w2, om2, Om2, d, nu_f)) {
-        lc = lift::coefficients(w2, om2, Om2, d, rho, mu_f, nu_f, tol, do_shear, do_rotation, do_torque);
-        refreshed++;
-      }
-      const double cs = lc.shear, cr = lc.rotation, ct = lc.torque;
-      // c_s (w x omega_f) + c_r (Omega x w) as one cross product: w x (c_s omega_f - c_r Omega).
-      const double q[3] = {cs * om[0] - cr * Om[0], cs * om[1] - cr * Om[1], cs * om[2] - cr * Om[2]};
-      F[0] += w[1] * q[2] - w[2] * q[1];
-      F[1] += w[2] * q[0] - w[0] * q[2];
-      F[2] += w[0] * q[1] - w[1] * q[0];
-      for (int c = 0; c < 3; c++) T[c] = ct * Om[c];
+      re_max = std::max(re_max, r.Re_p);
+      refreshed += r.refreshed;
       lifted++;
     }
-    if (do_buoyancy) {
-      const double m_f = rho * lift::pi / 6.0 * d * d * d;   // displaced fluid
-      for (int c = 0; c < 3; c++) F[c] -= m_f * g[c];
-    }
+    const double k = r.k;
 
     double *o = out[i], *sm = sum[i];
     for (int c = 0; c < 3; c++) {
@@ -490,7 +442,7 @@ template <int DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
   for (int c = 0; c < 3; c++) total[c] = tot[c];
   nrefresh += refreshed;
   nlift += lifted;
-  if (LIFT) re_max_local = MAX(re_max_local, std::sqrt(re2max) / nu);
+  if (LIFT) re_max_local = MAX(re_max_local, re_max);
 }
 
 // How this force enters the interval sums: a step adds it (open 2); setup() of a fresh interval
@@ -534,7 +486,7 @@ void FixFluidForce::relax_exponential()
     if (spin) {
       const double r = radius[i];
       const double inertia = 0.4 * rmass[i] * r * r;   // a solid sphere, as fix nve/sphere
-      const double phi_r = drag::relaxation_factor(dt * lift_cache[i].torque / inertia);
+      const double phi_r = drag::relaxation_factor(dt * kept[i].lift.torque / inertia);
       for (int c = 0; c < 3; c++) {
         const double T = o[TQ + c], all = torque[i][c];
         torque[i][c] = phi_r * all;
@@ -581,7 +533,7 @@ void FixFluidForce::report_non_finite()
     if (prescribed) {
       field::sample(field, atom->x[i], u, om);
     } else {
-      for (int c = 0; c < 3; c++) u[c] = source->array_atom[i][SRC_U + c];
+      for (int c = 0; c < 3; c++) u[c] = source->array_atom[i][cpl::col_u + c];
     }
     const double *vi = atom->v[i];
     jkrflow::error_one(lmp, FLERR, "fix fluid/force: non-finite fluid force or torque on atom {} at step {} (slip {} {} {})",
@@ -624,31 +576,29 @@ double FixFluidForce::compute_vector(int n)
 
 double FixFluidForce::memory_usage()
 {
-  return (double) atom->nmax * ((NCOLS + NSUM) * sizeof(double) + sizeof(drag::BSO) + sizeof(lift::Coefficients));
+  return (double) atom->nmax * ((NCOLS + NSUM) * sizeof(double) + sizeof(fluid::Kept));
 }
 
 void FixFluidForce::grow_arrays(int nmax)
 {
   memory->grow(array_atom, nmax, NCOLS, "fluid/force:array_atom");
   memory->grow(fsum, nmax, NSUM, "fluid/force:fsum");
-  memory->grow(bso_cache, nmax, "fluid/force:bso_cache");
-  memory->grow(lift_cache, nmax, "fluid/force:lift_cache");
+  memory->grow(kept, nmax, "fluid/force:kept");
 }
 
 void FixFluidForce::copy_arrays(int i, int j, int)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[j][m] = array_atom[i][m];
   for (int m = 0; m < NSUM; m++) fsum[j][m] = fsum[i][m];
-  bso_cache[j] = bso_cache[i];
-  lift_cache[j] = lift_cache[i];
+  kept[j] = kept[i];
 }
 
 void FixFluidForce::set_arrays(int i)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-  bso_cache[i] = no_bso_coefficients();
-  lift_cache[i] = lift::Coefficients();
+  kept[i].bso = no_bso_coefficients();
+  kept[i].lift = lift::Coefficients();
 }
 
 // The kept coefficients travel with their atom (exchange, restart), so that a run gives the same
@@ -657,7 +607,7 @@ void FixFluidForce::pack_cache(int i, double *buf) const
 {
   static_assert(sizeof(lift::Coefficients) == NCACHE * sizeof(double),
                 "pack_cache/unpack_cache list every member of lift::Coefficients");
-  const lift::Coefficients &c = lift_cache[i];
+  const lift::Coefficients &c = kept[i].lift;
   const double v[NCACHE] = {c.d,   c.w2_lo,     c.w2_hi, c.om2_lo,   c.om2_hi,   c.Om2_lo,
                             c.Om2_hi, c.low, c.near_jump, c.shear, c.rotation, c.torque};
   for (int m = 0; m < NCACHE; m++) buf[m] = v[m];
@@ -665,7 +615,7 @@ void FixFluidForce::pack_cache(int i, double *buf) const
 
 void FixFluidForce::unpack_cache(int i, const double *buf)
 {
-  lift::Coefficients &c = lift_cache[i];
+  lift::Coefficients &c = kept[i].lift;
   double *v[NCACHE] = {&c.d,      &c.w2_lo, &c.w2_hi,      &c.om2_lo, &c.om2_hi,   &c.Om2_lo,
                        &c.Om2_hi, &c.low,   &c.near_jump, &c.shear,  &c.rotation, &c.torque};
   for (int m = 0; m < NCACHE; m++) *v[m] = buf[m];
@@ -684,7 +634,7 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
   for (int m = 0; m < NSUM; m++) fsum[nlocal][m] = buf[NCOLS + m];
-  bso_cache[nlocal] = no_bso_coefficients();   // recomputed on first use
+  kept[nlocal].bso = no_bso_coefficients();   // recomputed on first use
   unpack_cache(nlocal, buf + NCOLS + NSUM);
   return NCOLS + NSUM + NCACHE;
 }
@@ -766,7 +716,7 @@ void FixFluidForce::unpack_restart(int nlocal, int nth)
     error->one(FLERR, "fix fluid/force: the restart file holds {} values per atom for this fix, expected {} "
                "(this version), {} or {} (earlier ones)", nvalues, (int) NRESTART, (int) NRESTART_V2, (int) NRESTART_OLD);
   if (nvalues == NRESTART && keep_restored_coefficients) unpack_cache(nlocal, b + 7 + NSUM);
-  else lift_cache[nlocal] = lift::Coefficients();
+  else kept[nlocal].lift = lift::Coefficients();
 }
 
 int FixFluidForce::size_restart(int) { return NRESTART + 1; }

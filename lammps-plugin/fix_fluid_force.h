@@ -5,10 +5,10 @@
 ------------------------------------------------------------------------- */
 #pragma once
 
-#include "models/drag.h"
+#include "jkrflow/coupler/layout.h"
 #include "models/drag_integration.h"
 #include "models/fluid_field.h"
-#include "models/lift.h"
+#include "models/fluid_force.h"
 
 #include "fix.h"
 
@@ -56,14 +56,11 @@ class FixFluidForce : public Fix {
   // over the coupling interval, 7-9 fluid torque, 10 drag coefficient k (F_drag = k (u_f - v)),
   // 11 its average over the coupling interval (the implicit momentum source's coefficient).
   enum { FX = 0, AVG = 3, TQ = 6, K = 9, KAVG = 10, NCOLS = 11 };
-  // Columns of a fluid-sample source fix's per-atom array: u_f (3), omega_f (3), alpha_f.
-  enum { SRC_U = 0, SRC_W = 3, SRC_ALPHA = 6, SRC_COLS = 7 };
 
  private:
   bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
-  enum DragLaw { NONE, STOKES, SCHILLER_NAUMANN, BSO };
   double rho_f, mu, nu;
-  int drag_law;
+  jkrflow::fluid::Drag drag_law;
   bool lift_shear, lift_rotation, fluid_torque;
   bool prescribed;                 // a field of models/fluid_field.h, else a source fix
   jkrflow::field::Field field;
@@ -84,8 +81,9 @@ class FixFluidForce : public Fix {
   static constexpr int NRESTART_OLD = 3 + 3 + 1 + NSUM;        // files written before the coefficients were kept
   bool restored;                   // read from a restart file: the first setup reuses the stored force
   bool computed;                   // a force has been computed (what a restart file stores is valid)
-  jkrflow::drag::BSO *bso_cache;   // per atom, source fix + BSO: the coefficients of its last phi
-  jkrflow::lift::Coefficients *lift_cache;   // per atom: lift and torque coefficients, kept within coeff_tol
+  // per atom: the BSO coefficients of its last phi (source fix + BSO), and the lift and torque
+  // coefficients, kept within coeff_tol
+  jkrflow::fluid::Kept *kept;
   double coeff_tol;                // relative tolerance on the squared magnitudes (0: every change)
   bool keep_restored_coefficients; // the restart file's coefficients were computed with this fix's settings
   double nrefresh, nlift;          // this rank's coefficient evaluations and lift/torque particle-steps
@@ -97,9 +95,9 @@ class FixFluidForce : public Fix {
   bool warned_order;               // check_force_order has warned
   static constexpr int RE_CHECK_EVERY = 100;
 
-  template <int DRAG> void eval_drag();
-  template <int DRAG, bool SRC, bool LIFT> void eval_in();
-  template <int DRAG, bool SRC, bool LIFT, bool STEP> void eval();
+  template <jkrflow::fluid::Drag DRAG> void eval_drag();
+  template <jkrflow::fluid::Drag DRAG, bool SRC, bool LIFT> void eval_in();
+  template <jkrflow::fluid::Drag DRAG, bool SRC, bool LIFT, bool STEP> void eval();
   void interval_weights(bool step, int &open, double &inv_n) const;
   void relax_exponential();
   void check_force_order();

@@ -17,6 +17,7 @@
 #include "atom_checks.h"
 #include "errors.h"
 #include "material_input.h"
+#include "models/normal_laws.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -33,13 +34,14 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 namespace contact = jkrflow::contact;
 namespace jkr = jkrflow::jkr;
+using NormalLaws = jkrflow::contact::normal::Laws;
 
 static int axis_of(char c) { return c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 : -1; }
 
 FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), wallstyle(PLANE), axis(0), nwall(0), lo(0.0), hi(0.0), has_lo(false),
     has_hi(false), c1(0.0), c2(0.0), rcyl(0.0), E_wall(-1.0), nu_wall(-2.0), restitution(-1.0), mu(-1.0),
-    gamma(-1.0), hysteresis(-1.0), any_adhesive(false), any_damped(false), energy(0.0), size_history(0),
+    gamma(-1.0), hysteresis(-1.0), normal_(0), any_adhesive(false), any_damped(false), energy(0.0), size_history(0),
     history(nullptr)
 {
   if (!atom->sphere_flag && !(atom->radius_flag && atom->omega_flag && atom->torque_flag))
@@ -121,16 +123,18 @@ void FixWallJKR::init()
   if (!pair)
     error->all(FLERR, "fix wall/jkr requires pair_style jkr/rolling (it gives the particles' E and nu)");
   const int nt = atom->ntypes;
-  laws.assign(nt + 1, contact::Law());
+  normal_ = pair->normal_law();
+  materials_.assign(nt + 1, contact::Material());
   any_adhesive = any_damped = false;
   for (int t = 1; t <= nt; t++) {
     if (!pair->has_material(t))
       error->all(FLERR, "fix wall/jkr: type {} has no pair_coeff {} {} (its E and nu are needed)", t, t, t);
     // A rigid wall (E = inf) adds nothing to 1/E* and 1/G*.
-    laws[t] = contact::make_law(pair->youngs_modulus(t), pair->poisson_ratio(t), E_wall, nu_wall, restitution, mu,
-                                gamma, hysteresis, pair->stiffness_reduction(), pair->damping_size());
-    any_adhesive |= laws[t].gamma > 0.0;
-    any_damped |= laws[t].beta != 0.0;
+    materials_[t] = contact::make_material(pair->youngs_modulus(t), pair->poisson_ratio(t), E_wall, nu_wall,
+                                           restitution, mu, gamma, hysteresis, pair->stiffness_reduction(),
+                                           pair->damping_size());
+    any_adhesive |= materials_[t].gamma > 0.0;
+    any_damped |= materials_[t].beta != 0.0;
   }
 }
 
@@ -156,7 +160,7 @@ double FixWallJKR::wall_distance(int w, const double *x, double *n) const
 }
 
 /* At the start of a run: an atom whose centre is on or beyond the wall is an error (its contact
-   has no meaning); one that starts deeper than the equilibrium overlap gets a warning. */
+   has no meaning); one that starts deeper than the law's equilibrium overlap gets a warning. */
 
 void FixWallJKR::check_start()
 {
@@ -171,8 +175,9 @@ void FixWallJKR::check_start()
       const double dist = wall_distance(w, x[i], n);
       if (!(dist > 0.0)) beyond = MAX(beyond, atom->tag[i]);
       const double delta = radius[i] - dist;
-      const contact::Law &law = laws[atom->type[i]];
-      const double deq = law.gamma > 0.0 ? 1.2114 * jkr::scales(radius[i], law.E, law.gamma).deltaC : 0.0;
+      const contact::Material &law = materials_[atom->type[i]];
+      double deq = 0.0;
+      NormalLaws::visit(normal_, [&](auto normal) { deq = decltype(normal)::equilibrium_overlap(law, radius[i]); });
       if (history[i][w * PER_WALL] == 0.0 && delta > deq) deep++;
     }
   }
@@ -197,14 +202,18 @@ void FixWallJKR::setup(int vflag)
 void FixWallJKR::post_force(int)
 {
   energy = 0.0;
-  if (any_adhesive) {
-    if (any_damped) eval<true, true>(); else eval<true, false>();
-  } else {
-    if (any_damped) eval<false, true>(); else eval<false, false>();
-  }
+  // The pair style's normal law; a scene without adhesion or damping pays for neither.
+  if (any_adhesive) NormalLaws::visit(normal_, [&](auto normal) { run_law<decltype(normal)>(); });
+  else run_law<contact::normal::Hertz>();
 }
 
-template <bool ADHESIVE, bool DAMPED> void FixWallJKR::eval()
+template <class NORMAL> void FixWallJKR::run_law()
+{
+  if (any_damped) eval<NORMAL, true>();
+  else eval<NORMAL, false>();
+}
+
+template <class NORMAL, bool DAMPED> void FixWallJKR::eval()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
@@ -234,7 +243,7 @@ template <bool ADHESIVE, bool DAMPED> void FixWallJKR::eval()
         k.wdiff[c] = omega[i][c];
       }
       int touch = hw[0] != 0.0;
-      const bool on = contact::evaluate<ADHESIVE, DAMPED>(laws[type[i]], k, dt, true, true, touch, hw + 1, res);
+      const bool on = contact::evaluate<NORMAL, DAMPED>(materials_[type[i]], k, dt, true, true, touch, hw + 1, res);
       hw[0] = touch;
       if (!on) continue;
       if (!std::isfinite(res.f[0] + res.f[1] + res.f[2] + res.ti[0] + res.ti[1] + res.ti[2]))
@@ -255,6 +264,13 @@ double FixWallJKR::compute_scalar()
   double all = 0.0;
   MPI_Allreduce(&energy, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
+}
+
+void *FixWallJKR::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "jkrflow_wall_touches") == 0) return static_cast<jkrflow::WallTouches *>(this);
+  return nullptr;
 }
 
 double FixWallJKR::memory_usage() { return (double) atom->nmax * size_history * sizeof(double); }

@@ -5,6 +5,7 @@
 ------------------------------------------------------------------------- */
 #pragma once
 
+#include "contact_graph.h"
 #include "models/contact.h"
 
 #include "fix.h"
@@ -13,7 +14,7 @@
 
 namespace LAMMPS_NS {
 
-class FixWallJKR : public Fix {
+class FixWallJKR : public Fix, public jkrflow::WallTouches {
  public:
   FixWallJKR(class LAMMPS *, int, char **);
   ~FixWallJKR() override;
@@ -24,9 +25,10 @@ class FixWallJKR : public Fix {
   void post_force(int) override;
   double compute_scalar() override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
-  // For compute agglomerate: whether local atom i is in contact with any wall of this fix.
-  bool touching(int i) const
+  // For compute agglomerate (jkrflow::WallTouches, through extract("jkrflow_wall_touches")).
+  bool touching(int i) const override
   {
     for (int w = 0; w < nwall; w++)
       if (history[i][w * PER_WALL] != 0.0) return true;
@@ -55,7 +57,8 @@ class FixWallJKR : public Fix {
   // wall and interface material
   double E_wall, nu_wall, restitution, mu, gamma, hysteresis;
 
-  std::vector<jkrflow::contact::Law> laws;   // per particle type, built at init
+  int normal_;                                          // the pair style's normal law (normal_laws.h)
+  std::vector<jkrflow::contact::Material> materials_;   // per particle type, built at init
   bool any_adhesive, any_damped;
   double energy;             // elastic energy in the wall contacts of this rank (last step)
 
@@ -66,7 +69,8 @@ class FixWallJKR : public Fix {
 
   // distance from the wall to the centre of a sphere at x, and the normal from wall to centre
   double wall_distance(int w, const double *x, double *n) const;
-  template <bool ADHESIVE, bool DAMPED> void eval();
+  template <class NORMAL> void run_law();
+  template <class NORMAL, bool DAMPED> void eval();
   void check_start();
 };
 

@@ -3,15 +3,18 @@
 
    Sphere-sphere contacts of the paper's model. The loop here gathers the geometry of each pair
    and hands it to jkrflow::contact::evaluate (models/contact.h), the one implementation of the
-   law that fix wall/jkr and the unit tests use too. Contact history (NEIGH_HISTORY, 9 values per
-   contact, layout in models/contact.h): the JKR scales cached at formation, the warm start of
-   the contact-radius solve, the tangential and the rolling displacement.
+   law that fix wall/jkr and the unit tests use too, with the normal law of the normal keyword
+   (models/normal_laws.h), chosen once per run. Contact history (NEIGH_HISTORY, 11 values per
+   contact, layout in models/normal_law.h): the normal law's slots (JKR: its scales cached at
+   formation and the warm start of the contact-radius solve), the tangential and the rolling
+   displacement.
 ------------------------------------------------------------------------- */
 
 #include "pair_jkr_rolling.h"
 
 #include "atom_checks.h"
 #include "errors.h"
+#include "models/normal_laws.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -32,12 +35,13 @@
 using namespace LAMMPS_NS;
 namespace contact = jkrflow::contact;
 namespace jkr = jkrflow::jkr;
+using NormalLaws = jkrflow::contact::normal::Laws;
 
 static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
 
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
     Pair(lmp), material(nullptr), ntypes1(0), maxrad(nullptr), minrad(nullptr), minmass(nullptr),
-    any_adhesive(false), any_damped(false), reduction(1.0),
+    any_adhesive(false), any_damped(false), normal_(NormalLaws::find("jkr")), reduction(1.0),
     damping_size_(jkrflow::damping::Size::hertz), impact_velocity(0.0), min_steps(50.0),
     warned_dt(0.0), check_overlap(false), reported(false), fix_history(nullptr)
 {
@@ -79,18 +83,25 @@ void PairJKRRolling::allocate()
     for (int j = 0; j < n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(material, n, n, (int) Mat::N, "pair:material");
-  laws.assign(n * n, contact::Law());
+  materials_.assign(n * n, contact::Material());
   maxrad = new double[n];
   minrad = new double[n];
   minmass = new double[n];
 }
 
-/* pair_style jkr/rolling [stiffness_reduction f] [damping hertz|contact] [impact_velocity v] [min_steps n] */
+/* pair_style jkr/rolling [normal jkr|hertz|dmt] [stiffness_reduction f] [damping hertz|contact]
+                         [impact_velocity v] [min_steps n] */
 
 void PairJKRRolling::settings(int narg, char **arg)
 {
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg) error->all(FLERR, "pair_style jkr/rolling: keyword {} has no value", arg[iarg]);
+    if (strcmp(arg[iarg], "normal") == 0) {
+      normal_ = NormalLaws::find(arg[iarg + 1]);
+      if (normal_ < 0)
+        error->all(FLERR, "pair_style jkr/rolling: normal {} is not one of {}", arg[iarg + 1], NormalLaws::names());
+      continue;
+    }
     if (strcmp(arg[iarg], "damping") == 0) {
       if (strcmp(arg[iarg + 1], "hertz") == 0) damping_size_ = jkrflow::damping::Size::hertz;
       else if (strcmp(arg[iarg + 1], "contact") == 0) damping_size_ = jkrflow::damping::Size::contact;
@@ -111,7 +122,7 @@ void PairJKRRolling::settings(int narg, char **arg)
       if (!(v >= 1.0)) error->all(FLERR, "pair_style jkr/rolling: min_steps = {} must be >= 1", v);
       min_steps = v;
     } else {
-      error->all(FLERR, "pair_style jkr/rolling: unknown keyword {} (expected stiffness_reduction, "
+      error->all(FLERR, "pair_style jkr/rolling: unknown keyword {} (expected normal, stiffness_reduction, "
                  "damping, impact_velocity, min_steps)", arg[iarg]);
     }
   }
@@ -184,7 +195,7 @@ void PairJKRRolling::init_style()
 
 double PairJKRRolling::init_one(int i, int j)
 {
-  contact::Law &law = laws[i * ntypes1 + j];
+  contact::Material &law = materials_[i * ntypes1 + j];
   const double f = reduction;
   double m[Mat::N];   // the interface values of e, mu, gamma, hysteresis
   const double *mi, *mj;
@@ -202,9 +213,9 @@ double PairJKRRolling::init_one(int i, int j)
     mi = mj = material[i][j];
     for (int k = Mat::RESTITUTION; k < Mat::N; k++) m[k] = mi[k];
   }
-  law = contact::make_law(mi[Mat::E], mi[Mat::NU], mj[Mat::E], mj[Mat::NU], m[Mat::RESTITUTION], m[Mat::MU],
+  law = contact::make_material(mi[Mat::E], mi[Mat::NU], mj[Mat::E], mj[Mat::NU], m[Mat::RESTITUTION], m[Mat::MU],
                           m[Mat::GAMMA], m[Mat::HYSTERESIS], f, damping_size_);
-  laws[j * ntypes1 + i] = law;
+  materials_[j * ntypes1 + i] = law;
 
   if (f != 1.0 && comm->me == 0 && !reported)
     utils::logmesg(lmp, "pair jkr/rolling: stiffness reduction {:g}: types {} {}: effective modulus "
@@ -213,13 +224,21 @@ double PairJKRRolling::init_one(int i, int j)
   if (i == ntypes1 - 1 && j == ntypes1 - 1) reported = true;
 
   any_adhesive |= law.gamma > 0.0;
+  NormalLaws::visit(normal_, [&](auto normal) {
+    if (!decltype(normal)::adhesive && law.gamma > 0.0 && comm->me == 0 && !warned_unused_gamma) {
+      error->warning(FLERR, "pair jkr/rolling: normal {} has no adhesion: gamma = {:g} of types {} {} is not used",
+                     decltype(normal)::name, m[Mat::GAMMA], i, j);
+      warned_unused_gamma = true;
+    }
+  });
   any_damped |= law.beta != 0.0;
 
   double cut = maxrad[i] + maxrad[j];
-  if (law.gamma > 0.0 && maxrad[i] > 0.0 && maxrad[j] > 0.0) {
-    // deltaC grows with R (as R^(1/3)): the largest pair of this type pair bounds it.
+  if (maxrad[i] > 0.0 && maxrad[j] > 0.0) {
+    // The law's hold beyond contact (JKR: deltaC, which grows with R as R^(1/3)): the largest pair
+    // of this type pair bounds it.
     const double R = jkr::effective_radius(maxrad[i], maxrad[j]);
-    cut += jkr::scales(R, law.E, law.gamma).deltaC;
+    NormalLaws::visit(normal_, [&](auto normal) { cut += decltype(normal)::extra_cutoff(law, R); });
   }
   return cut;
 }
@@ -227,7 +246,7 @@ double PairJKRRolling::init_one(int i, int j)
 /* At the start of every run: warn when the time step resolves the shortest collision of the scene
    with fewer than min_steps steps. The collision time is the Hertz one at the impact velocity
    (the keyword, or twice the fastest particle's speed, or the sticking velocity if larger) and,
-   for adhesive pairs, half the period of a stuck pair's oscillation about a0. */
+   for adhesive pairs, half the period of a stuck pair's oscillation about the equilibrium overlap. */
 
 void PairJKRRolling::setup()
 {
@@ -244,16 +263,18 @@ void PairJKRRolling::setup()
   for (int i = 1; i < ntypes1; i++)
     for (int j = i; j < ntypes1; j++) {
       if (!(minrad[i] < HUGE_VAL && minrad[j] < HUGE_VAL)) continue;   // a type with no atoms
-      const contact::Law &law = laws[i * ntypes1 + j];
+      const contact::Material &law = materials_[i * ntypes1 + j];
       const double R = jkr::effective_radius(minrad[i], minrad[j]);
       const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
       double vimp = impact_velocity > 0.0 ? impact_velocity : vmax, tstuck = HUGE_VAL;
-      if (law.gamma > 0.0) {
-        const jkr::Scales sc = jkr::scales(R, law.E, law.gamma);
-        const double v_s = std::sqrt(2.0 * 0.93550 * sc.Fc * sc.deltaC / meff);
-        if (impact_velocity <= 0.0) vimp = MAX(vimp, v_s);
-        tstuck = jkr::pi * std::sqrt(meff / jkr::equilibrium_stiffness(sc.Fc, sc.deltaC));
-      }
+      double v_s = 0.0, k_eq = 0.0;
+      NormalLaws::visit(normal_, [&](auto normal) {
+        using N = decltype(normal);
+        v_s = N::sticking_velocity(law, R, meff);
+        k_eq = N::equilibrium_stiffness(law, R);
+      });
+      if (impact_velocity <= 0.0) vimp = MAX(vimp, v_s);
+      if (k_eq > 0.0) tstuck = jkr::pi * std::sqrt(meff / k_eq);
       if (!(vimp > 0.0)) continue;   // nothing moves and nothing sticks: no collision to resolve
       const double t = MIN(jkrflow::stiffness::hertz_collision_time(meff, R, law.E, vimp), tstuck);
       if (t < tmin) {
@@ -278,15 +299,18 @@ void PairJKRRolling::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (check_overlap) check_initial_overlaps();
   // The feature set is fixed per run at init: a scene without adhesion or damping pays for neither.
-  if (any_adhesive) {
-    if (any_damped) eval<true, true>(); else eval<true, false>();
-  } else {
-    if (any_damped) eval<false, true>(); else eval<false, false>();
-  }
+  if (any_adhesive) NormalLaws::visit(normal_, [&](auto normal) { run_law<decltype(normal)>(); });
+  else run_law<contact::normal::Hertz>();
 }
 
-/* Contacts that start (not yet in the history) deeper than the equilibrium overlap (delta(a0) =
-   1.2114 deltaC; 0 without adhesion) push apart at once: warn, naming the deepest. */
+template <class NORMAL> void PairJKRRolling::run_law()
+{
+  if (any_damped) eval<NORMAL, true>();
+  else eval<NORMAL, false>();
+}
+
+/* Contacts that start (not yet in the history) deeper than the law's equilibrium overlap (JKR:
+   delta(a0) = 1.2114 deltaC; 0 without adhesion) push apart at once: warn, naming the deepest. */
 
 void PairJKRRolling::check_initial_overlaps()
 {
@@ -307,9 +331,10 @@ void PairJKRRolling::check_initial_overlaps()
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double delta = radius[i] + radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (delta <= 0.0) continue;
-      const contact::Law &law = laws[type[i] * ntypes1 + type[j]];
+      const contact::Material &law = materials_[type[i] * ntypes1 + type[j]];
       const double R = radius[i] * radius[j] / (radius[i] + radius[j]);
-      const double deq = law.gamma > 0.0 ? 1.2114 * jkr::scales(R, law.E, law.gamma).deltaC : 0.0;
+      double deq = 0.0;
+      NormalLaws::visit(normal_, [&](auto normal) { deq = decltype(normal)::equilibrium_overlap(law, R); });
       if (delta <= deq) continue;
       count++;
       const double depth = delta / (radius[i] + radius[j]);
@@ -356,7 +381,7 @@ void PairJKRRolling::non_finite(int i, int j, double delta)
              atom->tag[i], atom->tag[j], update->ntimestep, delta);
 }
 
-template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
+template <class NORMAL, bool DAMPED> void PairJKRRolling::eval()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
@@ -372,7 +397,7 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
   // displacements do not advance (contact::evaluate with dt = 0), as in LAMMPS's granular styles.
   const double dt = update->setupflag ? 0.0 : update->dt;
   const bool want_energy = eflag_either;
-  const contact::Law *lawrow;
+  const contact::Material *lawrow;
 
   contact::Kinematics k;
   contact::Result res;
@@ -382,7 +407,7 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
     const int *jlist = firstneigh[i];
     int *touch = firsttouch[i];
     double *history = firsthistory[i];
-    lawrow = &laws[type[i] * ntypes1];
+    lawrow = &materials_[type[i] * ntypes1];
 
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -410,8 +435,8 @@ template <bool ADHESIVE, bool DAMPED> void PairJKRRolling::eval()
         k.wsum[c] = k.ri * omega[i][c] + k.rj * omega[j][c];
         k.wdiff[c] = omega[i][c] - omega[j][c];
       }
-      if (!contact::evaluate<ADHESIVE, DAMPED>(lawrow[type[j]], k, dt, true, want_energy, touch[jj],
-                                               &history[contact::HISTORY_SIZE * jj], res))
+      if (!contact::evaluate<NORMAL, DAMPED>(lawrow[type[j]], k, dt, true, want_energy, touch[jj],
+                                             &history[contact::HISTORY_SIZE * jj], res))
         continue;
       if (!std::isfinite(res.f[0] + res.f[1] + res.f[2] + res.ti[0] + res.ti[1] + res.ti[2] + res.tj[0] +
                          res.tj[1] + res.tj[2]))
@@ -465,8 +490,12 @@ double PairJKRRolling::single(int i, int j, int itype, int jtype, double rsq, do
   double h[contact::HISTORY_SIZE];
   std::memcpy(h, &fix_history->firstvalue[i][contact::HISTORY_SIZE * jj], sizeof(h));
   contact::Result res;
-  if (!contact::evaluate<true, true>(laws[itype * ntypes1 + jtype], k, update->dt, false, true, touch, h, res))
-    return 0.0;
+  bool on = false;
+  NormalLaws::visit(normal_, [&](auto normal) {
+    on = contact::evaluate<decltype(normal), true>(materials_[itype * ntypes1 + jtype], k, update->dt, false, true,
+                                                   touch, h, res);
+  });
+  if (!on) return 0.0;
   fforce = res.fn * rinv;
   svector[0] = res.fne;
   svector[1] = res.fn;
@@ -479,7 +508,7 @@ double PairJKRRolling::single(int i, int j, int itype, int jtype, double rsq, do
 }
 
 /* When the pair (i,j) is stored as (j,i) on another rank or after re-neighboring: the
-   tangential displacement of i relative to j changes sign; the JKR scales, the warm start and
+   tangential displacement of i relative to j changes sign; the normal law's slots and
    the rolling displacement (v_r = -R (w_i - w_j) x n is symmetric) do not. */
 
 void PairJKRRolling::transfer_history(JKRFLOW_TRANSFER_HISTORY_ARGS)
@@ -514,22 +543,27 @@ void PairJKRRolling::read_restart(FILE *fp)
     }
 }
 
-// Settings: a negative version tag, then the values. Files written before the damping keyword
-// start with the (positive) stiffness reduction and hold three values: their damping was 2Ea.
-static constexpr double SETTINGS_VERSION = -2.0;
+// Settings: a negative version tag, then the values. Version -2 files (before the normal keyword)
+// hold four values and used JKR. Files written before the damping keyword start with the
+// (positive) stiffness reduction and hold three values: their damping was 2Ea.
+static constexpr double SETTINGS_VERSION = -3.0;
 
 void PairJKRRolling::write_restart_settings(FILE *fp)
 {
-  const double s[5] = {SETTINGS_VERSION, reduction, impact_velocity, min_steps, (double) damping_size_};
-  fwrite(s, sizeof(double), 5, fp);
+  double id = 0.0;
+  NormalLaws::visit(normal_, [&](auto normal) { id = decltype(normal)::id; });
+  const double s[6] = {SETTINGS_VERSION, reduction, impact_velocity, min_steps, (double) damping_size_, id};
+  fwrite(s, sizeof(double), 6, fp);
 }
 
 void PairJKRRolling::read_restart_settings(FILE *fp)
 {
-  double s[5] = {0.0, 0.0, 0.0, 0.0, (double) jkrflow::damping::Size::contact};
+  double s[6] = {0.0, 0.0, 0.0, 0.0, (double) jkrflow::damping::Size::contact, contact::normal::JKR::id};
   if (comm->me == 0) {
     utils::sfread(FLERR, s, sizeof(double), 1, fp, nullptr, error);
     if (s[0] == SETTINGS_VERSION)
+      utils::sfread(FLERR, s + 1, sizeof(double), 5, fp, nullptr, error);
+    else if (s[0] == -2.0)
       utils::sfread(FLERR, s + 1, sizeof(double), 4, fp, nullptr, error);
     else if (s[0] > 0.0) {
       s[1] = s[0];
@@ -537,14 +571,23 @@ void PairJKRRolling::read_restart_settings(FILE *fp)
     } else
       error->one(FLERR, "pair jkr/rolling: restart file settings of an unknown version {} (a newer jkrflow?)", s[0]);
   }
-  MPI_Bcast(s, 5, MPI_DOUBLE, 0, world);
+  MPI_Bcast(s, 6, MPI_DOUBLE, 0, world);
   reduction = s[1];
   impact_velocity = s[2];
   min_steps = s[3];
   damping_size_ = static_cast<jkrflow::damping::Size>((int) s[4]);
+  normal_ = NormalLaws::find_id((int) s[5]);
+  if (normal_ < 0) error->all(FLERR, "pair jkr/rolling: restart file names normal law {}, which this jkrflow lacks", s[5]);
+}
+
+void *PairJKRRolling::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "jkrflow_contacts") == 0) return static_cast<jkrflow::ContactGraph *>(this);
+  return nullptr;
 }
 
 double PairJKRRolling::memory_usage()
 {
-  return Pair::memory_usage() + (double) ntypes1 * ntypes1 * (Mat::N * sizeof(double) + sizeof(contact::Law));
+  return Pair::memory_usage() + (double) ntypes1 * ntypes1 * (Mat::N * sizeof(double) + sizeof(contact::Material));
 }

@@ -1,12 +1,14 @@
-// One contact of the paper's model (doc/pair_jkr_rolling.rst): JKR normal force with hysteresis,
-// viscoelastic damping, tangential spring-dashpot with the adhesive Coulomb limit, and Krijt
-// rolling resistance. Plain numbers and arrays only: pair_style jkr/rolling (sphere-sphere),
-// fix wall/jkr (sphere-wall) and the unit tests all call evaluate().
+// One contact of the paper's model (doc/pair_jkr_rolling.rst): a normal law (a policy of
+// normal_law.h: JKR with hysteresis by default), viscoelastic damping, a tangential spring-dashpot
+// with the adhesive Coulomb limit, and Krijt rolling resistance, composed around it. Plain numbers
+// and arrays only: pair_style jkr/rolling (sphere-sphere), fix wall/jkr (sphere-wall) and the unit
+// tests all call evaluate().
 #pragma once
 
 #include "damping.h"
 #include "friction.h"
 #include "jkr_contact.h"
+#include "normal_law.h"
 #include "rolling.h"
 #include "stiffness.h"
 
@@ -15,46 +17,14 @@
 namespace jkrflow {
 namespace contact {
 
-// History of one contact (doubles). H_DELTAC > 0 marks a formed JKR contact.
-enum : int {
-  H_DELTAC = 0,   // critical overlap deltaC of this contact (cached when it forms)
-  H_A0 = 1,       // equilibrium contact radius a0 (cached)
-  H_S = 2,        // warm start of the JKR solve (jkr::RadiusState: s, q, ds/dq), 3 values
-  H_SHEAR = 5,    // tangential displacement of i relative to j, 3 components
-  H_ROLL = 8,     // rolling displacement, 3 components
-  HISTORY_SIZE = 11
-};
-
-/// Material of a contact (one type pair, or a particle type against a wall), fixed at init.
-struct Law {
-  double E = 0.0;           // effective modulus
-  double G = 0.0;           // effective shear modulus
-  double beta = 0.0;        // damping parameter of the restitution coefficient (0: undamped)
-  double mu = 0.0;          // sliding friction coefficient
-  double gamma = 0.0;       // surface energy (0: Hertz, no adhesion, no rolling resistance)
-  double hysteresis = 0.0;  // adhesion hysteresis Delta gamma / gamma (sets xi_crit)
-  // Contact size of the damping stiffnesses (damping::Size: the paper's eq. 16 by default)
-  damping::Size damping_size = damping::Size::hertz;
-  // Damping coefficients per sqrt(a_d m*): eta_n = damp_n sqrt(a_d m*) (S_n = 2E a_d), eta_t =
-  // damp_t sqrt(a_d m*) (S_t = 8G a_d); set by finish().
-  double damp_n = 0.0, damp_t = 0.0;
-
-  /// Derive the precomputed members once E, G and beta are set.
-  void finish()
-  {
-    damp_n = damping::coefficient(beta, 2.0 * E, 1.0);
-    damp_t = damping::coefficient(beta, 8.0 * G, 1.0);
-  }
-};
-
-/// The law of a contact between material i and material j (a rigid wall: E_j = inf), from the
+/// The material of a contact between body i and body j (a rigid wall: E_j = inf), from the
 /// input values: effective moduli 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j and
 /// 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j; with a stiffness reduction factor f both moduli are scaled
 /// by f and gamma by f^(2/5) (the sticking velocity is kept).
-inline Law make_law(double Ei, double nui, double Ej, double nuj, double e, double mu, double gamma,
-                    double hysteresis, double f, damping::Size damping_size = damping::Size::hertz)
+inline Material make_material(double Ei, double nui, double Ej, double nuj, double e, double mu, double gamma,
+                              double hysteresis, double f, damping::Size damping_size = damping::Size::hertz)
 {
-  Law law;
+  Material law;
   law.damping_size = damping_size;
   law.E = jkr::effective_modulus(f * Ei, nui, f * Ej, nuj);
   law.G = friction::effective_shear_modulus(friction::shear_modulus(f * Ei, nui), nui,
@@ -125,75 +95,25 @@ inline void project_to_tangent_plane(double *h, const double *n)
 }
 }  // namespace detail
 
-/// Clear the history of a contact that has broken (a new contact starts from zero).
-inline void clear(double *h)
-{
-  for (int k = 0; k < HISTORY_SIZE; k++) h[k] = 0.0;
-}
-
-/// Evaluate one contact. touch and h are the contact's state: advance = true moves them on by dt
-/// (the force computation of a step); advance = false only reads them (single(), diagnostics).
-/// The force computation of a run's setup passes dt = 0 with advance = true, as LAMMPS's granular
-/// styles do: contacts form and break with the geometry, but the time-integrated displacements
-/// (tangential, rolling) do not advance, so a run boundary does not add a step of slip.
-/// Returns false when the bodies are not in contact (nothing to apply). ADHESIVE = false and
-/// DAMPED = false compile the JKR and damping work out for scenes that have none.
-template <bool ADHESIVE, bool DAMPED>
-__attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinematics &k, double dt, bool advance, bool want_energy,
-                     int &touch, double *h, Result &out)
+/// Evaluate one contact with the normal law NORMAL. touch and h are the contact's state: advance =
+/// true moves them on by dt (the force computation of a step); advance = false only reads them
+/// (single(), diagnostics). The force computation of a run's setup passes dt = 0 with advance =
+/// true, as LAMMPS's granular styles do: contacts form and break with the geometry, but the
+/// time-integrated displacements (tangential, rolling) do not advance, so a run boundary does not
+/// add a step of slip. Returns false when the bodies are not in contact (nothing to apply).
+/// DAMPED = false compiles the damping out for scenes that have none.
+template <class NORMAL, bool DAMPED>
+__attribute__((always_inline)) inline bool evaluate(const Material &law, const Kinematics &k, double dt, bool advance,
+                                                    bool want_energy, int &touch, double *h, Result &out)
 {
   using detail::cross;
   using detail::dot;
   const double *n = k.n;
-  const bool jkr_contact = ADHESIVE && law.gamma > 0.0;
 
-  // --- normal force: JKR with hysteresis, or Hertz
-  double a, fne, Fc = 0.0, s = 0.0, a0 = 0.0, a_prev;
-  if (jkr_contact) {
-    double deltaC = h[H_DELTAC];
-    if (!touch) {
-      if (k.delta < 0.0 || !advance) return false;   // forms on approach at delta = 0
-      const jkr::Scales sc = jkr::scales(k.R, law.E, law.gamma);
-      touch = 1;
-      h[H_DELTAC] = deltaC = sc.deltaC;
-      h[H_A0] = sc.a0;
-      h[H_S] = h[H_S + 1] = h[H_S + 2] = 0.0;
-    } else if (k.delta < -deltaC) {                   // necking: the contact breaks at -deltaC
-      if (advance) {
-        touch = 0;
-        clear(h);
-      }
-      return false;
-    }
-    a0 = h[H_A0];
-    a_prev = a0 * h[H_S] * h[H_S];
-    jkr::RadiusState st{h[H_S], h[H_S + 1], h[H_S + 2]};
-    s = jkr::radius_ratio(k.delta / deltaC, st);
-    if (advance) {
-      h[H_S] = st.s;
-      h[H_S + 1] = st.q;
-      h[H_S + 2] = st.dsdq;
-    }
-    const double x = s * s, s3 = x * s;
-    Fc = 3.0 * jkr::pi * law.gamma * k.R;
-    a = a0 * x;
-    fne = 4.0 * Fc * s3 * (s3 - 1.0);                 // F/Fc = 4(x^3 - x^1.5)
-    out.energy = want_energy ? jkr::energy(x, Fc, deltaC) : 0.0;
-  } else {
-    if (k.delta <= 0.0) {
-      if (touch && advance) {
-        touch = 0;
-        clear(h);
-      }
-      return false;
-    }
-    if (advance) touch = 1;
-    a = jkr::hertz_contact_radius(k.delta, k.R);
-    a_prev = h[H_S];                                  // Hertz contacts keep a there
-    if (advance) h[H_S] = a;
-    fne = 4.0 * law.E * a * k.delta / 3.0;            // 4E a^3/(3R)
-    out.energy = want_energy ? 0.4 * fne * k.delta : 0.0;
-  }
+  normal::State ns;
+  if (!NORMAL::normal(law, k.delta, k.R, advance, want_energy, touch, h, ns)) return false;
+  const double a = ns.a, fne = ns.fne, Fc = ns.Fc, a_prev = ns.a_prev;
+  out.energy = ns.energy;
 
   const double vn = dot(k.v, n);                      // > 0: separating
   double fn = fne;
@@ -250,15 +170,15 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     }
   }
 
-  // --- rolling resistance (adhesive contacts with hysteresis only)
-  if (jkr_contact && law.hysteresis > 0.0) {
+  // --- rolling resistance (laws that give an equilibrium radius a0, with hysteresis only)
+  if (ns.a0 > 0.0 && law.hysteresis > 0.0) {
     double vr[3];
     cross(k.wdiff, n, vr);                            // v_r = -R (w_i - w_j) x n
     double xi[3] = {h[H_ROLL], h[H_ROLL + 1], h[H_ROLL + 2]};
     detail::project_to_tangent_plane(xi, n);          // projected (Krijt et al. 2014)
     if (advance)
       for (int c = 0; c < 3; c++) xi[c] -= k.R * vr[c] * dt;
-    const double xi_crit = rolling::critical_displacement(a0, law.hysteresis);
+    const double xi_crit = rolling::critical_displacement(ns.a0, law.hysteresis);
     const double xi2 = dot(xi, xi);
     if (xi2 > xi_crit * xi_crit) {                    // past xi_crit the contact rolls
       const double r = xi_crit / std::sqrt(xi2);
@@ -266,7 +186,7 @@ __attribute__((always_inline)) inline bool evaluate(const Law &law, const Kinema
     }
     if (advance)
       for (int c = 0; c < 3; c++) h[H_ROLL + c] = xi[c];
-    const double kr = rolling::stiffness(Fc, s * s * s);
+    const double kr = rolling::stiffness(Fc, ns.roll);
     double m[3];
     cross(n, xi, m);                                  // M_r = k_r n x xi: opposes w_i - w_j
     for (int c = 0; c < 3; c++) {

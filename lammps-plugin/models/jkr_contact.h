@@ -155,8 +155,13 @@ inline double energy(double x, double Fc, double deltaC)
 /// period of a stuck pair's oscillation, 2 pi sqrt(m*/k).
 inline double equilibrium_stiffness(double Fc, double deltaC) { return 1.8 * Fc / (1.8171205928321397 * deltaC); }
 
-/// Hertz limit (gamma = 0): a = sqrt(R*delta), F = 4/3 E sqrt(R) delta^(3/2).
-inline double hertz_contact_radius(double delta, double R) { return std::sqrt(R * delta); }
+/// Equilibrium overlap delta(a0) = 6^(1/3)(2 - 4/3) deltaC = 1.2114 deltaC (F = 0, a = a0): the
+/// overlap of a stuck pair at rest.
+inline double equilibrium_overlap(double deltaC) { return 1.8171205928321397 * (2.0 / 3.0) * deltaC; }
+
+/// Separation work W = int_{-deltaC}^{0} |F| d(delta) = 0.93550 Fc deltaC: what a contact that
+/// formed at delta = 0 and broke at -deltaC (a/a0 = 6^(-2/3)) has taken from the motion.
+inline double separation_work(double Fc, double deltaC) { return energy(0.3028534321386899, Fc, deltaC); }
 
 }  // namespace jkr
 }  // namespace jkrflow

@@ -22,7 +22,7 @@ inline double J_star(double eps)
 {
   if (eps < 0.1) return eps > 0.0 ? -140.0 * std::pow(eps, 5) * std::log(1.0 / (eps * eps)) : 0.0;
   if (eps > 20.0) return 1.0 - 0.287 / (eps * eps);
-  constexpr double c = 0.38485255237297967;    // e^(-5 * 0.191)
+  constexpr double c = 0.38481214455297860;    // e^(-5 * 0.191) = e^(-0.955)
   constexpr double p = 2.1714724095162588;     // 5 / ln(10)
   const double a = 2.0 / (1.0 + c * std::exp(-p * std::log(eps)));       // 1 + tanh[2.5(log10 eps + 0.191)]
   const double b = 2.0 / 3.0 + 1.0 - 2.0 / (1.0 + std::exp(12.0 * eps - 3.84));   // 2/3 + tanh(6 eps - 1.92)

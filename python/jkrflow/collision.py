@@ -11,7 +11,8 @@ from . import lammps, theory
 
 INPUT = lammps.REPO / "examples" / "collision" / "collision.in"
 
-DEFAULTS = dict(d=1.0e-5, rho=2500.0, E=2.0e8, nu=0.0, e=1.0, gamma=0.01, mu=0.3, hyst=0.5, reduce=1.0, damping="hertz")
+DEFAULTS = dict(d=1.0e-5, rho=2500.0, E=2.0e8, nu=0.0, e=1.0, gamma=0.01, mu=0.3, hyst=0.5, reduce=1.0, damping="hertz",
+                normal="jkr")
 
 
 def material_scales(d, rho, E, nu, gamma, reduce=1.0, **_):
@@ -34,10 +35,10 @@ def run_collision(v0, workdir, dt=1.0e-9, tend=6.0e-6, vt=0.0, **material):
     if not res:
         raise RuntimeError(f"collision: no JKRFLOW_RESULT line in the output of {workdir}")
     # A JKR contact holds in tension down to a gap of deltaC: a stuck pair oscillates inside it
-    # (undamped), a rebounded pair is beyond it and moving apart.
+    # (undamped), a rebounded pair is beyond it and moving apart. Other laws let go at contact.
     R, E, _, _ = material_scales(**params)
     g = params["gamma"] * params["reduce"] ** 0.4
-    deltaC = theory.jkr_scales(R, E, g)[2] if g > 0 else 0.0
+    deltaC = theory.jkr_scales(R, E, g)[2] if g > 0 and params["normal"] == "jkr" else 0.0
     stuck = not (res["gap"] > deltaC and res["vrel"] > 0.0)
     loop = lammps.loop_time(out)
     start = lammps.results(out, tag="JKRFLOW_START")

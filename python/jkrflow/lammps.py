@@ -43,6 +43,30 @@ def command(script="in.lmp", variables=None, nprocs=1):
     return cmd
 
 
+def preamble(box=None, boundary="f f f", ntypes=1, atom_map=True, ghost_velocity=True, processors=None, newton=None):
+    """The opening lines of an input for the plugin's styles: the plugin (the ${plugin} variable
+    that run() passes), SI units, atom_style sphere, the boundary (None: LAMMPS's default), and,
+    when box ("xlo xhi ylo yhi zlo zhi") is given, a region 'box' and a box of ntypes atom types
+    (None: the input makes its own, e.g. with read_data). atom_map: an atom map (compute
+    agglomerate and per-atom lookups need one); ghost_velocity: comm_modify vel yes (the contact
+    styles need it); processors, newton: those commands' values, when given (LAMMPS takes them only
+    before the box exists)."""
+    lines = ["plugin load ${plugin}", "units       si", "atom_style  sphere"]
+    if atom_map:
+        lines.append("atom_modify map array")
+    if ghost_velocity:
+        lines.append("comm_modify vel yes")
+    if processors:
+        lines.append(f"processors  {processors}")
+    if newton:
+        lines.append(f"newton      {newton}")
+    if boundary:
+        lines.append(f"boundary    {boundary}")
+    if box:
+        lines += [f"region      box block {box}", f"create_box  {ntypes} box"]
+    return "\n".join(lines) + "\n"
+
+
 def run(input_text, workdir, variables=None, timeout=600, nprocs=1, env=None, with_stderr=False):
     """Run lmp on an input script in workdir (under mpiexec when nprocs > 1); return its screen
     output (with stderr appended when with_stderr: a spawned solver's warnings go there). Raises on

@@ -14,17 +14,7 @@ S = 0.999 * D         # centre distance of touching particles (overlap 10 nm > 0
 L = 1.0e-4            # half box width
 E, NU, GAMMA = 1.0e8, 0.3, 0.05
 
-HEAD = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-processors  ${px} 1 1
-newton      ${newton}
-boundary    p p f
-region      box block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4
-create_box  1 box
+HEAD = lammps.preamble("-1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4", "p p f", processors="${px} 1 1", newton="${newton}") + """
 neighbor    2.0e-6 bin
 neigh_modify delay 0
 """
@@ -166,16 +156,7 @@ def test_contact_in_tension_is_an_agglomerate_down_to_minus_deltaC(tmp_path, npr
     assert (res["beyond_n"], res["beyond_c"], res["beyond_single"]) == (0, 0, 2)
 
 
-UNIFORM = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-processors  ${px} 1 1
-boundary    p f f
-region      box block 0 4e-3 -1.1e-3 1.1e-3 -1.1e-3 1.1e-3
-create_box  1 box
+UNIFORM = lammps.preamble("0 4e-3 -1.1e-3 1.1e-3 -1.1e-3 1.1e-3", "p f f", processors="${px} 1 1") + """
 region      pipe cylinder x 0.0 0.0 1e-3 0 4e-3
 create_atoms 1 random ${n} 4242 pipe
 set         type 1 diameter 1e-7

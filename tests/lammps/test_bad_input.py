@@ -8,13 +8,7 @@ import pytest
 from jkrflow import lammps
 
 # Two spheres apart in a small box, everything the styles need; each case replaces one line.
-BASE = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-boundary    p p f
+BASE = lammps.preamble(boundary="p p f") + """
 read_data   atoms.data
 neighbor    1e-6 bin
 PAIR_STYLE
@@ -68,6 +62,10 @@ CASES = [
     ("pair-impact-velocity", "PAIR_STYLE", "pair_style jkr/rolling impact_velocity -1", "impact_velocity = -1 must be > 0", "error"),
     ("pair-min-steps", "PAIR_STYLE", "pair_style jkr/rolling min_steps 0", "min_steps = 0 must be >= 1", "error"),
     ("pair-unknown-keyword", "PAIR_STYLE", "pair_style jkr/rolling dampening 2", "unknown keyword dampening", "error"),
+    ("pair-normal-law", "PAIR_STYLE", "pair_style jkr/rolling normal dtm", "normal dtm is not one of jkr, hertz or dmt",
+     "error"),
+    ("pair-hertz-gamma", "PAIR_STYLE", "pair_style jkr/rolling normal hertz",
+     "normal hertz has no adhesion: gamma = 0.01 of types 1 1 is not used", "warning"),
     ("coeff-unknown-keyword", "PAIR_COEFF", "pair_coeff * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.01 hysteresis 0.5 G 3e7",
      "pair_coeff jkr/rolling: unknown keyword G", "error"),
     ("coeff-poisson", "PAIR_COEFF", "pair_coeff * * E 1e8 nu 0.7 e 0.5 mu 0.3 gamma 0.01 hysteresis 0.5",

@@ -19,16 +19,7 @@ pytestmark = pytest.mark.skipif(not PEER, reason="JKRFLOW_MIXED_FLUID (the stand
 D, RHO_P, RHO_F, MU = 1.0e-5, 2500.0, 1.2, 1.8e-5
 TAU = theory.response_time(D, RHO_P, MU)
 
-HEAD = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-processors  ${px} 1 1
-boundary    p p p
-region      box block 0 ${L} 0 ${L} 0 ${L}
-create_box  1 box
+HEAD = lammps.preamble("0 ${L} 0 ${L} 0 ${L}", "p p p", processors="${px} 1 1") + """
 ${atoms}
 set         type 1 diameter {D}
 set         type 1 density {RHO_P}

@@ -184,14 +184,7 @@ def test_killed_run_leaves_completed_records(tmp_path):
     assert len(run.snapshot(run.snapshot_steps[1])["id"]) == 1360
 
 
-BAD = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-region      box block 0 1e-4 0 1e-4 0 1e-4
-create_box  1 box
+BAD = lammps.preamble("0 1e-4 0 1e-4 0 1e-4", boundary=None) + """
 create_atoms 1 single 5e-5 5e-5 5e-5
 pair_style  jkr/rolling
 pair_coeff  * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.0

@@ -25,16 +25,7 @@ pytestmark = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesD
 
 RHO_P, RHO_F, MU, L = 2500.0, 1.2, 1.8e-5, 1e-3
 
-INPUT = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-processors  ${px} 1 1
-boundary    p p p
-region      box block 0 1e-3 0 1e-3 0 1e-3
-create_box  1 box
+INPUT = lammps.preamble("0 1e-3 0 1e-3 0 1e-3", "p p p", processors="${px} 1 1") + """
 ${atoms}
 set         type 1 density ${rho_p}
 neighbor    1e-6 bin

@@ -8,15 +8,7 @@ import pytest
 
 from jkrflow import lammps, theory
 
-SPIN = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-boundary    f f f
-comm_modify vel yes
-region      box block -5e-5 5e-5 -5e-5 5e-5 -5e-5 5e-5
-create_box  1 box
+SPIN = lammps.preamble("-5e-5 5e-5 -5e-5 5e-5 -5e-5 5e-5") + """
 create_atoms 1 single 0.0 0.0 0.0
 create_atoms 1 single ${dist} 0.0 0.0
 set         type 1 diameter 1.0e-5

@@ -6,12 +6,7 @@ import pytest
 
 from jkrflow import lammps, theory
 
-HEAD = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
+HEAD = lammps.preamble(boundary=None) + """
 neighbor    1.0e-6 bin
 neigh_modify delay 0
 """

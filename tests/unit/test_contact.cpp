@@ -2,6 +2,7 @@
 // with adhesion (Thornton), Krijt rolling resistance, reduced stiffness. The law is driven here
 // as the pair style drives it, one call per time step.
 #include "models/contact.h"
+#include "models/normal_laws.h"
 #include "models/stiffness.h"
 
 #include <gtest/gtest.h>
@@ -16,9 +17,9 @@ constexpr double r = 5e-6, rho = 2500.0;                  // two 10 um spheres
 const double m = rho * 4.0 / 3.0 * jkr::pi * r * r * r;
 const double inertia = 0.4 * m * r * r;
 
-contact::Law law(double gamma, double mu, double hysteresis, double e = 1.0)
+contact::Material law(double gamma, double mu, double hysteresis, double e = 1.0)
 {
-  contact::Law l;
+  contact::Material l;
   l.E = 1e8;
   l.G = 1e8 / 2.6;
   l.beta = jkrflow::damping::beta(e);
@@ -51,7 +52,7 @@ TEST(Contact, SlidingLimitWithAdhesionIsRespectedAtEveryStep)
 {
   // A held contact sheared at a constant tangential speed: the tangential force grows with the
   // spring and then sits on mu |F_ne + 2 Fc| (Thornton), never above it (1e-12 relative).
-  const contact::Law l = law(0.01, 0.3, 0.5);
+  const contact::Material l = law(0.01, 0.3, 0.5);
   const double zero[3] = {0, 0, 0}, v[3] = {1e-3, 0, 0};
   double h[contact::HISTORY_SIZE] = {};
   int touch = 0;
@@ -60,7 +61,7 @@ TEST(Contact, SlidingLimitWithAdhesionIsRespectedAtEveryStep)
   const double delta = 0.3 * sc.deltaC, dt = 1e-9;
   bool slid = false;
   for (int step = 0; step < 20000; step++) {
-    ASSERT_TRUE((contact::evaluate<true, false>(l, pair(delta, v, zero, zero), dt, true, false, touch, h, res)));
+    ASSERT_TRUE((contact::evaluate<contact::normal::JKR, false>(l, pair(delta, v, zero, zero), dt, true, false, touch, h, res)));
     const double ft = std::hypot(res.f[0], res.f[1]);
     const double flim = 0.3 * std::fabs(res.fne + 2.0 * sc.Fc);
     ASSERT_LE(ft, flim * (1.0 + 1e-12)) << "step " << step;
@@ -72,12 +73,12 @@ TEST(Contact, SlidingLimitWithAdhesionIsRespectedAtEveryStep)
 
 TEST(Contact, NoFrictionNoTangentialForce)
 {
-  const contact::Law l = law(0.0, 0.0, 0.0);
+  const contact::Material l = law(0.0, 0.0, 0.0);
   const double zero[3] = {0, 0, 0}, v[3] = {0.3, -0.2, -0.1}, w[3] = {1e4, 2e4, 0};
   double h[contact::HISTORY_SIZE] = {};
   int touch = 0;
   contact::Result res;
-  ASSERT_TRUE((contact::evaluate<false, false>(l, pair(1e-8, v, w, zero), 1e-9, true, false, touch, h, res)));
+  ASSERT_TRUE((contact::evaluate<contact::normal::Hertz, false>(l, pair(1e-8, v, w, zero), 1e-9, true, false, touch, h, res)));
   EXPECT_EQ(res.f[0], 0.0);
   EXPECT_EQ(res.f[1], 0.0);
   EXPECT_EQ(res.ti[0] + res.ti[1] + res.ti[2], 0.0);
@@ -91,7 +92,7 @@ TEST(Contact, RollingTorqueHoldsBelowMcritAndRollsAbove)
   // at a = a0, M_crit = pi R a0 dgamma. Below M_crit the contact holds with k_r xi = M (5 %: the
   // ramp leaves a small swing); above it, it rolls: xi stays at xi_crit and i spins up at
   // (M - M_crit)/I (1 %).
-  const contact::Law l = law(0.01, 0.0, 0.5);
+  const contact::Material l = law(0.01, 0.0, 0.5);
   const jkr::Scales sc = jkr::scales(r / 2.0, l.E, l.gamma);
   const double xi_crit = sc.a0 * 0.5 / 12.0;
   const double Mcrit = jkr::pi * (r / 2.0) * sc.a0 * 0.5 * l.gamma;
@@ -109,7 +110,7 @@ TEST(Contact, RollingTorqueHoldsBelowMcritAndRollsAbove)
     contact::Result res;
     double ximax = 0.0, w_hold = 0.0;
     for (int step = 0; step < ramp + hold; step++) {
-      ASSERT_TRUE((contact::evaluate<true, false>(l, pair(delta, zero, w, zero), dt, true, false, touch, h, res)));
+      ASSERT_TRUE((contact::evaluate<contact::normal::JKR, false>(l, pair(delta, zero, w, zero), dt, true, false, touch, h, res)));
       const double Mnow = step < ramp ? M * step / ramp : M;
       w[0] += dt * (Mnow + res.ti[0]) / inertia;
       if (step == ramp) w_hold = w[0];
@@ -128,17 +129,17 @@ TEST(Contact, RollingTorqueHoldsBelowMcritAndRollsAbove)
 TEST(Contact, RollingTorqueIsKrTimesDisplacement)
 {
   // A constant relative spin: the torque grows as k_r xi (slope k_r to 1e-9) until xi_crit, then stays.
-  const contact::Law l = law(0.01, 0.0, 0.5);
+  const contact::Material l = law(0.01, 0.0, 0.5);
   const jkr::Scales sc = jkr::scales(r / 2.0, l.E, l.gamma);
   const double delta = 2.0 * sc.deltaC;
   const double w[3] = {1e3, 0, 0}, zero[3] = {0, 0, 0};
   double h[contact::HISTORY_SIZE] = {};
   int touch = 0;
   contact::Result res;
-  ASSERT_TRUE((contact::evaluate<true, false>(l, pair(delta, zero, zero, zero), 1e-9, true, false, touch, h, res)));
+  ASSERT_TRUE((contact::evaluate<contact::normal::JKR, false>(l, pair(delta, zero, zero, zero), 1e-9, true, false, touch, h, res)));
   const double a = res.a, kr = 4.0 * sc.Fc * std::pow(a / sc.a0, 1.5), xi_crit = sc.a0 * 0.5 / 12.0;
   for (int step = 1; step < 400; step++) {
-    ASSERT_TRUE((contact::evaluate<true, false>(l, pair(delta, zero, w, zero), 1e-9, true, false, touch, h, res)));
+    ASSERT_TRUE((contact::evaluate<contact::normal::JKR, false>(l, pair(delta, zero, w, zero), 1e-9, true, false, touch, h, res)));
     const double xi = std::fabs(h[contact::H_ROLL + 1]);
     EXPECT_NEAR(xi, std::fmin(step * 1e-9 * 1e3 * r / 2.0, xi_crit), 1e-9 * xi_crit);
     EXPECT_NEAR(-res.ti[0], kr * xi, 1e-9 * kr * xi_crit);   // opposes the spin of i

@@ -1,8 +1,9 @@
-// The fluid-force laws of models/drag.h, models/lift.h and models/fluid_field.h against published
+// The fluid-force laws of models/drag.h, models/lift.h, models/fluid_field.h and their entry point models/fluid_force.h against published
 // values and limits (Benyahia-Syamlal-O'Brien, Schiller-Naumann, Loth-Dorgan, Dennis, Reichardt, Blasius).
 #include "models/drag.h"
 #include "models/drag_integration.h"
 #include "models/fluid_field.h"
+#include "models/fluid_force.h"
 #include "models/lift.h"
 
 #include <gtest/gtest.h>
@@ -89,6 +90,17 @@ TEST(Lift, SaffmanWithJStarOne)
   EXPECT_GT(F[1] * lift::J_star(eps), 0.0);
   EXPECT_EQ(F[0], 0.0);
   EXPECT_EQ(F[2], 0.0);
+}
+
+TEST(Lift, JStarMiddleBranchIsMeisFitAsPrinted)
+{
+  // Mei (1992) as Loth & Dorgan (2009) print it: J* = 0.3{1 + tanh[2.5(log10 eps + 0.191)]}
+  // {2/3 + tanh[6 eps - 1.92]}, evaluated here with std::tanh and std::log10 (the law rewrites it
+  // through exp; a rounded e^(-0.955) there showed as a 1e-4 error at eps = 0.1).
+  for (double e : {0.1, 0.15, 0.3, 1.0, 3.0, 10.0, 20.0}) {
+    const double mei = 0.3 * (1.0 + std::tanh(2.5 * (std::log10(e) + 0.191))) * (2.0 / 3.0 + std::tanh(6.0 * e - 1.92));
+    EXPECT_NEAR(lift::J_star(e), mei, 1e-12 * std::fabs(mei)) << "eps " << e;
+  }
 }
 
 TEST(Lift, JStarBranchesAreContinuous)
@@ -264,4 +276,106 @@ TEST(Field, PipeProfilesAndVorticity)
   EXPECT_NEAR(field::blasius_friction_velocity(1.0, 0.1, 1e-5), 0.0629, 1e-4);
   const double d = 1e-3;
   EXPECT_NEAR((field::reichardt(30 + d) - field::reichardt(30 - d)) / (2 * d), field::reichardt_slope(30), 1e-8);
+}
+
+// --- the entry point (models/fluid_force.h)
+
+namespace {
+namespace fluid = jkrflow::fluid;
+fluid::Fluid air(bool lift_on)
+{
+  fluid::Fluid fl;
+  fl.set(1.2, 1.8e-5);
+  fl.shear = fl.rotation = fl.torque = lift_on;
+  return fl;
+}
+// A sample of velocity (ux, 0, 0) and vorticity (0, 0, wz) (the arrays live as long as the test).
+fluid::Sample sample(double ux, double wz, double alpha)
+{
+  static double u[3], om[3];
+  u[0] = ux;
+  om[2] = wz;
+  return fluid::Sample{u, om, alpha};
+}
+}  // namespace
+
+TEST(FluidForce, StokesDragAndTheReynoldsNumber)
+{
+  const fluid::Fluid fl = air(false);
+  const double d = 2e-5, v[3] = {0.1, -0.2, 0.05}, wp[3] = {0, 0, 0};
+  fluid::Kept kept;
+  fluid::Result r;
+  double F[3], T[3];
+  fluid::force<fluid::Drag::stokes, false>(fl, sample(1.0, 0.0, 1.0), d, v, wp, nullptr, kept, F, T, r);
+  const double w[3] = {0.9, 0.2, -0.05};
+  for (int c = 0; c < 3; c++) EXPECT_NEAR(F[c], 3.0 * jkrflow::lift::pi * fl.mu * d * w[c], 1e-12 * std::fabs(F[0]));
+  EXPECT_NEAR(r.Re_p, d * std::sqrt(0.81 + 0.04 + 0.0025) / fl.nu, 1e-12);
+  for (int c = 0; c < 3; c++) EXPECT_EQ(T[c], 0.0);
+}
+
+TEST(FluidForce, TableResponseTimeFactorsAreTheLawsAtZeroSlip)
+{
+  // k(w -> 0)/(3 pi mu d) of each law against the table's factor, and the BSO factors against the
+  // published Re = 0 column (Benyahia et al. 2006): F(0.1, 0) = 2.9241, F(0.3, 0) = 9.8500.
+  const fluid::Fluid fl = air(false);
+  const double d = 2e-5, v[3] = {0, 0, 0}, wp[3] = {0, 0, 0}, stokes = 3.0 * jkrflow::lift::pi * fl.mu * d;
+  for (double alpha : {1.0, 0.995, 0.9, 0.7}) {
+    fluid::Kept kept;
+    kept.bso.phi = NAN;
+    fluid::Result r;
+    double F[3], T[3];
+    fluid::force<fluid::Drag::bso, false>(fl, sample(1e-9, 0.0, alpha), d, v, wp, nullptr, kept, F, T, r);
+    EXPECT_NEAR(r.k / stokes, fluid::drag_law(fluid::Drag::bso).zero_slip_factor(alpha), 1e-6) << alpha;
+    fluid::force<fluid::Drag::schiller_naumann, false>(fl, sample(1e-9, 0.0, alpha), d, v, wp, nullptr, kept, F, T, r);
+    EXPECT_NEAR(r.k / stokes, fluid::drag_law(fluid::Drag::schiller_naumann).zero_slip_factor(alpha), 1e-6);
+  }
+  EXPECT_NEAR(fluid::bso_factor(0.9), 0.81 * 2.9241, 0.81 * 1e-4);
+  EXPECT_NEAR(fluid::bso_factor(0.7), 0.49 * 9.8500, 0.49 * 1e-4);
+  EXPECT_EQ(fluid::drag_law(fluid::Drag::none).zero_slip_factor(1.0), 0.0);
+  EXPECT_EQ(fluid::find_drag_law("schiller_naumann")->kind, fluid::Drag::schiller_naumann);
+  EXPECT_EQ(fluid::find_drag_law("Stokes"), nullptr);
+  EXPECT_EQ(fluid::drag_law_names(), "bso, schiller_naumann, stokes, none");
+}
+
+TEST(FluidForce, LiftAndTorqueAreTheSumOfTheSeparateLaws)
+{
+  // With coeff_tol 0 the entry point's lift and torque are lift.h's shear(), rotation() and
+  // torque() of the same slip, vorticity and relative spin (to round-off).
+  const fluid::Fluid fl = air(true);
+  const double d = 2e-5, v[3] = {0.3, 0.1, 0.0}, wp[3] = {10.0, -50.0, 300.0};
+  const double u[3] = {1.0, 0.2, -0.1}, om[3] = {40.0, 20.0, 2000.0};
+  const fluid::Sample s{u, om, 1.0};
+  fluid::Kept kept;
+  fluid::Result r;
+  double F[3], T[3];
+  fluid::force<fluid::Drag::none, true>(fl, s, d, v, wp, nullptr, kept, F, T, r);
+  EXPECT_TRUE(r.refreshed);
+  const double w[3] = {0.7, 0.1, -0.1};
+  double Om[3];
+  for (int c = 0; c < 3; c++) Om[c] = 0.5 * s.omega[c] - wp[c];
+  double Fs[3], Fr[3], Ts[3];
+  jkrflow::lift::shear(w, s.omega, d, fl.rho, fl.nu, Fs);
+  jkrflow::lift::rotation(w, Om, d, fl.rho, fl.nu, Fr);
+  jkrflow::lift::torque(Om, d, fl.mu, fl.nu, Ts);
+  for (int c = 0; c < 3; c++) {
+    EXPECT_NEAR(F[c], Fs[c] + Fr[c], 1e-12 * (std::fabs(Fs[c]) + std::fabs(Fr[c]) + 1e-30)) << c;
+    EXPECT_NEAR(T[c], Ts[c], 1e-12 * std::fabs(Ts[c]) + 1e-30) << c;
+  }
+  fluid::force<fluid::Drag::none, true>(fl, s, d, v, wp, nullptr, kept, F, T, r);
+  EXPECT_FALSE(r.refreshed);   // the same state: the kept coefficients serve
+}
+
+TEST(FluidForce, BuoyancyIsTheDisplacedFluidsWeight)
+{
+  fluid::Fluid fl = air(false);
+  fl.set(1000.0, 1e-3);
+  fl.buoyancy = true;
+  fl.g[2] = -9.81;
+  const double d = 1e-4, v[3] = {0, 0, 0}, wp[3] = {0, 0, 0};
+  fluid::Kept kept;
+  fluid::Result r;
+  double F[3], T[3];
+  fluid::force<fluid::Drag::none, false>(fl, sample(0.0, 0.0, 1.0), d, v, wp, nullptr, kept, F, T, r);
+  EXPECT_NEAR(F[2], 1000.0 * jkrflow::lift::pi / 6.0 * d * d * d * 9.81, 1e-15);
+  EXPECT_EQ(F[0], 0.0);
 }

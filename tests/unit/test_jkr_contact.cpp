@@ -88,7 +88,7 @@ TEST(JkrContact, HertzLimit)
 {
   // gamma -> 0: the closed form tends to the Hertz radius sqrt(R delta).
   const double delta = 1e-8;
-  EXPECT_NEAR(jkr::contact_radius(delta, R, E, 1e-14) / jkr::hertz_contact_radius(delta, R), 1.0, 1e-5);
+  EXPECT_NEAR(jkr::contact_radius(delta, R, E, 1e-14) / std::sqrt(R * delta), 1.0, 1e-5);
   EXPECT_DOUBLE_EQ(jkr::effective_modulus(2e8, 0.0, 2e8, 0.0), 1e8);
   EXPECT_DOUBLE_EQ(jkr::effective_radius(5e-6, INFINITY), 5e-6);
 }

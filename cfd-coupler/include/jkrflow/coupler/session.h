@@ -14,6 +14,7 @@
 // Plain data only: no LAMMPS or OpenFOAM types. C++11 (the OpenFOAM side compiles with it).
 #pragma once
 
+#include "jkrflow/coupler/layout.h"
 #include "jkrflow/coupler/protocol.h"
 #include "jkrflow/coupler/routing.h"
 
@@ -26,17 +27,6 @@
 
 namespace jkrflow {
 namespace coupler {
-
-/// What a particle record holds (DEM -> CFD), in doubles: the interval-averaged fluid force on the
-/// particle and its drag coefficient k (F_drag = k (u_f - v), interval-averaged), which the
-/// implicit momentum source takes per cell as K = sum(k)/(rho_f V).
-enum ParticleField : int {
-  p_id, p_x, p_y, p_z, p_vx, p_vy, p_vz, p_radius, p_fx, p_fy, p_fz, p_k, particle_width
-};
-/// What a sample holds (CFD -> DEM), in doubles: found (1: the position is in one of this rank's
-/// cells), the fluid velocity, its vorticity curl u (what fix fluid/force takes as omega_f) and
-/// the fluid volume fraction.
-enum SampleField : int { s_found, s_ux, s_uy, s_uz, s_wx, s_wy, s_wz, s_alpha, sample_width };
 
 struct Setup {
   double dt_dem = 0.0;

@@ -1,0 +1,50 @@
+// Hertz normal contact (Hertz 1882), the law without adhesion: a = sqrt(R delta),
+// F = 4Ea^3/(3R) = (4/3) E sqrt(R) delta^(3/2) while the spheres overlap.
+#pragma once
+
+#include "normal_law.h"
+
+#include <cmath>
+
+namespace jkrflow {
+namespace contact {
+namespace normal {
+
+struct Hertz {
+  static constexpr const char *name = "hertz";
+  static constexpr int id = 1;
+  static constexpr bool adhesive = false;   // uses gamma
+  static constexpr int slots = 1;
+  // The last contact radius, kept in slot 2, where the JKR law keeps its radius state: a history
+  // written by a run with normal jkr reads the same for a gamma = 0 contact.
+  static constexpr int A_PREV = 2;
+
+  __attribute__((always_inline)) static inline bool normal(const Material &m, double delta, double R, bool advance,
+                                                           bool want_energy, int &touch, double *h, State &s)
+  {
+    if (delta <= 0.0) {
+      if (touch && advance) {
+        touch = 0;
+        clear(h);
+      }
+      return false;
+    }
+    if (advance) touch = 1;
+    s.a = std::sqrt(R * delta);
+    s.a_prev = h[A_PREV];
+    if (advance) h[A_PREV] = s.a;
+    s.fne = 4.0 * m.E * s.a * delta / 3.0;
+    s.Fc = s.a0 = s.roll = 0.0;
+    s.energy = want_energy ? 0.4 * s.fne * delta : 0.0;
+    return true;
+  }
+  static double extra_cutoff(const Material &, double) { return 0.0; }
+  static double pull_off_force(const Material &, double) { return 0.0; }
+  static double equilibrium_overlap(const Material &, double) { return 0.0; }
+  static double equilibrium_stiffness(const Material &, double) { return 0.0; }
+  static double sticking_velocity(const Material &, double, double) { return 0.0; }
+};
+
+}  // namespace normal
+}  // namespace contact
+}  // namespace jkrflow
