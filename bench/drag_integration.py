@@ -27,14 +27,7 @@ from jkrflow import lammps, theory
 D, RHO_P, RHO_F, MU = 1e-5, 2500.0, 1.2, 1.8e-5
 H = [0.01, 0.1, 0.5, 1.0, 1.9, 2.0, 5.0, 10.0, 100.0]
 
-SCENE = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-boundary    f f f
-region      box block -1 1 -1 1 -1 1
-create_box  1 box
+SCENE = lammps.preamble("-1 1 -1 1 -1 1", ghost_velocity=False) + """
 create_atoms 1 single 0.0 0.0 0.0
 set         type 1 diameter ${d}
 set         type 1 density ${rho_p}

@@ -37,15 +37,7 @@ sys.path.insert(0, str(REPO / "python"))
 
 from jkrflow import lammps, pipe_case, theory   # noqa: E402
 
-HEAD = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-boundary    ${boundary}
-region      box block ${lo} ${hi} ${lo} ${hi} ${lo} ${hi}
-create_box  1 box
+HEAD = lammps.preamble("${lo} ${hi} ${lo} ${hi} ${lo} ${hi}", "${boundary}") + """
 ${atoms}
 set         type 1 diameter ${d}
 set         type 1 density ${rho_p}
