@@ -19,6 +19,8 @@
 
 #include "fix_fluid_force.h"
 
+#include "jkrflow/coupler/layout.h"
+
 #include "models/lift.h"
 
 #include "atom_checks.h"
@@ -45,15 +47,6 @@ namespace lift = jkrflow::lift;
 namespace field = jkrflow::field;
 namespace fluid = jkrflow::fluid;
 using fluid::Drag;
-
-// A particle's BSO coefficients before its first sample: phi is NaN, which equals no sample's phi,
-// so the first one computes them (and checks its alpha_f) whatever its value.
-static drag::BSO no_bso_coefficients()
-{
-  drag::BSO c;
-  c.phi = NAN;
-  return c;
-}
 
 static bool yes_no(LAMMPS *lmp, const char *key, const char *value)
 {
@@ -191,7 +184,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-    kept[i].bso = no_bso_coefficients();
+    kept[i].bso = fluid::Kept::unset_bso();
     kept[i].lift = jkrflow::lift::Coefficients();
   }
 }
@@ -597,7 +590,7 @@ void FixFluidForce::set_arrays(int i)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-  kept[i].bso = no_bso_coefficients();
+  kept[i].bso = fluid::Kept::unset_bso();
   kept[i].lift = lift::Coefficients();
 }
 
@@ -634,7 +627,7 @@ int FixFluidForce::unpack_exchange(int nlocal, double *buf)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[nlocal][m] = buf[m];
   for (int m = 0; m < NSUM; m++) fsum[nlocal][m] = buf[NCOLS + m];
-  kept[nlocal].bso = no_bso_coefficients();   // recomputed on first use
+  kept[nlocal].bso = fluid::Kept::unset_bso();   // recomputed on first use
   unpack_cache(nlocal, buf + NCOLS + NSUM);
   return NCOLS + NSUM + NCACHE;
 }

@@ -5,7 +5,6 @@
 ------------------------------------------------------------------------- */
 #pragma once
 
-#include "jkrflow/coupler/layout.h"
 #include "models/drag_integration.h"
 #include "models/fluid_field.h"
 #include "models/fluid_force.h"

@@ -41,7 +41,7 @@ static int axis_of(char c) { return c == 'x' ? 0 : c == 'y' ? 1 : c == 'z' ? 2 :
 FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), wallstyle(PLANE), axis(0), nwall(0), lo(0.0), hi(0.0), has_lo(false),
     has_hi(false), c1(0.0), c2(0.0), rcyl(0.0), E_wall(-1.0), nu_wall(-2.0), restitution(-1.0), mu(-1.0),
-    gamma(-1.0), hysteresis(-1.0), normal_(0), any_adhesive(false), any_damped(false), energy(0.0), size_history(0),
+    gamma(-1.0), hysteresis(-1.0), normal_(NormalLaws::find("jkr")), any_adhesive(false), any_damped(false), energy(0.0), size_history(0),
     history(nullptr)
 {
   if (!atom->sphere_flag && !(atom->radius_flag && atom->omega_flag && atom->torque_flag))

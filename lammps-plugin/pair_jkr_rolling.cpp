@@ -37,6 +37,13 @@ namespace contact = jkrflow::contact;
 namespace jkr = jkrflow::jkr;
 using NormalLaws = jkrflow::contact::normal::Laws;
 
+static const char *law_name(int law)
+{
+  const char *name = "?";
+  NormalLaws::visit(law, [&](auto normal) { name = decltype(normal)::name; });
+  return name;
+}
+
 static const char *const HISTORY_ID = "JKRFLOW_HISTORY";
 
 PairJKRRolling::PairJKRRolling(LAMMPS *lmp) :
@@ -100,6 +107,11 @@ void PairJKRRolling::settings(int narg, char **arg)
       normal_ = NormalLaws::find(arg[iarg + 1]);
       if (normal_ < 0)
         error->all(FLERR, "pair_style jkr/rolling: normal {} is not one of {}", arg[iarg + 1], NormalLaws::names());
+      // The contact histories hold the slots of the law that wrote them.
+      if (history_law_ >= 0 && normal_ != history_law_)
+        error->all(FLERR, "pair_style jkr/rolling: the normal law cannot change from {} to {} within one simulation "
+                   "(the contacts' histories are {}'s); start a new one (write_data and read_data keep the atoms, "
+                   "and the contacts form anew)", law_name(history_law_), arg[iarg + 1], law_name(history_law_));
       continue;
     }
     if (strcmp(arg[iarg], "damping") == 0) {
@@ -167,6 +179,7 @@ void PairJKRRolling::init_style()
   if (!atom->tag_enable) error->all(FLERR, "pair_style jkr/rolling requires atom IDs (contact history)");
 
   jkrflow::request_history_list(neighbor, this, instance_me);
+  history_law_ = normal_;
   any_adhesive = any_damped = false;   // set by init_one for every type pair
 
   if (fix_history == nullptr) {
@@ -275,8 +288,9 @@ void PairJKRRolling::setup()
       });
       if (impact_velocity <= 0.0) vimp = MAX(vimp, v_s);
       if (k_eq > 0.0) tstuck = jkr::pi * std::sqrt(meff / k_eq);
-      if (!(vimp > 0.0)) continue;   // nothing moves and nothing sticks: no collision to resolve
-      const double t = MIN(jkrflow::stiffness::hertz_collision_time(meff, R, law.E, vimp), tstuck);
+      if (!(vimp > 0.0) && !(tstuck < HUGE_VAL)) continue;   // nothing moves or holds: nothing to resolve
+      const double t =
+          vimp > 0.0 ? MIN(jkrflow::stiffness::hertz_collision_time(meff, R, law.E, vimp), tstuck) : tstuck;
       if (t < tmin) {
         tmin = t;
         vused = vimp;
@@ -546,7 +560,7 @@ void PairJKRRolling::read_restart(FILE *fp)
 // Settings: a negative version tag, then the values. Version -2 files (before the normal keyword)
 // hold four values and used JKR. Files written before the damping keyword start with the
 // (positive) stiffness reduction and hold three values: their damping was 2Ea.
-static constexpr double SETTINGS_VERSION = -3.0;
+static constexpr double SETTINGS_VERSION = -3.0, SETTINGS_VERSION_2 = -2.0;
 
 void PairJKRRolling::write_restart_settings(FILE *fp)
 {
@@ -563,7 +577,7 @@ void PairJKRRolling::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, s, sizeof(double), 1, fp, nullptr, error);
     if (s[0] == SETTINGS_VERSION)
       utils::sfread(FLERR, s + 1, sizeof(double), 5, fp, nullptr, error);
-    else if (s[0] == -2.0)
+    else if (s[0] == SETTINGS_VERSION_2)
       utils::sfread(FLERR, s + 1, sizeof(double), 4, fp, nullptr, error);
     else if (s[0] > 0.0) {
       s[1] = s[0];
@@ -576,8 +590,9 @@ void PairJKRRolling::read_restart_settings(FILE *fp)
   impact_velocity = s[2];
   min_steps = s[3];
   damping_size_ = static_cast<jkrflow::damping::Size>((int) s[4]);
-  normal_ = NormalLaws::find_id((int) s[5]);
+  normal_ = std::isfinite(s[5]) ? NormalLaws::find_id((int) s[5]) : -1;
   if (normal_ < 0) error->all(FLERR, "pair jkr/rolling: restart file names normal law {}, which this jkrflow lacks", s[5]);
+  history_law_ = normal_;   // the file's contact histories are this law's
 }
 
 void *PairJKRRolling::extract(const char *name, int &dim)

@@ -76,6 +76,7 @@ class PairJKRRolling : public Pair, public jkrflow::ContactGraph {
 
   // pair_style keywords
   int normal_;               // the normal law: index into jkrflow::contact::normal::Laws
+  int history_law_ = -1;     // the law whose slots the contact histories hold (-1: none yet)
   double reduction;          // stiffness reduction factor E_mod/E (1: real stiffness)
   jkrflow::damping::Size damping_size_;   // contact size of the damping stiffness (hertz: eq. 16)
   double impact_velocity;    // for the time-step check; <= 0: from the scene (see setup)

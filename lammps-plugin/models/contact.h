@@ -110,7 +110,7 @@ __attribute__((always_inline)) inline bool evaluate(const Material &law, const K
   using detail::dot;
   const double *n = k.n;
 
-  normal::State ns;
+  normal::State ns{};
   if (!NORMAL::normal(law, k.delta, k.R, advance, want_energy, touch, h, ns)) return false;
   const double a = ns.a, fne = ns.fne, Fc = ns.Fc, a_prev = ns.a_prev;
   out.energy = ns.energy;

@@ -33,7 +33,7 @@ inline double stokes_factor(double) { return 1.0; }
 /// BSO at zero slip: alpha_f^2 F(phi, 0), F(phi, 0) = 1 for phi <= 0.01 and F0(phi) above.
 inline double bso_factor(double alpha) { return alpha * alpha * drag::bso_coefficients(1.0 - alpha).L0; }
 
-constexpr DragLaw drag_laws[] = {
+inline constexpr DragLaw drag_laws[] = {
   {Drag::bso, "bso", "Re = rho_f alpha_f |w| d/(2 mu) (radius-based, superficial)", bso_factor},
   {Drag::schiller_naumann, "schiller_naumann", "Re_p = d |w|/nu", stokes_factor},
   {Drag::stokes, "stokes", "none (Re-independent)", stokes_factor},
@@ -94,8 +94,17 @@ struct Sample {
 /// What one particle keeps between calls: the BSO coefficients of its last alpha_f and its lift
 /// and torque coefficients, recomputed only when what they depend on has changed.
 struct Kept {
-  drag::BSO bso;
+  drag::BSO bso = unset_bso();
   lift::Coefficients lift;
+
+  /// BSO coefficients before a particle's first sample: phi is NaN, which equals no sample's phi,
+  /// so the first call computes them whatever its alpha_f.
+  static drag::BSO unset_bso()
+  {
+    drag::BSO c;
+    c.phi = NAN;
+    return c;
+  }
 };
 
 /// What the fluid does to the particle besides its force F and torque T.
@@ -134,7 +143,7 @@ __attribute__((always_inline)) inline void force(const Fluid &fl, const Sample &
     }
   }
   r.k = k;
-  for (int c = 0; c < 3; c++) F[c] = k * w[c];
+  for (int c = 0; c < 3; c++) F[c] = DRAG != Drag::none ? k * w[c] : 0.0;
   if (LIFT) {
     const double Om[3] = {0.5 * s.omega[0] - omega_p[0], 0.5 * s.omega[1] - omega_p[1],
                           0.5 * s.omega[2] - omega_p[2]};

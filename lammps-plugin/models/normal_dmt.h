@@ -19,7 +19,7 @@ struct DMT {
   static constexpr const char *name = "dmt";
   static constexpr int id = 2;
   static constexpr bool adhesive = true;   // uses gamma
-  static constexpr int slots = 1;
+  static constexpr int slots = Hertz::slots;
   static constexpr double pi = 3.14159265358979323846;
 
   /// Hertz's contact (forming and breaking at delta = 0, a = sqrt(R delta), its history slot) less

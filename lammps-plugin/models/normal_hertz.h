@@ -14,10 +14,10 @@ struct Hertz {
   static constexpr const char *name = "hertz";
   static constexpr int id = 1;
   static constexpr bool adhesive = false;   // uses gamma
-  static constexpr int slots = 1;
-  // The last contact radius, kept in slot 2, where the JKR law keeps its radius state: a history
-  // written by a run with normal jkr reads the same for a gamma = 0 contact.
+  // The last contact radius, kept in slot 2 (slots 0 and 1 unused), where earlier versions kept
+  // it: restart files of gamma = 0 contacts read the same.
   static constexpr int A_PREV = 2;
+  static constexpr int slots = A_PREV + 1;
 
   __attribute__((always_inline)) static inline bool normal(const Material &m, double delta, double R, bool advance,
                                                            bool want_energy, int &touch, double *h, State &s)

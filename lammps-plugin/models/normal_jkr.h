@@ -30,8 +30,16 @@ struct JKR {
   {
     if (!(m.gamma > 0.0)) return Hertz::normal(m, delta, R, advance, want_energy, touch, h, s);
     double deltaC = h[DELTAC];
-    if (!touch) {
-      if (delta < 0.0 || !advance) return false;       // forms on approach at delta = 0
+    if (!touch || !(deltaC > 0.0)) {
+      // Not formed, or held by a history without JKR scales (written while gamma was 0): forms
+      // on approach at delta = 0.
+      if (delta < 0.0 || !advance) {
+        if (touch && advance) {
+          touch = 0;
+          clear(h);
+        }
+        return false;
+      }
       const jkr::Scales sc = jkr::scales(R, m.E, m.gamma);
       touch = 1;
       h[DELTAC] = deltaC = sc.deltaC;

@@ -47,4 +47,12 @@ def test_damped_dmt_pair_settles_at_the_equilibrium_overlap_within_1_percent(tmp
     res = lammps.results(out)
     assert res["overlap"] == pytest.approx(DELTA_EQ, rel=0.01, abs=0)
     assert abs(res["vrel"]) < 1e-4
-    assert "Hertz has no adhesion" not in out and "WARNING" not in out
+    assert "WARNING" not in out   # no deep-start warning: half the equilibrium overlap is not deep
+
+
+def test_the_normal_law_cannot_change_within_a_simulation(tmp_path):
+    # The contacts' histories hold the slots of the law that wrote them: a run, then another law.
+    text = PAIR.replace("pair_style  jkr/rolling normal dmt", "pair_style  jkr/rolling").replace(
+        "run         50000", "run         10\npair_style  jkr/rolling normal dmt")
+    with pytest.raises(RuntimeError, match="the normal law cannot change from jkr to dmt within one simulation"):
+        lammps.run(text, tmp_path, {"x2": D - 0.5 * DELTA_EQ})

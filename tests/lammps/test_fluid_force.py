@@ -328,10 +328,9 @@ def test_restart_files_of_the_earlier_layouts_are_read(tmp_path):
     # layout 1 holds no kept coefficients, layout 2 holds them without their window's bounds, so
     # either way they are recomputed at the first step (layout 2 says so). The 10 steps after each
     # give what the same steps give from this version's own file (written at coeff_tol 0, read at
-    # 1e-2: recomputed too): velocity and force within 1e-4 relative. The files' 200 steps ran with
-    # the earlier J* fit constant (0.38485 for e^(-0.955): J* 3e-5 low at eps = 1, the scene's), so
-    # vy, which only the lift makes, differs by 2.7e-5; a coefficient restored wrongly would be off
-    # by up to coeff_tol/2 = 5e-3, or by far more.
+    # 1e-2: recomputed too): vx within 1e-9 relative, vy and the force's y component within 1e-4.
+    # The files' 200 steps ran with the earlier J* fit constant (0.38485 for e^(-0.955): J* 3e-5 low
+    # at eps = 1, the scene's), so vy, which only the lift makes, differs by 2.7e-5.
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
     head = ONE.split("${extra}")[0].replace("${dt}", repr(tau / 10000))
     first = (head + "fix ff all fluid/force rho 1.2 mu 1.8e-5 drag stokes lift_shear yes coeff_tol 0 "
@@ -357,7 +356,8 @@ def test_restart_files_of_the_earlier_layouts_are_read(tmp_path):
     assert "the restart file keeps them in an older layout" in outs["layout2"]
     assert "older layout" not in outs["layout1"] and "differ from the restart file's" in outs["now"]
     for name in ("layout1", "layout2"):
-        assert rows[name] == pytest.approx(rows["now"], rel=1e-4, abs=0), name
+        assert rows[name][0] == pytest.approx(rows["now"][0], rel=1e-9, abs=0), name
+        assert rows[name][1:] == pytest.approx(rows["now"][1:], rel=1e-4, abs=0), name
     assert rows["now"][2] != 0.0 and rows["now"][1] != 0.0   # a lift, and the slip it turned
 
 

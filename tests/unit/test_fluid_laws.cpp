@@ -320,8 +320,7 @@ TEST(FluidForce, TableResponseTimeFactorsAreTheLawsAtZeroSlip)
   const fluid::Fluid fl = air(false);
   const double d = 2e-5, v[3] = {0, 0, 0}, wp[3] = {0, 0, 0}, stokes = 3.0 * jkrflow::lift::pi * fl.mu * d;
   for (double alpha : {1.0, 0.995, 0.9, 0.7}) {
-    fluid::Kept kept;
-    kept.bso.phi = NAN;
+    fluid::Kept kept;   // unset: the first call computes the coefficients of its alpha_f
     fluid::Result r;
     double F[3], T[3];
     fluid::force<fluid::Drag::bso, false>(fl, sample(1e-9, 0.0, alpha), d, v, wp, nullptr, kept, F, T, r);

@@ -143,6 +143,12 @@ TEST(NormalLaws, DmtContactLetsGoAtContactAndHasNoRollingResistance)
   k.delta = 1e-9;
   ASSERT_TRUE((contact::evaluate<normal::DMT, false>(mat, k, 1e-9, true, false, touch, h, res)));
   EXPECT_EQ(touch, 1);
+  normal::State s{};
+  int t2 = 1;
+  double h2[contact::HISTORY_SIZE] = {};
+  ASSERT_TRUE(normal::DMT::normal(mat, 1e-9, R, false, false, t2, h2, s));
+  EXPECT_EQ(s.a0, 0.0);                                     // gives no rolling scale
+  EXPECT_EQ(s.roll, 0.0);
   for (int c = 0; c < 3; c++) EXPECT_EQ(res.ti[c], 0.0);   // no friction (mu = 0), no rolling torque
   k.delta = -1e-12;                                          // apart: no hold in tension
   EXPECT_FALSE((contact::evaluate<normal::DMT, false>(mat, k, 1e-9, true, false, touch, h, res)));
