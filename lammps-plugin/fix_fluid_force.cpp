@@ -37,6 +37,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -386,8 +387,13 @@ template <Drag DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
     double F[3], T[3], u[3], om[3];
     fluid::Sample smp;
     if (SRC) {
+      // Copied into locals: read in place, the row could alias the stores below for the compiler.
       const double *s = src[i];
-      smp = {s + cpl::col_u, s + cpl::col_omega, s[cpl::col_alpha]};
+      for (int c = 0; c < 3; c++) {
+        u[c] = s[cpl::col_u + c];
+        om[c] = s[cpl::col_omega + c];
+      }
+      smp = {u, om, s[cpl::col_alpha]};
       if (!(smp.alpha > 0.0 && smp.alpha <= 1.0)) bad_alpha(i, smp.alpha);
     } else {
       field::sample(field, x[i], u, om);
@@ -511,6 +517,7 @@ void FixFluidForce::bad_alpha(int i, double alpha)
 {
   jkrflow::error_one(lmp, FLERR, "fix fluid/force: fluid volume fraction {} at atom {} from fix {} is outside (0, 1]",
                      alpha, atom->tag[i], source_id);
+  std::abort();   // not reached: error->one throws or aborts
 }
 
 // The first atom of the group whose force or torque this step is not finite, with its slip.

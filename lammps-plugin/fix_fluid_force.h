@@ -100,7 +100,9 @@ class FixFluidForce : public Fix {
   void interval_weights(bool step, int &open, double &inv_n) const;
   void relax_exponential();
   void check_force_order();
-  void bad_alpha(int i, double alpha);
+  // Ends the run: [[noreturn]] keeps its call in the particle loop from costing the loop its
+  // registers (the compiler need not reload what the call might have changed).
+  [[noreturn]] void bad_alpha(int i, double alpha);
   void report_non_finite();
   void check_time_step();
   void pack_cache(int i, double *buf) const;

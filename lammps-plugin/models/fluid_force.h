@@ -67,6 +67,7 @@ inline const DragLaw &drag_law(Drag kind)
 /// The fluid and which terms are on. set() fills the derived constants.
 struct Fluid {
   double rho = 0.0, mu = 0.0, nu = 0.0;
+  double inv_nu = 0.0;        // 1/nu (a multiplication per particle instead of a division)
   double three_pi_mu = 0.0;   // Stokes drag per diameter
   double re_bso = 0.0;        // rho/(2 mu): BSO's Re = re_bso alpha |w| d
   bool shear = true, rotation = true, torque = true;   // shear lift, rotational lift, fluid torque
@@ -79,6 +80,7 @@ struct Fluid {
     rho = rho_f;
     mu = mu_f;
     nu = mu_f / rho_f;
+    inv_nu = rho_f / mu_f;
     three_pi_mu = 3.0 * lift::pi * mu_f;
     re_bso = rho_f / (2.0 * mu_f);
   }
@@ -127,7 +129,7 @@ __attribute__((always_inline)) inline void force(const Fluid &fl, const Sample &
   const double w[3] = {s.u[0] - v[0], s.u[1] - v[1], s.u[2] - v[2]};
   const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
   const double wm = std::sqrt(w2);
-  r.Re_p = d * wm / fl.nu;
+  r.Re_p = d * wm * fl.inv_nu;
   r.refreshed = false;
   double k = 0.0;
   if (DRAG != Drag::none) {
