@@ -103,7 +103,7 @@ ComputeAgglomerate::ComputeAgglomerate(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "compute agglomerate: unknown keyword '{}' (expected radial, norm, histogram or wall)", key);
     }
   }
-  if (!atom->sphere_flag) error->all(FLERR, "compute agglomerate requires atom_style sphere");
+  if (!atom->radius_flag) error->all(FLERR, "compute agglomerate requires atom_style sphere (atom radii)");
   if (domain->triclinic) error->all(FLERR, "compute agglomerate does not support triclinic boxes");
 
   vector_flag = 1;

@@ -11,20 +11,25 @@ namespace jkrflow {
 /// The live contacts of a pair style.
 class ContactGraph {
  public:
-  virtual ~ContactGraph() = default;
   /// Whether a force computation has run, so that the contacts are known.
   virtual bool has_contacts() const = 0;
   /// Calls f(i, j) for every live contact: i owned, j owned or ghost; with newton_pair off a pair
   /// with a ghost appears on both ranks.
   virtual void for_each_contact(const std::function<void(int, int)> &f) const = 0;
+
+ protected:
+  ~ContactGraph() = default;   // not deleted through the interface (no virtual destructor to clash
+                               // with the host class's, whose exception specification varies)
 };
 
 /// The particles in contact with the walls of a fix.
 class WallTouches {
  public:
-  virtual ~WallTouches() = default;
   /// Whether local atom i is in contact with any wall of the fix.
   virtual bool touching(int i) const = 0;
+
+ protected:
+  ~WallTouches() = default;
 };
 
 }  // namespace jkrflow

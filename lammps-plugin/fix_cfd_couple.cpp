@@ -114,7 +114,7 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
   if (nevery == 0) error->all(FLERR, "fix cfd/couple: missing 'every N' (DEM steps per CFD step)");
   if (command.empty()) error->all(FLERR, "fix cfd/couple: missing 'solver \"CMD [ARGS]\"'");
   if (force_id.empty()) error->all(FLERR, "fix cfd/couple: missing 'force ID' (the fix fluid/force whose forces go to the fluid)");
-  if (!atom->sphere_flag) error->all(FLERR, "fix cfd/couple requires atom_style sphere");
+  if (!(atom->radius_flag && atom->omega_flag)) error->all(FLERR, "fix cfd/couple requires atom_style sphere (radius and omega)");
 
   peratom_flag = 1;
   size_peratom_cols = cpl::sample_columns;

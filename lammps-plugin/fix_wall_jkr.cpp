@@ -44,7 +44,7 @@ FixWallJKR::FixWallJKR(LAMMPS *lmp, int narg, char **arg) :
     gamma(-1.0), hysteresis(-1.0), normal_(NormalLaws::find("jkr")), any_adhesive(false), any_damped(false), energy(0.0), size_history(0),
     history(nullptr)
 {
-  if (!atom->sphere_flag && !(atom->radius_flag && atom->omega_flag && atom->torque_flag))
+  if (!(atom->radius_flag && atom->omega_flag && atom->torque_flag))
     error->all(FLERR, "fix wall/jkr requires atom_style sphere");
 
   jkrflow::MaterialInput in;
