@@ -40,7 +40,8 @@ fix         ff all fluid/force rho ${rho_f} mu ${mu} drag stokes lift_shear no l
 variable    vx equal vx[1]
 variable    vz equal vz[1]
 compute     w all property/atom omegax
-variable    wx equal c_w[1]
+variable    wxa atom c_w
+variable    wx equal v_wxa[1]
 variable    favg equal f_ff[1][4]
 thermo_style custom step time v_vx v_vz v_wx v_favg
 thermo_modify format float %.17g

@@ -168,13 +168,18 @@ def input_for(line, replacement, d):
     return text
 
 
+# Newer LAMMPS (2025) refuses a number out of double range in a data file itself, before any style
+# sees the atom; with LAMMPS 2021 the value reads as inf and the style names it.
+LAMMPS_OUT_OF_RANGE = "1e400 in input script or data file is out of range"
+
+
 @pytest.mark.parametrize("case,line,replacement,message,kind", CASES, ids=[c[0] for c in CASES])
 def test_bad_input_is_named(tmp_path, case, line, replacement, message, kind):
     text = input_for(line, replacement, tmp_path)
     if kind == "error":
         with pytest.raises(RuntimeError) as err:
             lammps.run(text, tmp_path, {})
-        assert message in str(err.value)
+        assert message in str(err.value) or ("1e400" in str(replacement) and LAMMPS_OUT_OF_RANGE in str(err.value))
     else:
         out = lammps.run(text, tmp_path, {})
         assert "WARNING: " in out and message in out
@@ -188,9 +193,10 @@ def test_the_base_input_runs_cleanly(tmp_path):
 
 
 def test_a_bad_atom_on_another_rank_is_named(tmp_path):
-    # Two ranks, the box cut in x: atom 2 (on rank 1) has an infinite velocity; every rank takes
-    # part in the check and the error names atom 2 (its rank's lowest bad ID).
-    text = input_for("DATA", ("2 0 0 0 0 0 0", "2 1e400 0 0 0 0 0"), tmp_path)
+    # Two ranks, the box cut in x: atom 2 (on rank 1) gets an infinite velocity (an atom-style
+    # variable: every LAMMPS takes it); every rank takes part in the check and the error names
+    # atom 2 (its rank's lowest bad ID).
+    text = input_for("SET_EXTRA", "variable vinf atom 1e308*10\nset atom 2 vx v_vinf", tmp_path)
     with pytest.raises(RuntimeError) as err:
         lammps.run(text.replace("read_data   atoms.data", "processors  2 1 1\nread_data   atoms.data"), tmp_path, {},
                    nprocs=2)

@@ -18,7 +18,8 @@ fix         integrate all nve/sphere
 ${extra}
 fix         ff all fluid/force rho ${rho_f} mu ${mu} ${terms} field ${field}
 compute     w all property/atom omegax
-variable    wx1 equal c_w[1]
+variable    wxa atom c_w
+variable    wx1 equal v_wxa[1]
 variable    vx1 equal vx[1]
 variable    vy1 equal vy[1]
 variable    vz1 equal vz[1]
@@ -501,7 +502,8 @@ def _overdamped_pair(tmp_path, scheme, nsteps, every):
                         "fix         integrate all nve/sphere")
     text = text.replace("thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
                         "compute rad all property/atom radius\n"
-                        "variable ov equal (c_rad[1]+c_rad[2]-(x[2]-x[1]))\n"
+                        "variable rada atom c_rad\n"
+                        "variable ov equal (v_rada[1]+v_rada[2]-(x[2]-x[1]))\n"
                         "variable pm equal mass[1]*vx[1]+mass[2]*vx[2]\n"
                         "variable pf equal f_ff[1][4]+f_ff[2][4]\n"
                         "variable p1 equal abs(mass[1]*vx[1])\n"

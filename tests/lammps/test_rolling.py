@@ -19,8 +19,9 @@ pair_coeff  * * E 2.0e8 nu 0.0 e 1.0 mu 0.0 gamma 0.01 hysteresis 0.5
 neighbor    1.0e-6 bin
 timestep    1.0e-9
 compute     tq all property/atom tqz
-variable    t1 equal c_tq[1]
-variable    t2 equal c_tq[2]
+variable    tqa atom c_tq
+variable    t1 equal v_tqa[1]
+variable    t2 equal v_tqa[2]
 thermo_style custom step v_t1 v_t2
 thermo_modify format float %.15g
 thermo      10
