@@ -42,7 +42,7 @@ variable    vz equal vz[1]
 compute     w all property/atom omegax
 variable    wxa atom c_w
 variable    wx equal v_wxa[1]
-variable    favg equal f_ff[1][4]
+variable    favg equal F_ff[1][4]
 thermo_style custom step time v_vx v_vz v_wx v_favg
 thermo_modify format float %.17g
 thermo      1

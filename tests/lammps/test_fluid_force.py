@@ -184,7 +184,7 @@ def test_interval_average_is_the_momentum_handed_over(tmp_path):
     # (1e-9 relative: round-off). What fix cfd/couple hands to the fluid is exactly what the
     # particles received.
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
-    extra = "variable favg equal f_ff[1][4]\nvariable finst equal f_ff[1][1]"
+    extra = "variable favg equal F_ff[1][4]\nvariable finst equal F_ff[1][1]"
     text = ONE.replace("${extra}", extra).replace("thermo_style custom step time v_vx1",
                                                   "thermo_style custom step time v_favg v_finst v_vx1")
     dt, n = tau / 1000, 1000
@@ -212,7 +212,7 @@ def test_fix_modify_reset_average_starts_a_new_interval(tmp_path):
     # and N dt F_avg is that run's momentum gain (1e-9).
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
     dt, n = tau / 1000, 500
-    extra = "variable favg equal f_ff[1][4]\nvariable finst equal f_ff[1][1]"
+    extra = "variable favg equal F_ff[1][4]\nvariable finst equal F_ff[1][1]"
     text = ONE.replace("${extra}", extra).replace("thermo_style custom step time v_vx1",
                                                   "thermo_style custom step time v_favg v_finst v_vx1")
     text += "fix_modify  ff reset_average\nrun         ${nsteps}\n"
@@ -246,7 +246,7 @@ def _lagging_in_shear(tmp_path, tol, vx=-0.12, terms="lift_shear yes lift_rotati
     # dt = tau_p/10^4 (the main job's is tau_p/80 000).
     tau = theory.response_time(1e-5, 2500.0, 1.8e-5)
     # The lift alone: the fluid force's y minus the drag's, k (u_y - v_y) with u_y = 0 (column 7).
-    text = ONE.replace("${extra}", "variable lift equal f_ff[1][2]+f_ff[1][10]*vy[1]").replace(
+    text = ONE.replace("${extra}", "variable lift equal F_ff[1][2]+F_ff[1][10]*vy[1]").replace(
         "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] f_ff[2] f_ff[3]",
         "thermo_style custom step time v_vx1 v_vy1 v_vz1 v_wx1 f_ff[1] v_lift f_ff[3] f_ff[4]")
     p = dict(y0=0.0, d=1e-5, rho_p=2500.0, vx=vx, wx=100.0, rho_f=1.2, mu=1.8e-5, dt=tau / 10000,
@@ -417,7 +417,7 @@ def test_exponential_drag_settles_at_the_terminal_velocity_and_hands_the_fluid_i
     text_terms = EXP
     out, rows = run(tmp_path, dt=10 * tau, nsteps=n, every=n, extra=extra, terms=text_terms, field="uniform 0 0 0")
     assert -rows[-1][4] == pytest.approx(9.81 * tau, rel=1e-9, abs=0)
-    text = ONE.replace("${extra}", extra + "\nvariable favg equal f_ff[1][6]").replace(
+    text = ONE.replace("${extra}", extra + "\nvariable favg equal F_ff[1][6]").replace(
         "thermo_style custom step time v_vx1", "thermo_style custom step time v_favg v_vx1")
     p = dict(y0=0.0, d=d, rho_p=rho_p, vx=0.0, wx=0.0, rho_f=1.2, mu=mu, terms=EXP, field="uniform 0 0 0",
              dt=10 * tau, nsteps=n, every=n)
@@ -505,7 +505,7 @@ def _overdamped_pair(tmp_path, scheme, nsteps, every):
                         "variable rada atom c_rad\n"
                         "variable ov equal (v_rada[1]+v_rada[2]-(x[2]-x[1]))\n"
                         "variable pm equal mass[1]*vx[1]+mass[2]*vx[2]\n"
-                        "variable pf equal f_ff[1][4]+f_ff[2][4]\n"
+                        "variable pf equal F_ff[1][4]+F_ff[2][4]\n"
                         "variable p1 equal abs(mass[1]*vx[1])\n"
                         "thermo_style custom step time v_ov v_pm v_pf v_p1")
     kw = dict(y0=0.0, d=d1, rho_p=p["rho_p"], vx=0.0, wx=0.0, rho_f=p["rho_f"], mu=p["mu_f"],

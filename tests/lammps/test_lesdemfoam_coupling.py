@@ -560,8 +560,8 @@ def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1, nsteps
     # diameter), the fluid streaming at 1 cm/s (Re ~ 0.03), BSO drag, two-way: the drag
     # coefficient k, the alpha_f it was computed at, and the slip.
     smoothing = "" if width is None else "smoothing { width %r; %s}\n" % (width, "" if steps is None else f"steps {steps}; ")
-    extra = ('print "JKRFLOW_RESULT k $(f_ff[1][10]:%.17g) alpha $(f_cpl[1][7]:%.17g) '
-             'w $(f_cpl[1][1]-vx[1]:%.17g)"\n')
+    extra = ('print "JKRFLOW_RESULT k $(F_ff[1][10]:%.17g) alpha $(F_cpl[1][7]:%.17g) '
+             'w $(F_cpl[1][1]-vx[1]:%.17g)"\n')
     out, _, dat = run(tmp_path, [(5.1e-4, 4.9e-4, 5.05e-4, d)], U=(0.01, 0, 0), nsteps=nsteps, every=10,
                       forces="drag bso lift_shear no lift_rotation no torque no", props=smoothing,
                       extra=extra, mesh_cells=cells, ncfd=ncfd)
