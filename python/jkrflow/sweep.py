@@ -335,6 +335,18 @@ def coupling_wait(run):
     return float(m.group(1)) if m else None
 
 
+def code_version():
+    """The code a run ran with: the repository's commit (git describe; '-dirty' with uncommitted
+    changes) and the plugin and lmp it loaded, so that a summary says which version made it."""
+    repo = pathlib.Path(__file__).resolve().parents[2]
+    try:
+        commit = subprocess.run(["git", "-C", str(repo), "describe", "--always", "--dirty", "--abbrev=12"],
+                                capture_output=True, text=True, timeout=30).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        commit = "unknown"
+    return {"commit": commit, "plugin": lammps.plugin_path(), "lmp": lammps.lmp_executable()}
+
+
 def summarise(run, s, p, wall, times):
     r = h5.load(run / "pipe.h5")
     tp = r.t_plus()
@@ -353,7 +365,7 @@ def summarise(run, s, p, wall, times):
             "spinup": {"key": flow_key(s), "wall_s": spin_wall, "cpu_s": spin_wall * min(spin_ranks, os.cpu_count() or 1)},
             "headline": headline(stats, times), "wall_s": wall, "cpu_s": core_seconds(s, wall),
             "wall_s_per_tplus": wall / s["tplus"], "cfd_wait_s": coupling_wait(run),
-            "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+            "code": code_version(), "finished": datetime.datetime.now().isoformat(timespec="seconds")}
 
 
 class SummaryRun:
@@ -609,7 +621,7 @@ def main(argv=None):
                 sm = summarise(run, s, p, wall, times)
             except RunFailed as err:
                 sm = {"name": s["name"], "settings": settings_of(s), "failed": str(err),
-                      "finished": datetime.datetime.now().isoformat(timespec="seconds")}
+                      "code": code_version(), "finished": datetime.datetime.now().isoformat(timespec="seconds")}
                 log(f"{err}: recorded in its summary (delete it to retry), the sweep goes on")
             tmp = out / "summaries" / f".{s['name']}.json"
             tmp.write_text(json.dumps(sm, indent=None, separators=(",", ":")) + "\n")
