@@ -9,7 +9,7 @@ set(OPENFOAM_BASHRC "/usr/share/openfoam/etc/bashrc" CACHE FILEPATH "OpenFOAM en
 
 if(NOT OPENFOAM_SOURCE_DIR)
   include(JkrflowDebianSources)
-  jkrflow_fetch_debian_sources(_lammps_root _openfoam_root)
+  jkrflow_fetch_debian_source(openfoam _openfoam_root)
   set(OPENFOAM_SOURCE_DIR ${_openfoam_root} CACHE PATH "" FORCE)
 endif()
 if(NOT EXISTS ${OPENFOAM_SOURCE_DIR}/src/finiteVolume/lnInclude/fvCFD.H)

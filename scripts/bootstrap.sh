@@ -3,7 +3,8 @@
 # Debian's LAMMPS and OpenFOAM sources, LAMMPS with PLUGIN + GRANULAR (built once, cached in the
 # build tree), the jkrflow plugin, the coupler and lesDemFoam.
 #   scripts/bootstrap.sh [BUILD_DIR]      (default: build)
-# Extra CMake options go in JKRFLOW_CMAKE_ARGS, e.g. "-D LAMMPS_SOURCE_DIR=... -D LAMMPS_EXECUTABLE=...".
+# Extra CMake options go in JKRFLOW_CMAKE_ARGS, e.g. "-D JKRFLOW_LAMMPS=2025" (Debian 13's LAMMPS 4 Feb 2025,
+# in a build tree of its own) or "-D LAMMPS_SOURCE_DIR=... -D LAMMPS_EXECUTABLE=..." (your own LAMMPS).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}

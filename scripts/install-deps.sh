@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PKGS=(
-  build-essential cmake pkg-config dpkg-dev xz-utils
+  build-essential cmake pkg-config dpkg-dev xz-utils curl
   openmpi-bin libopenmpi-dev libhdf5-openmpi-dev
   openfoam
   libgtest-dev

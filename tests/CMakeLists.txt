@@ -96,43 +96,41 @@ foreach(name collision dmt scenes rolling parallel_restart fluid_force agglomera
   set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 900)
 endforeach()
 
-# --- OpenFOAM-level: lesDemFoam on a tiny periodic LES channel, against Debian's pimpleFoam
-if(JKRFLOW_BUILD_OPENFOAM)
-  # LAMMPS spawning lesDemFoam (fix cfd/couple) on a periodic box
-  add_test(NAME lammps.lesdemfoam_coupling
-           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_coupling.py)
-  set_tests_properties(lammps.lesdemfoam_coupling PROPERTIES TIMEOUT 900
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
-  # The same at the pipe case's settings (backward, latestTime, PISO, implicit): alpha's time
-  # levels, the implicit source, the clock, coupled restart, the final write
-  add_test(NAME lammps.lesdemfoam_settings
-           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lesdemfoam_settings.py)
-  set_tests_properties(lammps.lesdemfoam_settings PROPERTIES TIMEOUT 900
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
-  # lmp -in pipe.in from a shell without OpenFOAM's environment
-  add_test(NAME lammps.pipe_environment
-           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_environment.py)
-  set_tests_properties(lammps.pipe_environment PROPERTIES TIMEOUT 600
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
-  # The main job shortened: the coupled turbulent pipe from the groups to the figures
-  add_test(NAME lammps.pipe_demo
-           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_pipe_demo.py)
-  set_tests_properties(lammps.pipe_demo PROPERTIES TIMEOUT 900
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+# --- Coupled: LAMMPS spawning lesDemFoam, and lesDemFoam on its own. The solver is this tree's, or
+# JKRFLOW_LESDEMFOAM: one built in another tree (it does not depend on LAMMPS), so that a tree of a
+# second LAMMPS runs the coupled tests without building the solver again.
+set(JKRFLOW_LESDEMFOAM "" CACHE FILEPATH "lesDemFoam for the coupled tests when this tree builds none (JKRFLOW_BUILD_OPENFOAM=OFF)")
+set(_solver "")
+if(TARGET lesDemFoam)
+  set(_solver $<TARGET_FILE:lesDemFoam>)
+elseif(JKRFLOW_LESDEMFOAM)
+  if(NOT EXISTS ${JKRFLOW_LESDEMFOAM})
+    message(FATAL_ERROR "jkrflow: JKRFLOW_LESDEMFOAM=${JKRFLOW_LESDEMFOAM} does not exist")
+  endif()
+  set(_solver ${JKRFLOW_LESDEMFOAM})
+  set(OPENFOAM_BASHRC "/usr/share/openfoam/etc/bashrc" CACHE FILEPATH "OpenFOAM environment script")
+endif()
+if(_solver)
+  set(_solver_env "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=${_solver};OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  # lesdemfoam_coupling: fix cfd/couple on a periodic box; lesdemfoam_settings: the same at the pipe
+  # case's settings (backward, latestTime, PISO, implicit); pipe_environment: lmp -in pipe.in from a
+  # shell without OpenFOAM's environment; pipe_demo: the main job shortened; sweep: a two-run micro
+  # sweep, killed and resumed.
+  foreach(name lesdemfoam_coupling lesdemfoam_settings pipe_environment pipe_demo sweep)
+    add_test(NAME lammps.${name}
+             COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_${name}.py)
+    set_tests_properties(lammps.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "${_solver_env}")
+  endforeach()
   # Faults at random points of a coupled run (tests/faults/campaign.py, one trial of each)
   add_test(NAME faults.campaign_short
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/faults/test_faults.py)
-  set_tests_properties(faults.campaign_short PROPERTIES TIMEOUT 600
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
-  # jkrflow.sweep: a two-run micro sweep, killed and resumed
-  add_test(NAME lammps.sweep
-           COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_sweep.py)
-  set_tests_properties(lammps.sweep PROPERTIES TIMEOUT 900
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  set_tests_properties(faults.campaign_short PROPERTIES TIMEOUT 600 ENVIRONMENT "${_solver_env}")
+endif()
+# lesDemFoam on a tiny periodic LES channel, against Debian's pimpleFoam
+if(TARGET lesDemFoam)
   add_test(NAME openfoam.lesDemFoam_tiny_channel
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/openfoam)
-  set_tests_properties(openfoam.lesDemFoam_tiny_channel PROPERTIES TIMEOUT 600
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+  set_tests_properties(openfoam.lesDemFoam_tiny_channel PROPERTIES TIMEOUT 600 ENVIRONMENT "${_solver_env}")
 endif()
 
 # --- Docs as tests: every shell block of README.md and examples/pipe/README.md, in a fresh copy
@@ -150,7 +148,21 @@ add_test(NAME docs.bad_input_table
 # --- python/
 add_test(NAME python.unit COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python.unit PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 300)
-if(TARGET lesDemFoam)   # the pipe case's meshing and single-phase run need OpenFOAM and the solver
-  set_tests_properties(python.unit PROPERTIES
-    ENVIRONMENT "${JKRFLOW_TEST_ENV};JKRFLOW_LESDEMFOAM=$<TARGET_FILE:lesDemFoam>;OPENFOAM_BASHRC=${OPENFOAM_BASHRC}")
+if(_solver)   # the pipe case's meshing and single-phase run need OpenFOAM and the solver
+  set_tests_properties(python.unit PROPERTIES ENVIRONMENT "${_solver_env}")
 endif()
+
+# --- The build: a LAMMPS choice CMake cannot honour is named at configure time (before any fetch).
+add_test(NAME build.unknown_lammps_is_named
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/configure-1999
+                 -D JKRFLOW_LAMMPS=1999 -D JKRFLOW_BUILD_OPENFOAM=OFF -D JKRFLOW_BUILD_TESTS=OFF)
+set_tests_properties(build.unknown_lammps_is_named PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "JKRFLOW_LAMMPS=1999 is not a known LAMMPS: 2021")
+# A tree whose cache says it fetched LAMMPS 2021 (as a real configure leaves it) refuses 2025.
+add_test(NAME build.second_lammps_needs_its_own_tree
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/configure-switch
+                 -D JKRFLOW_LAMMPS=2025 -D LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}
+                 -D _JKRFLOW_LAMMPS_FETCHED=2021 -D _JKRFLOW_LAMMPS_FETCHED_DIR=${LAMMPS_SOURCE_DIR}
+                 -D JKRFLOW_BUILD_OPENFOAM=OFF -D JKRFLOW_BUILD_TESTS=OFF)
+set_tests_properties(build.second_lammps_needs_its_own_tree PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "holds LAMMPS 2021; JKRFLOW_LAMMPS=2025 needs a build tree of its own")
