@@ -185,8 +185,7 @@ FixFluidForce::FixFluidForce(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-    kept[i].bso = fluid::Kept::unset_bso();
-    kept[i].lift = jkrflow::lift::Coefficients();
+    kept[i] = fluid::Kept();
   }
 }
 
@@ -359,8 +358,7 @@ template <Drag DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
   double tot[3] = {0.0, 0.0, 0.0}, ttot = 0.0, re_max = 0.0;
   // Members in locals: the stores into f[][] could alias them, which would make the compiler reload
   // them every iteration.
-  fluid::Fluid fl;
-  fl.set(rho_f, mu);
+  fluid::Fluid fl(rho_f, mu);
   fl.shear = lift_shear;
   fl.rotation = lift_rotation;
   fl.torque = fluid_torque;
@@ -384,20 +382,20 @@ template <Drag DRAG, bool SRC, bool LIFT, bool STEP> void FixFluidForce::eval()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit_)) continue;
     fluid::Result r;
-    double F[3], T[3], u[3], om[3];
+    double F[3], T[3];
     fluid::Sample smp;
     if (SRC) {
       // Copied into locals: read in place, the row could alias the stores below for the compiler.
       const double *s = src[i];
       for (int c = 0; c < 3; c++) {
-        u[c] = s[cpl::col_u + c];
-        om[c] = s[cpl::col_omega + c];
+        smp.u[c] = s[cpl::col_u + c];
+        smp.omega[c] = s[cpl::col_omega + c];
       }
-      smp = {u, om, s[cpl::col_alpha]};
+      smp.alpha = s[cpl::col_alpha];
       if (!(smp.alpha > 0.0 && smp.alpha <= 1.0)) bad_alpha(i, smp.alpha);
     } else {
-      field::sample(field, x[i], u, om);
-      smp = {u, om, alpha_p};
+      field::sample(field, x[i], smp.u, smp.omega);
+      smp.alpha = alpha_p;
     }
     fluid::force<DRAG, LIFT>(fl, smp, 2.0 * radius[i], v[i], omega[i], bso_fixed, kp[i], F, T, r);
     if (LIFT) {
@@ -517,7 +515,6 @@ void FixFluidForce::bad_alpha(int i, double alpha)
 {
   jkrflow::error_one(lmp, FLERR, "fix fluid/force: fluid volume fraction {} at atom {} from fix {} is outside (0, 1]",
                      alpha, atom->tag[i], source_id);
-  std::abort();   // not reached: error->one throws or aborts
 }
 
 // The first atom of the group whose force or torque this step is not finite, with its slip.
@@ -597,8 +594,7 @@ void FixFluidForce::set_arrays(int i)
 {
   for (int m = 0; m < NCOLS; m++) array_atom[i][m] = 0.0;
   for (int m = 0; m < NSUM; m++) fsum[i][m] = 0.0;
-  kept[i].bso = fluid::Kept::unset_bso();
-  kept[i].lift = lift::Coefficients();
+  kept[i] = fluid::Kept();
 }
 
 // The kept coefficients travel with their atom (exchange, restart), so that a run gives the same

@@ -136,6 +136,13 @@ void FixWallJKR::init()
     any_adhesive |= materials_[t].gamma > 0.0;
     any_damped |= materials_[t].beta != 0.0;
   }
+  NormalLaws::visit(normal_, [&](auto normal) {
+    if (!decltype(normal)::adhesive && gamma > 0.0 && comm->me == 0 && !warned_unused_gamma) {
+      error->warning(FLERR, "fix wall/jkr {}: the pair style's normal {} has no adhesion: gamma = {:g} is not used",
+                     id, decltype(normal)::name, gamma);
+      warned_unused_gamma = true;
+    }
+  });
 }
 
 double FixWallJKR::wall_distance(int w, const double *x, double *n) const
@@ -203,14 +210,9 @@ void FixWallJKR::post_force(int)
 {
   energy = 0.0;
   // The pair style's normal law; a scene without adhesion or damping pays for neither.
-  if (any_adhesive) NormalLaws::visit(normal_, [&](auto normal) { run_law<decltype(normal)>(); });
-  else run_law<contact::normal::Hertz>();
-}
-
-template <class NORMAL> void FixWallJKR::run_law()
-{
-  if (any_damped) eval<NORMAL, true>();
-  else eval<NORMAL, false>();
+  contact::normal::dispatch<NormalLaws>(normal_, any_adhesive, any_damped, [&](auto law, auto damped) {
+    eval<decltype(law), decltype(damped)::value>();
+  });
 }
 
 template <class NORMAL, bool DAMPED> void FixWallJKR::eval()

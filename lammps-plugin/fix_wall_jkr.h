@@ -47,6 +47,7 @@ class FixWallJKR : public Fix, public jkrflow::WallTouches {
 
  private:
   bool warned_empty = false;   // warn_if_empty (atom_checks.h) has warned
+  bool warned_unused_gamma = false;   // the normal law has no adhesion and gamma > 0 was given
   enum { PLANE, CYLINDER };
   int wallstyle;
   int axis;                  // PLANE: normal direction; CYLINDER: axis direction (0, 1, 2)
@@ -69,7 +70,6 @@ class FixWallJKR : public Fix, public jkrflow::WallTouches {
 
   // distance from the wall to the centre of a sphere at x, and the normal from wall to centre
   double wall_distance(int w, const double *x, double *n) const;
-  template <class NORMAL> void run_law();
   template <class NORMAL, bool DAMPED> void eval();
   void check_start();
 };

@@ -243,6 +243,12 @@ double PairJKRRolling::init_one(int i, int j)
                      decltype(normal)::name, m[Mat::GAMMA], i, j);
       warned_unused_gamma = true;
     }
+    if (!decltype(normal)::rolling_resistance && law.gamma > 0.0 && m[Mat::HYSTERESIS] > 0.0 && comm->me == 0 &&
+        !warned_unused_hysteresis) {
+      error->warning(FLERR, "pair jkr/rolling: normal {} has no rolling resistance: hysteresis = {:g} of types {} {} "
+                     "is not used", decltype(normal)::name, m[Mat::HYSTERESIS], i, j);
+      warned_unused_hysteresis = true;
+    }
   });
   any_damped |= law.beta != 0.0;
 
@@ -313,14 +319,9 @@ void PairJKRRolling::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (check_overlap) check_initial_overlaps();
   // The feature set is fixed per run at init: a scene without adhesion or damping pays for neither.
-  if (any_adhesive) NormalLaws::visit(normal_, [&](auto normal) { run_law<decltype(normal)>(); });
-  else run_law<contact::normal::Hertz>();
-}
-
-template <class NORMAL> void PairJKRRolling::run_law()
-{
-  if (any_damped) eval<NORMAL, true>();
-  else eval<NORMAL, false>();
+  contact::normal::dispatch<NormalLaws>(normal_, any_adhesive, any_damped, [&](auto law, auto damped) {
+    eval<decltype(law), decltype(damped)::value>();
+  });
 }
 
 /* Contacts that start (not yet in the history) deeper than the law's equilibrium overlap (JKR:

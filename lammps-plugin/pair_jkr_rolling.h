@@ -85,12 +85,12 @@ class PairJKRRolling : public Pair, public jkrflow::ContactGraph {
   bool check_overlap;        // scan for initial overlaps at the next compute
   bool reported;             // the reduced values were printed
   bool warned_unused_gamma = false;   // the law has no adhesion and a pair_coeff gave gamma > 0
+  bool warned_unused_hysteresis = false;   // the law has no rolling resistance and one gave hysteresis > 0
 
   FixNeighHistory *fix_history;
 
   void allocate();
   void check_initial_overlaps();
-  template <class NORMAL> void run_law();
   template <class NORMAL, bool DAMPED> void eval();
   void non_finite(int i, int j, double delta);
 };

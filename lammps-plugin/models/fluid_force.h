@@ -64,32 +64,29 @@ inline const DragLaw &drag_law(Drag kind)
   return drag_laws[0];
 }
 
-/// The fluid and which terms are on. set() fills the derived constants.
+/// The fluid and which terms are on. Its density and viscosity are fixed at construction, with the
+/// constants derived from them (one multiplication per particle instead of a division), so that
+/// no path can change one without the others.
 struct Fluid {
-  double rho = 0.0, mu = 0.0, nu = 0.0;
-  double inv_nu = 0.0;        // 1/nu (a multiplication per particle instead of a division)
-  double three_pi_mu = 0.0;   // Stokes drag per diameter
-  double re_bso = 0.0;        // rho/(2 mu): BSO's Re = re_bso alpha |w| d
+  Fluid(double rho_f, double mu_f)
+      : rho(rho_f), mu(mu_f), nu(mu_f / rho_f), inv_nu(rho_f / mu_f), three_pi_mu(3.0 * lift::pi * mu_f),
+        re_bso(rho_f / (2.0 * mu_f))
+  {
+  }
+  const double rho, mu, nu;
+  const double inv_nu;        // 1/nu
+  const double three_pi_mu;   // Stokes drag per diameter
+  const double re_bso;        // rho/(2 mu): BSO's Re = re_bso alpha |w| d
   bool shear = true, rotation = true, torque = true;   // shear lift, rotational lift, fluid torque
   double coeff_tol = 0.0;     // lift/torque coefficients kept within this relative window (lift.h)
   bool buoyancy = false;
   double g[3] = {0.0, 0.0, 0.0};
-
-  void set(double rho_f, double mu_f)
-  {
-    rho = rho_f;
-    mu = mu_f;
-    nu = mu_f / rho_f;
-    inv_nu = rho_f / mu_f;
-    three_pi_mu = 3.0 * lift::pi * mu_f;
-    re_bso = rho_f / (2.0 * mu_f);
-  }
 };
 
-/// The fluid at the particle: velocity, vorticity curl u (3 values each, where the caller keeps
-/// them: a row of the coupler's per-atom array, or the caller's locals), volume fraction.
+/// The fluid at the particle: velocity, vorticity curl u, volume fraction (values, so that they
+/// stay in registers in the caller's loop).
 struct Sample {
-  const double *u, *omega;
+  double u[3], omega[3];
   double alpha;
 };
 

@@ -32,10 +32,13 @@ struct Scales {
   double deltaC;  // critical overlap: a contact breaks when delta < -deltaC
 };
 
+/// The pull-off force Fc = 3 pi gamma R, the largest tension of a JKR contact (doc/physics.md 1.2).
+inline double pull_off_force(double R, double gamma) { return 3.0 * pi * gamma * R; }
+
 inline Scales scales(double R, double E, double gamma)
 {
   Scales s;
-  s.Fc = 3.0 * pi * gamma * R;
+  s.Fc = pull_off_force(R, gamma);
   s.a0 = std::cbrt(9.0 * pi * gamma * R * R / E);
   s.deltaC = s.a0 * s.a0 / (2.0 * std::cbrt(6.0) * R);
   return s;

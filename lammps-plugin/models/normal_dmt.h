@@ -6,6 +6,7 @@
 // is Hertz's, a = sqrt(R delta); there is no rolling resistance (Krijt's is derived for JKR).
 #pragma once
 
+#include "jkr_contact.h"   // jkr::pi
 #include "normal_hertz.h"
 #include "normal_law.h"
 
@@ -19,8 +20,10 @@ struct DMT {
   static constexpr const char *name = "dmt";
   static constexpr int id = 2;
   static constexpr bool adhesive = true;   // uses gamma
+  static constexpr bool hertz_without_adhesion = true;   // at gamma = 0 its force is Hertz's
+  static constexpr bool rolling_resistance = false;      // uses hysteresis (Krijt's rolling, for JKR)
   static constexpr int slots = Hertz::slots;
-  static constexpr double pi = 3.14159265358979323846;
+  static constexpr double pi = jkr::pi;
 
   /// Hertz's contact (forming and breaking at delta = 0, a = sqrt(R delta), its history slot) less
   /// the pull-off force.

@@ -13,7 +13,9 @@ namespace normal {
 struct Hertz {
   static constexpr const char *name = "hertz";
   static constexpr int id = 1;
-  static constexpr bool adhesive = false;   // uses gamma
+  static constexpr bool adhesive = false;   // does not use gamma
+  static constexpr bool hertz_without_adhesion = true;   // at gamma = 0 its force is Hertz's
+  static constexpr bool rolling_resistance = false;      // uses hysteresis (Krijt's rolling, for JKR)
   // The last contact radius, kept in slot 2 (slots 0 and 1 unused), where earlier versions kept
   // it: restart files of gamma = 0 contacts read the same.
   static constexpr int A_PREV = 2;

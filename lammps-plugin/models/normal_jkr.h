@@ -18,6 +18,8 @@ struct JKR {
   static constexpr const char *name = "jkr";
   static constexpr int id = 0;
   static constexpr bool adhesive = true;   // uses gamma
+  static constexpr bool hertz_without_adhesion = true;   // at gamma = 0 its force is Hertz's
+  static constexpr bool rolling_resistance = true;      // uses hysteresis (Krijt's rolling, for JKR)
   static constexpr int slots = 5;
   enum : int {
     DELTAC = 0,   // critical overlap deltaC of this contact (set when it forms; > 0 marks a JKR contact)
@@ -63,7 +65,7 @@ struct JKR {
     }
     const double x = r * r;
     s.roll = x * r;
-    s.Fc = 3.0 * jkr::pi * m.gamma * R;
+    s.Fc = pull_off_force(m, R);
     s.a = s.a0 * x;
     s.fne = 4.0 * s.Fc * s.roll * (s.roll - 1.0);      // F/Fc = 4(x^3 - x^1.5)
     s.energy = want_energy ? jkr::energy(x, s.Fc, deltaC) : 0.0;
@@ -73,7 +75,7 @@ struct JKR {
   {
     return m.gamma > 0.0 ? jkr::scales(R, m.E, m.gamma).deltaC : 0.0;
   }
-  static double pull_off_force(const Material &m, double R) { return 3.0 * jkr::pi * m.gamma * R; }
+  static double pull_off_force(const Material &m, double R) { return jkr::pull_off_force(R, m.gamma); }
   static double equilibrium_overlap(const Material &m, double R)
   {
     return m.gamma > 0.0 ? jkr::equilibrium_overlap(jkr::scales(R, m.E, m.gamma).deltaC) : 0.0;

@@ -8,6 +8,7 @@
 #include "normal_jkr.h"
 
 #include <string>
+#include <type_traits>
 
 namespace jkrflow {
 namespace contact {
@@ -53,12 +54,32 @@ template <class... L> struct List {
     return true;
   }
   static constexpr bool slots_fit() { return ((L::slots <= NORMAL_SLOTS) && ...); }
+  static constexpr bool all_hertz_without_adhesion() { return (L::hertz_without_adhesion && ...); }
 };
 
 using Laws = List<JKR, Hertz, DMT>;
 
 static_assert(Laws::ids_unique(), "each normal law needs its own restart id");
 static_assert(Laws::slots_fit(), "a normal law uses more history slots than NORMAL_SLOTS");
+// A history written by Hertz (gamma = 0 between runs) must read as "not formed" to JKR: Hertz's
+// slot is JKR's warm start, and JKR's deltaC slot stays 0 under Hertz.
+static_assert(Laws::all_hertz_without_adhesion(), "dispatch() runs Hertz for a scene without adhesion");
+static_assert(Hertz::A_PREV == JKR::S && Hertz::A_PREV != JKR::DELTAC,
+              "Hertz's radius slot must be JKR's warm start, not its deltaC");
+
+/// Runs f(Law{}, std::bool_constant<DAMPED>{}) for a host's contact loop: the law of index i of
+/// LAWS, or Hertz where no pair of types has adhesion (every law is Hertz at gamma = 0, asserted
+/// above), with damping compiled in only where a pair has it. The feature set is fixed per run at
+/// init, so a scene pays only for what it uses.
+template <class LAWS, class F> void dispatch(int i, bool any_adhesive, bool any_damped, F &&f)
+{
+  auto with_damping = [&](auto law) {
+    if (any_damped) f(law, std::true_type{});
+    else f(law, std::false_type{});
+  };
+  if (any_adhesive) LAWS::visit(i, with_damping);
+  else with_damping(Hertz{});
+}
 
 }  // namespace normal
 }  // namespace contact

@@ -45,7 +45,8 @@ def command(script="in.lmp", variables=None, nprocs=1):
 
 def preamble(box=None, boundary="f f f", ntypes=1, atom_map=True, ghost_velocity=True, processors=None, newton=None):
     """The opening lines of an input for the plugin's styles: the plugin (the ${plugin} variable
-    that run() passes), SI units, atom_style sphere, the boundary (None: LAMMPS's default), and,
+    that run() passes), SI units, atom_style sphere, the boundary (default "f f f"; None: no
+    boundary command, LAMMPS's default "p p p"), and,
     when box ("xlo xhi ylo yhi zlo zhi") is given, a region 'box' and a box of ntypes atom types
     (None: the input makes its own, e.g. with read_data). atom_map: an atom map (compute
     agglomerate and per-atom lookups need one); ghost_velocity: comm_modify vel yes (the contact

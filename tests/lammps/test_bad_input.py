@@ -54,6 +54,9 @@ Velocities
 2 0 0 0 0 0 0
 """
 
+# An infinity for set (an atom-style variable; LAMMPS's readers refuse the word inf).
+INF = "variable inf atom 1e308*10\n"
+
 # (id, which line, its replacement, the message, error or warning)
 CASES = [
     # pair_style / pair_coeff jkr/rolling
@@ -66,6 +69,10 @@ CASES = [
      "error"),
     ("pair-hertz-gamma", "PAIR_STYLE", "pair_style jkr/rolling normal hertz",
      "normal hertz has no adhesion: gamma = 0.01 of types 1 1 is not used", "warning"),
+    ("pair-dmt-hysteresis", "PAIR_STYLE", "pair_style jkr/rolling normal dmt",
+     "normal dmt has no rolling resistance: hysteresis = 0.5 of types 1 1 is not used", "warning"),
+    ("wall-hertz-gamma", "PAIR_STYLE", "pair_style jkr/rolling normal hertz",
+     "fix wall/jkr wall: the pair style's normal hertz has no adhesion: gamma = 0.01 is not used", "warning"),
     ("coeff-unknown-keyword", "PAIR_COEFF", "pair_coeff * * E 1e8 nu 0.3 e 0.5 mu 0.3 gamma 0.01 hysteresis 0.5 G 3e7",
      "pair_coeff jkr/rolling: unknown keyword G", "error"),
     ("coeff-poisson", "PAIR_COEFF", "pair_coeff * * E 1e8 nu 0.7 e 0.5 mu 0.3 gamma 0.01 hysteresis 0.5",
@@ -83,16 +90,18 @@ CASES = [
     ("pair-no-coeff", "PAIR_COEFF", "", "All pair coeffs are not set", "error"),   # LAMMPS's own check
     # the particles themselves (a data file's or set's values)
     # (LAMMPS's reader refuses the words nan and inf itself, with error->one, whose message is
-    # lost when the screen is a pipe; a number that overflows, 1e400, reads as an infinity)
-    ("data-infinite-diameter", "DATA", ("2 1 1e-5 2500", "2 1 1e400 2500"),
+    # lost when the screen is a pipe; a number that overflows, 1e400, reads as an infinity in
+    # LAMMPS 2021 and is refused by LAMMPS 2025. An atom-style variable brings an infinity to the
+    # styles with every LAMMPS: inf = 1e308*10.)
+    ("data-infinite-diameter", "SET_EXTRA", INF + "set atom 2 diameter v_inf",
      "pair jkr/rolling: atom 2 has a radius that is not finite and > 0", "error"),
     ("data-negative-diameter", "DATA", ("1 1 1e-5 2500", "1 1 -1e-5 2500"),
      "pair jkr/rolling: atom 1 has a radius that is not finite and > 0", "error"),
-    ("data-infinite-density", "DATA", ("2 1 1e-5 2500", "2 1 1e-5 1e400"),
+    ("data-infinite-density", "SET_EXTRA", INF + "set atom 2 mass v_inf",
      "pair jkr/rolling: atom 2 has a mass that is not finite and > 0", "error"),
-    ("data-infinite-velocity", "DATA", ("2 0 0 0 0 0 0", "2 1e400 0 0 0 0 0"),
+    ("data-infinite-velocity", "SET_EXTRA", INF + "set atom 2 vx v_inf",
      "pair jkr/rolling: atom 2 has a velocity that is not finite", "error"),
-    ("data-infinite-spin", "DATA", ("1 0 0 0 0 0 0", "1 0 0 0 1e400 0 0"),
+    ("data-infinite-spin", "SET_EXTRA", INF + "set atom 1 omega v_inf 0 0",
      "pair jkr/rolling: atom 1 has a spin (omega) that is not finite", "error"),
     ("atoms-overlap-deeply", "SET_EXTRA", "set atom 2 x 3.3e-5",
      "pair jkr/rolling: atoms 1 and 2 start overlapping by 1.4 of the smaller radius", "error"),
@@ -168,18 +177,13 @@ def input_for(line, replacement, d):
     return text
 
 
-# Newer LAMMPS (2025) refuses a number out of double range in a data file itself, before any style
-# sees the atom; with LAMMPS 2021 the value reads as inf and the style names it.
-LAMMPS_OUT_OF_RANGE = "1e400 in input script or data file is out of range"
-
-
 @pytest.mark.parametrize("case,line,replacement,message,kind", CASES, ids=[c[0] for c in CASES])
 def test_bad_input_is_named(tmp_path, case, line, replacement, message, kind):
     text = input_for(line, replacement, tmp_path)
     if kind == "error":
         with pytest.raises(RuntimeError) as err:
             lammps.run(text, tmp_path, {})
-        assert message in str(err.value) or ("1e400" in str(replacement) and LAMMPS_OUT_OF_RANGE in str(err.value))
+        assert message in str(err.value)
     else:
         out = lammps.run(text, tmp_path, {})
         assert "WARNING: " in out and message in out

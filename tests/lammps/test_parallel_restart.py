@@ -5,14 +5,7 @@ import pytest
 
 from jkrflow import lammps
 
-SETUP = """
-plugin load ${plugin}
-units       si
-atom_style  sphere
-atom_modify map array
-comm_modify vel yes
-boundary    p p f
-lattice     sc 1.2e-5 origin 0.5 0.5 0.5
+SETUP = lammps.preamble(boundary="p p f") + """lattice     sc 1.2e-5 origin 0.5 0.5 0.5
 region      box block 0 7 0 7 0 7
 create_box  1 box
 create_atoms 1 box

@@ -284,18 +284,14 @@ namespace {
 namespace fluid = jkrflow::fluid;
 fluid::Fluid air(bool lift_on)
 {
-  fluid::Fluid fl;
-  fl.set(1.2, 1.8e-5);
+  fluid::Fluid fl(1.2, 1.8e-5);
   fl.shear = fl.rotation = fl.torque = lift_on;
   return fl;
 }
-// A sample of velocity (ux, 0, 0) and vorticity (0, 0, wz) (the arrays live as long as the test).
+// A sample of velocity (ux, 0, 0) and vorticity (0, 0, wz).
 fluid::Sample sample(double ux, double wz, double alpha)
 {
-  static double u[3], om[3];
-  u[0] = ux;
-  om[2] = wz;
-  return fluid::Sample{u, om, alpha};
+  return fluid::Sample{{ux, 0.0, 0.0}, {0.0, 0.0, wz}, alpha};
 }
 }  // namespace
 
@@ -342,8 +338,7 @@ TEST(FluidForce, LiftAndTorqueAreTheSumOfTheSeparateLaws)
   // torque() of the same slip, vorticity and relative spin (to round-off).
   const fluid::Fluid fl = air(true);
   const double d = 2e-5, v[3] = {0.3, 0.1, 0.0}, wp[3] = {10.0, -50.0, 300.0};
-  const double u[3] = {1.0, 0.2, -0.1}, om[3] = {40.0, 20.0, 2000.0};
-  const fluid::Sample s{u, om, 1.0};
+  const fluid::Sample s{{1.0, 0.2, -0.1}, {40.0, 20.0, 2000.0}, 1.0};
   fluid::Kept kept;
   fluid::Result r;
   double F[3], T[3];
@@ -366,8 +361,8 @@ TEST(FluidForce, LiftAndTorqueAreTheSumOfTheSeparateLaws)
 
 TEST(FluidForce, BuoyancyIsTheDisplacedFluidsWeight)
 {
-  fluid::Fluid fl = air(false);
-  fl.set(1000.0, 1e-3);
+  fluid::Fluid fl(1000.0, 1e-3);   // water; no lift or torque
+  fl.shear = fl.rotation = fl.torque = false;
   fl.buoyancy = true;
   fl.g[2] = -9.81;
   const double d = 1e-4, v[3] = {0, 0, 0}, wp[3] = {0, 0, 0};

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace contact = jkrflow::contact;
 namespace normal = jkrflow::contact::normal;
@@ -82,6 +83,49 @@ TEST(NormalLaws, RegistryFindsEachLawByNameAndRestartId)
   const char *seen = nullptr;
   normal::Laws::visit(2, [&](auto law) { seen = decltype(law)::name; });
   EXPECT_STREQ(seen, "dmt");
+}
+
+// dispatch() runs Hertz for a scene without adhesion, whatever the keyword: that holds only if every
+// registered law is Hertz at gamma = 0 (force, contact radius, forming and breaking at delta = 0).
+TEST(NormalLaws, EveryRegisteredLawIsHertzWithoutAdhesion)
+{
+  const contact::Material dry = material(0.0);
+  for (int i = 0; i < normal::Laws::size; i++) {
+    normal::Laws::visit(i, [&](auto law) {
+      using N = decltype(law);
+      for (double delta : {-1e-9, 0.0, 1e-12, 1e-9, 1e-8, 1e-7}) {
+        double hn[contact::HISTORY_SIZE] = {}, hh[contact::HISTORY_SIZE] = {};
+        int tn = 0, th = 0;
+        normal::State sn{}, sh{};
+        const bool on = N::normal(dry, delta, R, true, false, tn, hn, sn);
+        const bool oh = normal::Hertz::normal(dry, delta, R, true, false, th, hh, sh);
+        ASSERT_EQ(on, oh) << N::name << " at delta " << delta;
+        EXPECT_EQ(tn, th) << N::name << " at delta " << delta;
+        if (!on) continue;
+        EXPECT_EQ(sn.fne, sh.fne) << N::name << " at delta " << delta;
+        EXPECT_EQ(sn.a, sh.a) << N::name << " at delta " << delta;
+        EXPECT_EQ(sn.a0, 0.0) << N::name << ": no rolling resistance without adhesion";
+      }
+      EXPECT_EQ(N::extra_cutoff(dry, R), 0.0) << N::name;
+      EXPECT_EQ(N::sticking_velocity(dry, R, meff), 0.0) << N::name;
+    });
+  }
+}
+
+// The dispatch the hosts use: the keyword's law with adhesion, Hertz without, damping as asked.
+TEST(NormalLaws, DispatchPicksTheLawAndTheDampingOfTheScene)
+{
+  auto picked = [](int i, bool adhesive, bool damped) {
+    std::string out;
+    normal::dispatch<normal::Laws>(i, adhesive, damped, [&](auto law, auto d) {
+      out = std::string(decltype(law)::name) + (decltype(d)::value ? "+damped" : "");
+    });
+    return out;
+  };
+  EXPECT_EQ(picked(normal::Laws::find("dmt"), true, true), "dmt+damped");
+  EXPECT_EQ(picked(normal::Laws::find("jkr"), true, false), "jkr");
+  EXPECT_EQ(picked(normal::Laws::find("jkr"), false, true), "hertz+damped");
+  EXPECT_EQ(picked(normal::Laws::find("dmt"), false, false), "hertz");
 }
 
 TEST(NormalLaws, JkrPolicyGivesTheClosedFormScales)
