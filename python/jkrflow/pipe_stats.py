@@ -244,10 +244,10 @@ def dns_reference(p):
 def write_figures(stats, p, dest):
     """velocity_profile.png (Fig. 3, with the DNS reference and the rms) and, with the probe,
     autocorrelation.png (Fig. 4)."""
-    from jkrflow import plots
-    plots.velocity_profile(stats, ref=dns_reference(p)).savefig(dest / "velocity_profile.png", dpi=150)
+    from jkrflow import plot
+    plot.velocity_profile(stats, ref=dns_reference(p)).savefig(dest / "velocity_profile.png", dpi=150)
     if "rho" in stats:
-        plots.autocorrelation(stats, p["D"], p["U"]).savefig(dest / "autocorrelation.png", dpi=150)
+        plot.autocorrelation(stats, p["D"], p["U"]).savefig(dest / "autocorrelation.png", dpi=150)
 
 
 def write_h5(path, stats):

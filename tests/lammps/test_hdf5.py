@@ -13,7 +13,7 @@ import h5py
 import numpy as np
 import pytest
 
-from jkrflow import h5, lammps, plot, plots
+from jkrflow import h5, lammps, plot
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLE = (REPO / "examples" / "agglomeration" / "agglomeration.in").read_text()
@@ -121,16 +121,16 @@ def test_plots_hold_the_file_data(run_dir, tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
     t_plus = run.t_plus()
     for key in ("fraction_in_agglomerates", "mean_size"):
-        fig = plots.series([run], key)
+        fig = plot.series([run], key)
         (line,) = fig.axes[0].lines
         assert np.array_equal(line.get_xdata(), t_plus)
         assert np.array_equal(line.get_ydata(), run.stats[key])
         assert fig.axes[0].get_xlabel() == r"$t^+ = tU/D$"
     assert t_plus[-1] == pytest.approx(0.05, rel=1e-12, abs=0)    # 1e-4 s at U/D = 500 1/s
-    fig, records = plots.radial(run, "C_agglomerates", times=[0.01, 0.02, 0.04])
+    fig, records = plot.radial(run, "C_agglomerates", times=[0.01, 0.02, 0.04])
     assert records == [4, 8, 16]                          # records every 0.0025 in t+
     # times beyond the run (the paper's 25..100): panels at 1/4, 1/2, 3/4 and the end instead
-    assert plots.nearest_records(run, [25, 50, 75, 100]) == [4, 9, 14, 20]
+    assert plot.nearest_records(run, [25, 50, 75, 100]) == [4, 9, 14, 20]
     for ax, rec in zip(fig.axes, records):
         heights = [b.get_height() for b in ax.patches]
         assert heights == run.radial["C_agglomerates"][rec].tolist()
@@ -146,7 +146,7 @@ def test_overlay_of_a_sweep(tmp_path):
     assert plot.main([str(tmp_path / "gamma0.05"), str(tmp_path / "gamma0.5"), "-o", str(tmp_path / "fig"),
                       "--label", "gamma"]) == 0
     assert (tmp_path / "fig" / "fraction.png").exists()
-    fig = plots.series(runs, "fraction_in_agglomerates", [plots.run_label(r, "gamma") for r in runs])
+    fig = plot.series(runs, "fraction_in_agglomerates", [plot.run_label(r, "gamma") for r in runs])
     assert [ln.get_label() for ln in fig.axes[0].lines] == ["gamma = 0.05", "gamma = 0.5"]
     for ln, r in zip(fig.axes[0].lines, runs):
         assert np.array_equal(ln.get_ydata(), r.stats["fraction_in_agglomerates"])
