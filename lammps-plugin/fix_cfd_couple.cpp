@@ -3,7 +3,7 @@
 
    fix ID group cfd/couple every N solver CMD [args n a1 .. an] [nprocs P] [case DIR] force FLUID-FIX-ID
                                 [two_way yes|no] [scheme sequential|lagged] [timeout T] [margin M]
-                                [environment FILE]
+                                [environment FILE] [arg_template "WORDS"]
    (solver "CMD A1 A2" in quotes works too; LAMMPS substitutes no variables inside quotes)
 ------------------------------------------------------------------------- */
 #include "fix_cfd_couple.h"
@@ -47,6 +47,87 @@ int on_finalize(MPI_Comm, int, void *fix, void *)
   auto *f = static_cast<FixCfdCouple *>(fix);
   if (live.count(f)) f->shutdown();
   return MPI_SUCCESS;
+}
+
+// The arguments lesDemFoam takes when spawned (the default of arg_template): -case DIR when there
+// is a case folder, -parallel on more than one CFD rank, and -coupled, its switch into the loop.
+const char *const lesdemfoam_args = "[-case {case}] {parallel} -coupled";
+
+// The words of an arg_template for this case folder and CFD rank count: {case} (the folder),
+// {parallel} (-parallel on more than one rank) and {nprocs} in any word; a word with a placeholder
+// that has no value here ({case} without a case folder, {parallel} on one rank) is left out, and
+// so is a whole [ ... ] group with one. Returns false with `error` set for a malformed template.
+bool expand_arg_template(const std::string &tmpl, const std::string &case_dir, int nprocs,
+                         std::vector<std::string> &out, std::string &error)
+{
+  out.clear();
+  std::istringstream words(tmpl);
+  std::vector<std::string> group;
+  bool in_group = false, group_valid = true;
+  for (std::string w; words >> w;) {
+    const bool opens = w.front() == '[', closes = w.back() == ']';
+    if (opens) w.erase(0, 1);
+    if (closes && !w.empty()) w.pop_back();
+    if (opens && in_group) {
+      error = "a [ inside a [ ... ] group";
+      return false;
+    }
+    if (closes && !in_group && !opens) {
+      error = "a ] without its [";
+      return false;
+    }
+    if (opens) {
+      in_group = true;
+      group_valid = true;
+      group.clear();
+    }
+    std::string word;
+    bool valid = true;
+    for (std::size_t i = 0; i < w.size(); i++) {
+      if (w[i] == '}') {
+        error = "a } without its { in '" + w + "'";
+        return false;
+      }
+      if (w[i] != '{') {
+        word += w[i];
+        continue;
+      }
+      const std::size_t end = w.find_first_of("{}", i + 1);
+      if (end == std::string::npos || w[end] != '}') {
+        error = "a { without its } in '" + w + "'";
+        return false;
+      }
+      const std::string name = w.substr(i + 1, end - i - 1);
+      if (name == "case") {
+        valid = valid && !case_dir.empty();
+        word += case_dir;
+      } else if (name == "parallel") {
+        valid = valid && nprocs > 1;
+        word += "-parallel";
+      } else if (name == "nprocs") {
+        word += std::to_string(nprocs);
+      } else {
+        error = "unknown placeholder {" + name + "} (expected {case}, {parallel} or {nprocs})";
+        return false;
+      }
+      i = end;
+    }
+    if (in_group) {
+      group_valid = group_valid && valid;
+      if (!word.empty()) group.push_back(word);
+      if (closes) {
+        in_group = false;
+        if (group_valid) out.insert(out.end(), group.begin(), group.end());
+      }
+    } else if (valid && !word.empty()) {
+      out.push_back(word);
+    }
+  }
+  if (in_group) {
+    error = "a [ without its ]";
+    return false;
+  }
+  return true;
 }
 }  // namespace
 
@@ -102,18 +183,27 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
       if (comm->me == 0 && (!found || access(environment.c_str(), R_OK) != 0))
         jkrflow::error_one(lmp, FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
                           "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", v);
+    } else if (key == "arg_template") {
+      arg_template = v;
     } else if (key == "margin") {
       margin = utils::numeric(FLERR, v, false, lmp);
       if (!(margin >= 0.0)) error->all(FLERR, "fix cfd/couple: margin = {} must be >= 0", margin);
     } else {
-      error->all(FLERR, "fix cfd/couple: unknown keyword '{}' (expected every, solver, nprocs, case, force, "
-                        "two_way, scheme, timeout, margin or environment)", key);
+      error->all(FLERR, "fix cfd/couple: unknown keyword '{}' (expected every, solver, args, nprocs, case, force, "
+                        "two_way, scheme, timeout, margin, environment or arg_template)", key);
     }
     iarg += 2;
   }
   if (nevery == 0) error->all(FLERR, "fix cfd/couple: missing 'every N' (DEM steps per CFD step)");
   if (command.empty()) error->all(FLERR, "fix cfd/couple: missing 'solver \"CMD [ARGS]\"'");
   if (force_id.empty()) error->all(FLERR, "fix cfd/couple: missing 'force ID' (the fix fluid/force whose forces go to the fluid)");
+  if (arg_template.empty()) arg_template = lesdemfoam_args;
+  {
+    std::vector<std::string> words;
+    std::string why;
+    if (!expand_arg_template(arg_template, case_dir, ncfd, words, why))
+      error->all(FLERR, "fix cfd/couple: arg_template '{}': {}", arg_template, why);
+  }
   if (!(atom->radius_flag && atom->omega_flag)) error->all(FLERR, "fix cfd/couple requires atom_style sphere (radius and omega)");
 
   peratom_flag = 1;
@@ -179,12 +269,12 @@ void FixCfdCouple::start()
   words >> req.command;
   for (std::string w; words >> w;) req.args.push_back(w);
   req.args.insert(req.args.end(), extra_args.begin(), extra_args.end());
-  if (!case_dir.empty()) {
-    req.args.push_back("-case");
-    req.args.push_back(case_dir);
-  }
-  if (ncfd > 1) req.args.push_back("-parallel");
-  req.args.push_back("-coupled");   // lesDemFoam's switch into its coupled loop
+  // Then the solver's own form of the case folder, the parallel run and the coupled mode
+  // (arg_template, checked when the fix was defined)
+  std::vector<std::string> appended;
+  std::string why;
+  expand_arg_template(arg_template, case_dir, ncfd, appended, why);
+  req.args.insert(req.args.end(), appended.begin(), appended.end());
   req.nprocs = ncfd;
   req.start_timeout_s = timeout;
   // Through jkrflow-launch: a solver that dies before it joins ends the run at once with its exit

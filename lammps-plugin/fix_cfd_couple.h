@@ -51,6 +51,7 @@ class FixCfdCouple : public Fix {
   std::string command;                 // solver executable and its arguments (split on blanks)
   std::vector<std::string> extra_args; // the 'args' keyword's words
   std::string case_dir;
+  std::string arg_template;  // the arguments appended to the solver's ('arg_template'; default: lesDemFoam's)
   std::string environment;   // bash file the launcher sources before starting the solver
   int ncfd;
   std::string force_id;

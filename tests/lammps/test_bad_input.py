@@ -145,6 +145,17 @@ CASES = [
     ("agg-unknown-keyword", "COMPUTE", "compute agg all agglomerate cutoff 2", "unknown keyword 'cutoff'", "error"),
     ("agg-wall-not-a-wall", "COMPUTE", "compute agg all agglomerate wall ff", "fix 'ff' is a fluid/force, not a wall/jkr (wall keyword)", "error"),
     ("agg-empty-group", "COMPUTE", "group none empty\ncompute agg none agglomerate", "compute agglomerate: group none holds no atoms", "warning"),
+    # fix cfd/couple's solver arguments (checked when the fix is defined: no solver starts)
+    ("couple-template-placeholder", "SET_EXTRA",
+     'fix cpl all cfd/couple every 10 solver lesDemFoam case cfd force ff arg_template "-case {cas} -coupled"',
+     "arg_template '-case {cas} -coupled': unknown placeholder {cas} (expected {case}, {parallel} or {nprocs})",
+     "error"),
+    ("couple-template-brace", "SET_EXTRA",
+     'fix cpl all cfd/couple every 10 solver lesDemFoam force ff arg_template "-case {case -coupled"',
+     "a { without its } in '{case'", "error"),
+    ("couple-template-group", "SET_EXTRA",
+     'fix cpl all cfd/couple every 10 solver lesDemFoam force ff arg_template "[-case {case} -coupled"',
+     "a [ without its ]", "error"),
     # fix jkrflow/hdf5
     ("hdf5-no-file", "OUT", "fix out all jkrflow/hdf5", "expected a file name", "error"),
     ("hdf5-snapshot-interval", "OUT", "fix out all jkrflow/hdf5 out.h5 snapshot 0", "snapshot interval = 0 must be > 0", "error"),

@@ -280,6 +280,22 @@ def test_refused_setup_gives_the_solvers_reason(tmp_path):
     assert "the CFD solver refused the setup: fluid_density_differs" in out
 
 
+def test_solver_arguments_follow_the_template(tmp_path):
+    # The words fix cfd/couple appends to the solver's: by default lesDemFoam's "-case DIR"
+    # (with a case folder), "-parallel" (more than one CFD rank) and "-coupled"; arg_template gives
+    # another solver its own form (the stand-in's --refuse carries the expanded words back), and a
+    # [ ] group whose placeholder has no value is left out.
+    solver = script(tmp_path / "args.sh", 'echo "solver args: $*" >&2\nexit 9\n')
+    for name, extra, words in (("serial", " case cdir", "-case cdir -coupled"),
+                               ("parallel", " case cdir nprocs 2", "-case cdir -parallel -coupled"),
+                               ("nocase", "", "-coupled")):
+        rc, out, _ = run_failing(tmp_path / name, "", solver=solver, fix_extra=extra)
+        assert rc != 0 and f"solver args: {words}\n" in out, out
+    rc, out, _ = run_failing(tmp_path / "template", "", fix_extra=' case cdir arg_template '
+                             '"--refuse case={case},ranks={nprocs} {parallel} [--refuse parallel{parallel}] -coupled"')
+    assert rc != 0 and "the CFD solver refused the setup: case=cdir,ranks=1" in out, out
+
+
 def test_particle_outside_the_mesh_is_named(tmp_path):
     # The solver's sub-domains cover only the middle 40 % of the box in y: the sphere at
     # y = 5e-4 is inside, but one at y = 9e-5 is not.
