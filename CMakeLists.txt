@@ -21,7 +21,7 @@ find_package(MPI REQUIRED COMPONENTS C CXX)
 
 include(JkrflowLammps)     # LAMMPS_SOURCE_DIR, LAMMPS_EXECUTABLE, target lammps_headers
 if(JKRFLOW_BUILD_OPENFOAM)
-  include(JkrflowOpenFOAM) # function jkrflow_add_openfoam_executable()
+  include(JkrflowOpenFOAM) # functions jkrflow_add_openfoam_library() and jkrflow_add_openfoam_executable()
 endif()
 
 add_subdirectory(cfd-coupler)

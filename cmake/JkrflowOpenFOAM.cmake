@@ -47,6 +47,15 @@ target_link_libraries(openfoam_v1912 INTERFACE
   finiteVolume fvOptions meshTools sampling turbulenceModels incompressibleTurbulenceModels
   incompressibleTransportModels OpenFOAM dl m)
 
+# jkrflow_add_openfoam_library(NAME SOURCES...): a shared library of OpenFOAM classes, lib/libNAME.so,
+# compiled as OpenFOAM v1912 compiles its own (its flags, C++11); what links it gets those flags too.
+function(jkrflow_add_openfoam_library name)
+  add_library(${name} SHARED ${ARGN})
+  target_link_libraries(${name} PUBLIC openfoam_v1912)
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 11 CXX_EXTENSIONS OFF
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endfunction()
+
 # jkrflow_add_openfoam_executable(NAME SOURCES...): an OpenFOAM application; C++11 as OpenFOAM v1912.
 function(jkrflow_add_openfoam_executable name)
   add_executable(${name} ${ARGN})

@@ -455,7 +455,14 @@ momentumSource
     f["constant/demCouplingProperties"] = foam_header("dictionary", "demCouplingProperties") + \
         f"momentumCoupling {coupling};   // {'the paper' if coupling == 'implicit' else 'not the paper'}'s (eq. 3)\n" \
         f"volumeFraction   {volume_fraction};   // {'the paper' if volume_fraction == 'divided' else 'not the paper'}'s\n" \
-        "alphaMin         0.05;\n"
+        "alphaMin         0.05;\n" \
+        "particleLocator  faceWalk;   // run-time selected pieces of lesDemFoam's coupling, at their defaults\n" \
+        "fluidSampler     cellPoint;\n" \
+        "sampling         local;\n" \
+        "log              { type demCouplingLog; }   // jkrflow.dat, jkrflow_timing.dat\n" \
+        "handshakeTimeout 300;   // s\n" \
+        "exchangeTimeout  300;\n" \
+        "disconnectTimeout 60;\n"
     f["0/U"] = foam_header("volVectorField", "U") + f"""dimensions      [0 1 -1 0 0 0 0];
 internalField   uniform ({U!r} 0 0);
 boundaryField   {{ wall {{ type noSlip; }} "(inlet|outlet)" {{ type cyclic; }} }}

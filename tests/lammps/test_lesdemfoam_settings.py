@@ -215,11 +215,30 @@ def test_unknown_volume_fraction_method_is_named(tmp_path):
     ("smoothing { width 1e-4; tolerance 2; }", "smoothing tolerance 2 must be in (0, 1)"),
     ("smoothing 1e-4;", "smoothing must be a dictionary"),
     ("smoothing { widht 1e-4; }", "smoothing: unknown entry widht"),
+    ("particleLocator octree;", "particleLocator octree is not one of: faceWalk"),
+    ("fluidSampler cellAverage;", "fluidSampler cellAverage is not one of: cellPoint"),
+    ("log { type nosuchLog; }", "Unknown function type nosuchLog"),
+    ("exchangeTimeout 0;", "exchangeTimeout 0 must be > 0 (s)"),
+    ("disconnectTimeout -1;", "disconnectTimeout -1 must be > 0 (s)"),
 ])
 def test_bad_coupling_properties_are_named(tmp_path, props, message):
     case(tmp_path, props=props + "\n")
     err = lmp_error(tmp_path, FRESH, STRADDLING, run="run 10")
     assert message in err
+
+
+def test_the_coupling_settings_are_echoed_with_their_values(tmp_path):
+    # The solver's log line lists every setting of constant/demCouplingProperties with the value in
+    # force: the run-time selected types (their defaults here), alphaMin and the timeouts (two set,
+    # the handshake's the default); the timeout the case sets is the one the session waits with.
+    case(tmp_path, props="exchangeTimeout 200;\ndisconnectTimeout 30;\nalphaMin 0.1;\n")
+    out, _, dat = lmp(tmp_path, FRESH, STRADDLING, run="run 10")
+    echo = out[out.index("demCouplingProperties: "):].split("\n")[0]
+    for setting in ("momentumCoupling implicit", "volumeFraction divided", "alphaMin 0.1", "smoothing { width 0;",
+                    "continuityCorrection", "fluidSampler cellPoint", "sampling local", "particleLocator faceWalk",
+                    "log demCouplingLog", "handshakeTimeout 300", "exchangeTimeout 200", "disconnectTimeout 30"):
+        assert setting in echo, (setting, echo)
+    assert dat.shape == (2, 23)   # the log: the sample at the start and one step, all its columns
 
 
 def test_a_viscosity_other_than_the_dem_sides_is_refused(tmp_path):

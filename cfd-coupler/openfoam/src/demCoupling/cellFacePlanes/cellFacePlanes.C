@@ -1,8 +1,18 @@
+/*---------------------------------------------------------------------------*\
+    cellFacePlanes: the cells' face planes, packed (see cellFacePlanes.H).
+\*---------------------------------------------------------------------------*/
+
 #include "cellFacePlanes.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(cellFacePlanes, 0);
+}
+
 
 Foam::cellFacePlanes::cellFacePlanes(const polyMesh& mesh)
 :
-    mesh_(mesh),
+    MeshObject<polyMesh, Foam::GeometricMeshObject, cellFacePlanes>(mesh),
     start_(mesh.nCells() + 1, 0)
 {
     const vectorField& Sf = mesh.faceAreas();

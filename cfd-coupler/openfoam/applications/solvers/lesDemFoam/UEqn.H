@@ -5,7 +5,7 @@
 // every product below exact: the standalone solver stays bit-identical to pimpleFoam. The viscous
 // term is the turbulence model's divDevReff with alpha inside the divergence (conservative).
 // fvOptions supply S_U (meanVelocityForce in the periodic pipe); the particles' source is
-// S_p = particleSource - particleK U (demCoupling::sources).
+// S_p = S - K U, particles.SU(U) (momentumCoupling; zero standalone).
 // In two-way coupling the continuity residual ddt(alpha) + div(alphaPhi) is taken off the operator,
 // as DPMFoam does: alphaPhi is the last step's flux while alpha is new, so the residual is not zero
 // where particles moved, and without this term a uniform U would not stay uniform. The operator is
@@ -24,8 +24,7 @@ tmp<fvVectorMatrix> tUEqn
     )
  ==
     fvOptions(U)
-  + particleSource
-  - fvm::Sp(particleK, U)
+  + particles.SU(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 if (continuityCorrection)

@@ -59,18 +59,3 @@ autoPtr<incompressible::turbulenceModel> turbulence
 );
 
 #include "createFvOptions.H"
-
-// The particles' momentum source per unit fluid mass, particleSource - particleK U (zero unless
-// coupled two-way; particleK is the implicit coefficient of implicit momentum coupling).
-volScalarField particleK
-(
-    IOobject("particleK", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    mesh,
-    dimensionedScalar("zero", dimless/dimTime, 0.0)
-);
-volVectorField particleSource
-(
-    IOobject("particleSource", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    mesh,
-    dimensionedVector("zero", dimAcceleration, Zero)
-);

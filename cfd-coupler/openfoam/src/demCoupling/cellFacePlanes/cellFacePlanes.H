@@ -9,6 +9,10 @@ Description
     cells(), faceAreas() and faceCentres() lists (the coupling's
     per-particle work must stay small against the DEM steps).
 
+    A mesh object (cellFacePlanes::New(mesh)): the locator and the sampler
+    share one copy (hundreds of MB on the paper's mesh), built at first use and
+    cleared when the mesh moves.
+
     walk() crosses, from a seed cell, the face whose plane the point lies
     farthest beyond until the point is inside every plane (exact for planar
     faces); tetWeights() gives the cell-point interpolation weights: the tet
@@ -24,6 +28,7 @@ SourceFiles
 #define cellFacePlanes_H
 
 #include "polyMesh.H"
+#include "MeshObject.H"
 
 #include <utility>
 #include <vector>
@@ -32,6 +37,8 @@ namespace Foam
 {
 
 class cellFacePlanes
+:
+    public MeshObject<polyMesh, GeometricMeshObject, cellFacePlanes>
 {
     struct plane
     {
@@ -41,13 +48,17 @@ class cellFacePlanes
         label face;
     };
 
-    const polyMesh& mesh_;
     std::vector<label> start_;
     std::vector<plane> planes_;
 
 public:
 
+    //- Runtime type information (the mesh object's name)
+    TypeName("cellFacePlanes");
+
     explicit cellFacePlanes(const polyMesh& mesh);
+
+    virtual ~cellFacePlanes() = default;
 
     //- The cell holding p reached by walking from cell c, or -1 (the walk reached a boundary or
     //  did not settle: another rank's cell, or a wrapped image); `clearance` gets the distance
