@@ -15,10 +15,10 @@ volVectorField U
 #include "createPhi.H"
 
 // The fluid volume fraction in the equations (paper eqs. 1-2): the particles' alpha_f in two-way
-// coupling, set at each exchange (lesDemFoam.C), and exactly 1 otherwise. Coupled, it is written
-// with the fields (alphaf and its old level alphaf_0) and read back at a restart, so that ddt(alpha)
-// of the first step after a restart is the unsplit run's. Its old-old level exists from the start
-// (backward uses it from the first step).
+// coupling, set at each exchange (demCoupling::receive), and exactly 1 otherwise. Coupled, it is
+// written with the fields (alphaf and its old level alphaf_0) and read back at a restart, so that
+// ddt(alpha) of the first step after a restart is the unsplit run's. Its old-old level exists from
+// the start (backward uses it from the first step).
 volScalarField alpha
 (
     IOobject
@@ -59,18 +59,3 @@ autoPtr<incompressible::turbulenceModel> turbulence
 );
 
 #include "createFvOptions.H"
-
-// The particles' momentum source per unit fluid mass, particleSource - particleK U (zero unless
-// coupled two-way; particleK is the implicit coefficient of implicit momentum coupling).
-volScalarField particleK
-(
-    IOobject("particleK", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    mesh,
-    dimensionedScalar("zero", dimless/dimTime, 0.0)
-);
-volVectorField particleSource
-(
-    IOobject("particleSource", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    mesh,
-    dimensionedVector("zero", dimAcceleration, Zero)
-);
