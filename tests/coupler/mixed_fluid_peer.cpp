@@ -10,25 +10,22 @@
 //   --shrink F       report sub-domains F times as tall in y (particles can fall outside)
 //   --protocol N     speak protocol version N in the handshake
 // Other arguments (-case DIR, -parallel) are accepted and ignored, as lesDemFoam takes them.
-#include "jkrflow/coupler/intercomm.h"
 #include "jkrflow/coupler/session.h"
+#include "peer_main.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 
 namespace cpl = jkrflow::coupler;
 
 int main(int argc, char **argv)
 {
-  MPI_Init(&argc, &argv);
   double U[3] = {0, 0, 0}, shrink = 1.0;
   long crash_after = -1;
   std::string log, refuse;
-  std::int32_t version = cpl::protocol_version;
-  for (int i = 1; i < argc; i++) {
+  for (int i = 1; i < argc; i++) {   // --protocol is peer_main's
     const std::string a = argv[i];
     if (a == "--U" && i + 3 < argc) {
       for (int d = 0; d < 3; d++) U[d] = std::atof(argv[++i]);
@@ -40,19 +37,12 @@ int main(int argc, char **argv)
       refuse = argv[++i];
     } else if (a == "--shrink" && i + 1 < argc) {
       shrink = std::atof(argv[++i]);
-    } else if (a == "--protocol" && i + 1 < argc) {
-      version = std::atoi(argv[++i]);
     }
   }
-  int rank, size;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  MPI_Comm inter = MPI_COMM_NULL;
-  int status = 0;
-  try {
-    inter = cpl::parent_intercomm();
-    cpl::handshake(inter, MPI_COMM_WORLD, cpl::Role::cfd, 60.0, version);
-    cpl::CfdSession session(inter, MPI_COMM_WORLD, 60.0);
+  // A solver that fails exits with status 1, as lesDemFoam does.
+  return cpl::test::peer_main(argc, argv, {"mixed_fluid_peer", 60.0, 1}, [&](const cpl::test::Peer &peer) {
+    const int rank = peer.rank, size = peer.size;
+    cpl::CfdSession session(peer.inter, MPI_COMM_WORLD, 60.0);
     const cpl::Setup s = session.receive_setup();
     cpl::Box mine;
     const double L = s.hi[0] - s.lo[0];
@@ -108,11 +98,5 @@ int main(int argc, char **argv)
         }
       }
     }
-  } catch (const cpl::CouplingError &e) {
-    if (rank == 0) std::fprintf(stderr, "mixed_fluid_peer: %s\n", e.what());
-    status = 1;
-  }
-  cpl::disconnect(inter);
-  MPI_Finalize();
-  return status;
+  });
 }
