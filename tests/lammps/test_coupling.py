@@ -1,7 +1,8 @@
 """fix cfd/couple against a stand-in CFD solver (tests/coupler/mixed_fluid_peer.cpp: a well-mixed
 fluid of one velocity that speaks the whole protocol): the LAMMPS side of the coupling, the
-protocol, the M x N routing and the faults, without OpenFOAM. (The OpenFOAM solver lesDemFoam is
-checked against the same quantities in its own tests.)"""
+protocol, the M x N routing and the faults, without OpenFOAM. The scenarios are those of
+coupling_scenarios.py for the stand-in: the ones shared with lesDemFoam (test_lesdemfoam_coupling.py)
+and those only a stand-in can play (a refusing, crashing or out-of-date solver)."""
 import math
 import os
 import pathlib
@@ -11,10 +12,25 @@ import time
 import numpy as np
 import pytest
 
+import coupling_scenarios
 from jkrflow import lammps, theory
 
 PEER = os.environ.get("JKRFLOW_MIXED_FLUID", "")
 pytestmark = pytest.mark.skipif(not PEER, reason="JKRFLOW_MIXED_FLUID (the stand-in solver) not set")
+
+# The scenarios of coupling_scenarios.SCENARIOS that apply to the stand-in: each implemented below by
+# a function registered under its name, run by test_scenario with each variant's parameters.
+SCENARIO = coupling_scenarios.Registry(coupling_scenarios.STAND_IN)
+
+
+@pytest.mark.parametrize("name,params", coupling_scenarios.cases(coupling_scenarios.STAND_IN))
+def test_scenario(name, params, request):
+    SCENARIO.run(name, params, request)
+
+
+def test_the_implemented_scenarios_are_the_listed_ones():
+    SCENARIO.check_listed()
+
 
 D, RHO_P, RHO_F, MU = 1.0e-5, 2500.0, 1.2, 1.8e-5
 TAU = theory.response_time(D, RHO_P, MU)
@@ -82,7 +98,8 @@ def thermo_rows(out):
     return rows
 
 
-def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
+@SCENARIO.implements("one_way_uniform_stream")
+def one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
     # One sphere at rest in a uniform stream U = 1 m/s: the coupled fluid sample (u_f from the
     # solver, alpha_f = 1 - V_p/V_box) gives the same trajectory as fix fluid/force with the
     # same field prescribed, to round-off (1e-12 relative), over 2.6 tau.
@@ -115,7 +132,8 @@ def two_way_box(n=16, loading=1.0):
     return V ** (1.0 / 3.0)
 
 
-def test_two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
+@SCENARIO.implements("two_way_stokes_relaxation")
+def two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
     # 16 spheres moving at v0 through fluid at rest in a closed periodic box, mass loading 1: the
     # slip decays as exp(-(1 + loading) t / tau) (the fitted rate within 1 %) and both phases end
     # at the momentum-weighted mean v0 loading / (1 + loading) (within 1 % after 4 tau, where the
@@ -151,8 +169,8 @@ def test_two_way_stokes_relaxation_rate_and_final_velocity(tmp_path):
     assert up == pytest.approx(mean, rel=0.01, abs=0) and uf == pytest.approx(mean, rel=0.01, abs=0)
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(tmp_path, nprocs):
+@SCENARIO.implements("exponential_drag_impulse")
+def exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(tmp_path, nprocs):
     # drag_integration exponential at dt = 5 tau_p (the explicit scheme is refused there), mass
     # loading 0.05, an exchange every 2 steps, on 1 and 2 DEM ranks: total momentum (particles +
     # fluid) is conserved to
@@ -184,8 +202,8 @@ def test_exponential_drag_at_five_response_times_hands_over_exactly_the_impulse(
     assert fluid[-1, 1] == pytest.approx(mean, rel=1e-6, abs=0)
 
 
-@pytest.mark.parametrize("nprocs,ncfd", [(2, 1), (1, 2), (2, 2)])
-def test_decompositions_give_the_same_trajectories(tmp_path, nprocs, ncfd):
+@SCENARIO.implements("decompositions")
+def decompositions_give_the_same_trajectories(tmp_path, nprocs, ncfd):
     # The same two-way run on DEM x CFD = 1x1 and on 2x1, 1x2, 2x2: the same final positions and
     # velocities (1e-12: only the order of the CFD side's force sums differs).
     n = 16
@@ -216,7 +234,8 @@ def run_failing(tmp_path, peerargs, solver=None, extra_after="", nsteps=2000, ti
     return p.returncode, p.stdout + p.stderr + log, time.time() - t0
 
 
-def test_solver_killed_mid_run_ends_lammps_with_a_clear_error(tmp_path):
+@SCENARIO.implements("solver_killed_mid_run")
+def solver_killed_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     rc, out, secs = run_failing(tmp_path, "--crash-after 20")
     assert rc != 0
     assert "solver rank 0 (pid" in out and "exited with status 3" in out
@@ -229,8 +248,8 @@ def script(path, text):
     return str(path)
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_solver_that_dies_before_it_joins_ends_lammps_within_10_s(tmp_path, nprocs):
+@SCENARIO.implements("solver_dies_before_it_joins")
+def solver_that_dies_before_it_joins_ends_lammps_within_10_s(tmp_path, nprocs):
     # A solver that exits before MPI_Init leaves MPI_Comm_spawn waiting for good (here until the
     # fix's 30 s timeout). jkrflow-launch reports its end, and the run ends within 10 s with the
     # solver's exit status and its last stderr lines, on 1 and 2 LAMMPS ranks.
@@ -242,7 +261,8 @@ def test_solver_that_dies_before_it_joins_ends_lammps_within_10_s(tmp_path, npro
     assert "the licence file is missing" in out[out.find("its last lines"):]
 
 
-def test_environment_file_is_sourced_before_the_solver_starts(tmp_path):
+@SCENARIO.implements("environment_file_is_sourced")
+def environment_file_is_sourced_before_the_solver_starts(tmp_path):
     # 'environment FILE': the launcher sources FILE in bash first, so the solver sees what it sets
     # (OpenFOAM's bashrc in a pipe case); without it this solver refuses to start, naming why.
     solver = script(tmp_path / "needs_env.sh", '[ "$JKRFLOW_TEST_MARK" = sourced ] || '
@@ -256,31 +276,36 @@ def test_environment_file_is_sourced_before_the_solver_starts(tmp_path):
     assert "exited with status 5" in out and "JKRFLOW_TEST_MARK is not set" in out
 
 
-def test_unreadable_environment_file_is_named(tmp_path):
+@SCENARIO.implements("unreadable_environment_file")
+def unreadable_environment_file_is_named(tmp_path):
     rc, out, _ = run_failing(tmp_path, "", fix_extra=" environment /nonexistent/bashrc")
     assert rc != 0
     assert "environment file '/nonexistent/bashrc' cannot be read" in out
 
 
-def test_wrong_solver_path_is_named(tmp_path):
+@SCENARIO.implements("wrong_solver_path")
+def wrong_solver_path_is_named(tmp_path):
     rc, out, _ = run_failing(tmp_path, "", solver="/nonexistent/lesDemFoam")
     assert rc != 0
     assert "solver '/nonexistent/lesDemFoam' not found or not executable" in out
 
 
-def test_protocol_mismatch_is_a_clear_error(tmp_path):
+@SCENARIO.implements("protocol_mismatch")
+def protocol_mismatch_is_a_clear_error(tmp_path):
     rc, out, _ = run_failing(tmp_path, "--protocol 99")
     assert rc != 0
     assert "protocol version mismatch" in out and "v99" in out
 
 
-def test_refused_setup_gives_the_solvers_reason(tmp_path):
+@SCENARIO.implements("refused_setup")
+def refused_setup_gives_the_solvers_reason(tmp_path):
     rc, out, _ = run_failing(tmp_path, "--refuse fluid_density_differs")
     assert rc != 0
     assert "the CFD solver refused the setup: fluid_density_differs" in out
 
 
-def test_particle_outside_the_mesh_is_named(tmp_path):
+@SCENARIO.implements("particle_outside_the_mesh")
+def particle_outside_the_mesh_is_named(tmp_path):
     # The solver's sub-domains cover only the middle 40 % of the box in y: the sphere at
     # y = 5e-4 is inside, but one at y = 9e-5 is not.
     text_atoms = atoms([(5e-4, 5e-4, 5e-4), (5e-4, 9e-5, 5e-4)])
@@ -292,7 +317,8 @@ def test_particle_outside_the_mesh_is_named(tmp_path):
         lammps.run(text, tmp_path, v)
 
 
-def test_lammps_error_after_a_coupled_run_stops_the_solver(tmp_path):
+@SCENARIO.implements("lammps_error_after_a_coupled_run")
+def lammps_error_after_a_coupled_run_stops_the_solver(tmp_path):
     # An input error after a coupled run: LAMMPS exits with its error, and the solver is told to
     # stop at MPI_Finalize (no hang, no orphan).
     log = tmp_path / "fluid.log"
@@ -303,7 +329,8 @@ def test_lammps_error_after_a_coupled_run_stops_the_solver(tmp_path):
     assert len(np.atleast_2d(np.loadtxt(log))) == 11   # the sample at setup + 10 steps
 
 
-def test_runs_that_split_an_interval_still_hand_over_exactly_the_impulse(tmp_path):
+@SCENARIO.implements("runs_that_split_an_interval")
+def runs_that_split_an_interval_still_hand_over_exactly_the_impulse(tmp_path):
     # A run of 155 steps with an exchange every 10, then a second run from step 155: the interval
     # across the run boundary (150 to 160) is whole, its average spanning both runs. Momentum
     # (particles + fluid) stays constant to 1e-10 at every exchange of both runs. (A coupled run
@@ -333,7 +360,8 @@ def test_runs_that_split_an_interval_still_hand_over_exactly_the_impulse(tmp_pat
     assert checked >= 30
 
 
-def test_changing_the_time_step_while_coupled_is_an_error(tmp_path):
+@SCENARIO.implements("time_step_change_while_coupled")
+def changing_the_time_step_while_coupled_is_an_error(tmp_path):
     rc, out, _ = run_failing(tmp_path, "", extra_after="timestep 1e-7\nrun 10\n", nsteps=20)
     assert rc != 0
     assert "the time step changed from" in out and "keep the time step while coupled" in out

@@ -3,7 +3,9 @@ cells (tests/openfoam/periodic_box): the divided-particle volume fraction holds 
 particles' volume, a one-way uniform stream gives the prescribed-field trajectory, the explicit
 momentum exchange conserves momentum, DEM x CFD decompositions agree, and the two-way Stokes
 relaxation has the analytic rate with alpha_f in the fluid's inertia (model A, the paper's
-eqs. 1-2: the fluid momentum is rho_f sum(alpha_f U V)).
+eqs. 1-2: the fluid momentum is rho_f sum(alpha_f U V)). The scenarios are those of
+coupling_scenarios.py for lesDemFoam: the ones shared with the stand-in solver (test_coupling.py)
+and those of the mesh and the solver's settings.
 
 Columns of <case>/jkrflow.dat: step, time, particle volume on the mesh, rho_f sum(U V) (3),
 rho_f sum(alpha_f U V) (3), the pressure impulse on the particles' volume (3), fluid kinetic
@@ -17,11 +19,26 @@ import shutil
 import numpy as np
 import pytest
 
+import coupling_scenarios
 from jkrflow import foam, lammps, theory
 
 LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
 CASE = pathlib.Path(__file__).resolve().parents[1] / "openfoam" / "periodic_box"
 pytestmark = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
+
+# The scenarios of coupling_scenarios.SCENARIOS that apply to lesDemFoam: each implemented below by
+# a function registered under its name, run by test_scenario with each variant's parameters.
+SCENARIO = coupling_scenarios.Registry(coupling_scenarios.LESDEMFOAM)
+
+
+@pytest.mark.parametrize("name,params", coupling_scenarios.cases(coupling_scenarios.LESDEMFOAM))
+def test_scenario(name, params, request):
+    SCENARIO.run(name, params, request)
+
+
+def test_the_implemented_scenarios_are_the_listed_ones():
+    SCENARIO.check_listed()
+
 
 RHO_P, RHO_F, MU, L = 2500.0, 1.2, 1.8e-5, 1e-3
 
@@ -167,8 +184,8 @@ STRADDLING = [(5e-4, 5e-4, 5e-4, 1e-4), (0.99e-3, 2.5e-4, 1e-6, 1e-4), (1.25e-4,
               (4.9e-4, 0.999e-3, 6.3e-4, 0.8e-4), (2e-5, 3.75e-4, 0.97e-3, 0.6e-4)]
 
 
-@pytest.mark.parametrize("ncfd", [1, 2])
-def test_volume_fraction_holds_the_particle_volume(tmp_path, ncfd):
+@SCENARIO.implements("volume_fraction_holds_the_particle_volume")
+def volume_fraction_holds_the_particle_volume(tmp_path, ncfd):
     # sum over cells of (1 - alpha_f) V_cell = sum of V_p (1e-12 relative, round-off) at every
     # exchange while the spheres move across cells, the processor boundary and cyclic patches.
     vp = sum(math.pi / 6 * s[3] ** 3 for s in STRADDLING)
@@ -178,8 +195,8 @@ def test_volume_fraction_holds_the_particle_volume(tmp_path, ncfd):
     assert np.allclose(dat[:, 2], vp, rtol=1e-12, atol=0)
 
 
-@pytest.mark.parametrize("ncfd", [1, 2])
-def test_volume_fraction_next_to_walls_keeps_the_sub_volumes_beyond_the_wall(tmp_path, ncfd):
+@SCENARIO.implements("volume_fraction_next_to_walls")
+def volume_fraction_next_to_walls_keeps_the_sub_volumes_beyond_the_wall(tmp_path, ncfd):
     # A channel (walls at y = 0 and 1 mm): spheres reaching 20 um beyond a wall, whose outer
     # sub-points lie outside the mesh, which puts them in the centre's cell. The total is still
     # the particles' volume (1e-12), and the fluid at the wall is sampled from the no-slip wall
@@ -195,8 +212,8 @@ def test_volume_fraction_next_to_walls_keeps_the_sub_volumes_beyond_the_wall(tmp
 ALL_FORCES = "drag schiller_naumann lift_shear yes lift_rotation yes torque yes coeff_tol 0"
 
 
-@pytest.mark.parametrize("ncfd", [1, 2])
-def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
+@SCENARIO.implements("local_sampling_is_whole_mesh_sampling")
+def local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
     # The default sampling (local: point values only at the particles' tet vertices and at the
     # coupled points, the vorticity only at the cells they read) against sampling full (every
     # point, fvc::curl(U) on the whole mesh): the same sums in the same order, so the same
@@ -219,8 +236,8 @@ def test_local_sampling_gives_the_whole_mesh_sampling(tmp_path, ncfd):
     assert np.abs(s_full[:, 4:7]).max() > 100.0   # a vorticity to compare (1/s: the wall's shear)
 
 
-@pytest.mark.parametrize("sampling", ["local", "full"])
-def test_without_lift_or_torque_the_vorticity_is_not_sampled(tmp_path, sampling):
+@SCENARIO.implements("vorticity_not_sampled_without_lift_or_torque")
+def without_lift_or_torque_the_vorticity_is_not_sampled(tmp_path, sampling):
     # Drag only: no force reads omega_f, so the solver leaves the vorticity out (it says so) and
     # sends 0 for it. The first samples (run 0: the same field at the same positions) against a run
     # whose shear lift reads the vorticity: u_f and alpha_f bit for bit the same, omega_f 0 instead
@@ -242,7 +259,8 @@ def test_without_lift_or_torque_the_vorticity_is_not_sampled(tmp_path, sampling)
     assert np.abs(s_on[:, 4:7]).max() > 100.0   # there was a vorticity to leave out (1/s)
 
 
-def test_a_later_run_that_reads_the_vorticity_the_solver_does_not_sample_is_an_error(tmp_path):
+@SCENARIO.implements("later_run_reading_unsampled_vorticity")
+def a_later_run_that_reads_the_vorticity_the_solver_does_not_sample_is_an_error(tmp_path):
     # The solver is told at its start whether to sample the vorticity; a run of the same session
     # whose fluid/force now has a lift term would silently get omega_f = 0: an error instead.
     drag = "drag bso lift_shear no lift_rotation no torque no"
@@ -252,7 +270,8 @@ def test_a_later_run_that_reads_the_vorticity_the_solver_does_not_sample_is_an_e
         run(tmp_path, STRADDLING[:2], U=(1, 0, 0), nsteps=10, forces=drag, extra=later)
 
 
-def test_local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme(tmp_path):
+@SCENARIO.implements("local_sampling_falls_back_for_another_gradient_scheme")
+def local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme(tmp_path):
     # sampling local evaluates the Gauss linear gradient: with another curl(U) scheme the solver
     # samples the whole mesh instead, with a warning naming the scheme, and gives what sampling
     # full gives (bit for bit) in a WALE channel, where the vorticity is not zero.
@@ -270,7 +289,8 @@ def test_local_sampling_falls_back_to_the_whole_mesh_for_another_gradient_scheme
     assert np.abs(full[:, 4:7]).max() > 100.0
 
 
-def test_local_sampling_falls_back_to_the_whole_mesh_at_constraint_patches(tmp_path):
+@SCENARIO.implements("local_sampling_falls_back_at_constraint_patches")
+def local_sampling_falls_back_to_the_whole_mesh_at_constraint_patches(tmp_path):
     # At a symmetry plane (or a wedge) the boundary gradient is transformed before its normal
     # part is corrected, which the local vorticity does not do: the whole mesh is sampled, with
     # a warning naming the patch.
@@ -285,7 +305,8 @@ def test_local_sampling_falls_back_to_the_whole_mesh_at_constraint_patches(tmp_p
 LAGGED_FORCES = dict(forces="drag none lift_shear yes lift_rotation no torque yes", rho_p=1e20)
 
 
-def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
+@SCENARIO.implements("lagged_scheme_samples_one_cfd_step_old")
+def lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
     # One-way, so the fluid's history is the same in both schemes: a WALE channel flow slowing
     # at its walls (U = 1 m/s at the start, no-slip at y = 0 and 1 mm), spheres at rest that the
     # lift and torque cannot move (LAGGED_FORCES). The lagged scheme's sample at the exchange of
@@ -305,7 +326,8 @@ def test_lagged_scheme_gives_each_interval_the_field_one_cfd_step_old(tmp_path):
     assert np.abs(s90[:, 4:7]).max() > 100.0   # the vorticity was sampled (1/s: the walls' shear)
 
 
-def test_lagged_sample_at_a_second_run_start_is_the_field_before_the_last_step(tmp_path):
+@SCENARIO.implements("lagged_sample_at_a_second_run_start")
+def lagged_sample_at_a_second_run_start_is_the_field_before_the_last_step(tmp_path):
     # A LAMMPS run after another starts with a sample (no fluid step). Lagged, it must be the
     # field the unsplit run's interval gets, the one before the last step: after run 50 (5 CFD
     # steps) the start of the next run samples the field of CFD step 4, which the sequential scheme
@@ -323,13 +345,15 @@ def test_lagged_sample_at_a_second_run_start_is_the_field_before_the_last_step(t
     assert np.abs(s40[:, 4:7]).max() > 100.0
 
 
-def test_unknown_coupling_scheme_is_an_error_naming_it(tmp_path):
+@SCENARIO.implements("unknown_coupling_scheme")
+def unknown_coupling_scheme_is_an_error_naming_it(tmp_path):
     with pytest.raises(RuntimeError) as err:
         run(tmp_path, [(5e-4, 5e-4, 5e-4, 1e-4)], nsteps=10, scheme="overlapped")
     assert "scheme must be sequential or lagged, not 'overlapped'" in str(err.value)
 
 
-def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
+@SCENARIO.implements("one_way_uniform_stream")
+def one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
     # A sphere at rest in the uniform stream U = 1 m/s of the mesh: the cell-point interpolation
     # of a uniform field is exact, so the trajectory equals the prescribed-field one (1e-10).
     s = [(3e-4, 4e-4, 6e-4, 2e-5)]
@@ -340,7 +364,8 @@ def test_one_way_uniform_stream_matches_the_prescribed_field(tmp_path):
     assert fc[0, 4] > 0.1
 
 
-def test_two_way_single_particle_follows_the_prescribed_field_history(tmp_path):
+@SCENARIO.implements("two_way_single_particle_follows_the_prescribed_history")
+def two_way_single_particle_follows_the_prescribed_field_history(tmp_path):
     # The same with the feedback on: a 5 um sphere (tau_p = 0.19 ms) released at rest in the
     # 1 m/s stream, 5 tau_p. Its mass is 1.4e-4 of the box's fluid and 7 % of its cell's, so the
     # fluid it slows barely changes its history: its momentum at every exchange within 1 % of the
@@ -356,8 +381,8 @@ def test_two_way_single_particle_follows_the_prescribed_field_history(tmp_path):
     assert fp[0, 4] > 0.99
 
 
-@pytest.mark.parametrize("ncfd,scheme", [(1, "sequential"), (2, "sequential"), (2, "lagged")])
-def test_explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd, scheme):
+@SCENARIO.implements("explicit_momentum_exchange_conserves_momentum")
+def explicit_momentum_exchange_conserves_momentum(tmp_path, ncfd, scheme):
     # Spheres moving through fluid at rest in the closed periodic box, PIMPLE converged in each
     # step: the particles' momentum plus the fluid's rho_f sum(alpha_f U V) changes at every
     # exchange by exactly the logged pressure impulse on the particles' volume, to 1e-10 of the
@@ -393,8 +418,8 @@ def wale_reference(tmp_path_factory):
 DECOMPOSITION_RUN = dict(nsteps=300, velocity="velocity all set 0.5 0.2 0")
 
 
-@pytest.mark.parametrize("nprocs,ncfd", [(2, 1), (1, 2), (2, 2)])
-def test_decompositions_give_the_same_trajectories_and_fluid_energy(tmp_path, wale_reference, nprocs, ncfd):
+@SCENARIO.implements("decompositions")
+def decompositions_give_the_same_trajectories_and_fluid_energy(tmp_path, wale_reference, nprocs, ncfd):
     # The same two-way WALE run on DEM x CFD = 2x1, 1x2, 2x2 ranks against 1x1: particle
     # positions and velocities within 1e-8 relative and the fluid's kinetic energy at every
     # exchange within 1e-8 (the linear solvers' tolerances, 1e-12 on p and 1e-10 on U; a
@@ -417,8 +442,8 @@ def stokes_lattice(rho_p=RHO_P, loading=1.0):
     return spheres, theory.response_time(d, rho_p, MU)
 
 
-@pytest.mark.parametrize("every", [5, 50])
-def test_implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(tmp_path, every):
+@SCENARIO.implements("implicit_exchange_loses_momentum_first_order")
+def implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(tmp_path, every):
     # Implicit coupling hands the fluid -K (U^{n+1} - <v>) = -F_avg - K (U^{n+1} - U^n): per CFD
     # step K dt_cfd dU less than the particles received. Summed over the run that is
     # K dt_cfd rho_f V dU_f = (loading dt_cfd / tau) x the momentum exchanged (K = loading/tau
@@ -437,7 +462,8 @@ def test_implicit_momentum_exchange_loses_momentum_first_order_in_the_cfd_step(t
     assert drift >= 0.5 * (every / 1000) * exchanged    # the error is the one derived, not luck
 
 
-def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
+@SCENARIO.implements("implicit_coupling_stays_bounded")
+def implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     # A CFD step of 2 tau at loading 1: the explicit exchange would amplify the slip by
     # |1 - (1 + loading) dt/tau| = 3 per step. The implicit one stays bounded: every fluid and
     # particle velocity stays within [0, v0] (no overshoot, no NaN) and the slip dies out, though
@@ -457,7 +483,8 @@ def test_implicit_coupling_stays_bounded_where_explicit_is_unstable(tmp_path):
     assert abs(vp[-1] - uf[-1]) < 1e-3 * 0.1
 
 
-def test_unstable_explicit_step_is_warned_about(tmp_path):
+@SCENARIO.implements("unstable_explicit_step_is_warned_about")
+def unstable_explicit_step_is_warned_about(tmp_path):
     # The lattice with explicit coupling at a CFD step of 2 tau, loading 1: K dt/alpha_f = 2 (K =
     # sum(k)/(rho_f V), the rate at which particles held in place take the fluid's momentum), so
     # the solver warns at the first step, naming the setting to change. (These particles are free:
@@ -474,7 +501,8 @@ def test_unstable_explicit_step_is_warned_about(tmp_path):
     assert "Use momentumCoupling implicit" in out
 
 
-def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
+@SCENARIO.implements("two_way_stokes_relaxation")
+def two_way_stokes_relaxation_on_the_mesh(tmp_path):
     # One sphere at the centre of each of the 512 cells, all moving at v0 through fluid at rest,
     # with rho_p = 10 rho_f and mass loading rho_p phi / (rho_f alpha_f) = 1 (phi = 1/11): the
     # fluid stays uniform, so in model A (fluid inertia rho_f alpha_f) the slip decays at
@@ -508,7 +536,8 @@ def test_two_way_stokes_relaxation_on_the_mesh(tmp_path):
     assert dat[-1, 6] / Mf == pytest.approx(mean, rel=0.01, abs=0)
 
 
-def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
+@SCENARIO.implements("solver_killed_mid_run")
+def killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     # SIGKILL to the solver after a few exchanges: LAMMPS exits non-zero, naming the cause, within
     # 30 s (the DEM side watches the solver's processes).
     import signal
@@ -540,7 +569,8 @@ def test_killing_lesdemfoam_mid_run_ends_lammps_with_a_clear_error(tmp_path):
     assert "solver rank 0 (pid" in out and "was ended by signal 9" in out + (tmp_path / "log.lammps").read_text()
 
 
-def test_a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
+@SCENARIO.implements("case_the_solver_cannot_read")
+def a_case_the_solver_cannot_read_ends_lammps_at_once(tmp_path):
     # The solver shakes hands before it reads its case, so a case it cannot read (here: the LES
     # model's nut field is missing) ends the LAMMPS run within seconds naming the cause (not at the
     # 120 s timeout of the fix); OpenFOAM's own FOAM FATAL ERROR goes to the same terminal.
@@ -569,8 +599,8 @@ def _lone_particle(tmp_path, width, cells=24, d=1e-4, steps=None, ncfd=1, nsteps
     return r, dat, out
 
 
-@pytest.mark.parametrize("ncfd", [1, 2])
-def test_smoothing_gives_a_particle_larger_than_its_cells_its_single_particle_drag(tmp_path, ncfd):
+@SCENARIO.implements("smoothing_gives_the_single_particle_drag")
+def smoothing_gives_a_particle_larger_than_its_cells_its_single_particle_drag(tmp_path, ncfd):
     # Cells of 42 um against d_p = 100 um: the divided volume overfills the particle's cell (alpha_f
     # floored at alphaMin 0.05) and its drag is ~200 times the single-particle drag: the solver
     # warns once, naming smoothing. Smoothed with a
