@@ -8,7 +8,7 @@ PKGS=(
   openmpi-bin libopenmpi-dev libhdf5-openmpi-dev
   openfoam
   libgtest-dev
-  python3-numpy python3-scipy python3-h5py python3-matplotlib python3-pytest
+  python3-numpy python3-scipy python3-h5py python3-matplotlib python3-pytest python3-yaml
 )
 
 SUDO=""

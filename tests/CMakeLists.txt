@@ -93,7 +93,8 @@ add_test(NAME lammps.bad_coefficient_is_named
 set_tests_properties(lammps.bad_coefficient_is_named PROPERTIES ENVIRONMENT "${JKRFLOW_MPI_ENV}" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "Young's modulus E = -1 must be > 0")
 # One CTest entry per pytest file (LAMMPS start-up dominates: ~0.3 s per run here, ~5 s in a chroot).
-foreach(name collision dmt scenes rolling parallel_restart fluid_force agglomerate hdf5 coupling bad_input)
+foreach(name collision dmt scenes rolling parallel_restart fluid_force agglomerate hdf5 coupling bad_input
+             reference_yaml)
   add_test(NAME lammps.${name}
            COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_${name}.py)
   set_tests_properties(lammps.${name} PROPERTIES ENVIRONMENT "${JKRFLOW_TEST_ENV}" TIMEOUT 900)
