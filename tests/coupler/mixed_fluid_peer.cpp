@@ -88,8 +88,14 @@ int main(int argc, char **argv)
         if (s.two_way)
           for (int d = 0; d < 3; d++) U[d] -= total[1 + d] * dt_cfd / (s.rho_f * Vf);
       }
-      std::vector<double> out;
-      for (int k = 0; k < n; k++) out.insert(out.end(), {own[k] ? 1.0 : 0.0, U[0], U[1], U[2], 0.0, 0.0, 0.0, alpha});
+      // One velocity and one alpha for the whole box, no vorticity; the fields by name (layout.h).
+      std::vector<double> out(std::size_t(n) * cpl::sample_width, 0.0);
+      for (int k = 0; k < n; k++) {
+        double *o = &out[std::size_t(k) * cpl::sample_width];
+        o[cpl::s_found] = own[k] ? 1.0 : 0.0;
+        for (int d = 0; d < 3; d++) o[cpl::s_ux + d] = U[d];
+        o[cpl::s_alpha] = alpha;
+      }
       session.send_samples(out);
       if (rank == 0 && !log.empty()) {
         if (FILE *f = std::fopen(log.c_str(), "a")) {
