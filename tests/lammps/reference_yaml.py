@@ -122,14 +122,17 @@ def run_scene(ref, workdir, newton="on"):
 def run_split(ref, workdir):
     """The run split in two halves by write_restart/read_restart in a second LAMMPS, and the same
     two halves in one LAMMPS (the reference: a run's setup recomputes the damping forces at the
-    full-step velocities, so one unsplit run differs from two halves, in LAMMPS itself).
-    Returns ((pe, stress, f, tq) of the restarted run, of the two halves in one LAMMPS)."""
+    full-step velocities, so one unsplit run differs from two halves, in LAMMPS itself), and the
+    second half started from write_data's file instead, which keeps no contact history.
+    Returns (pe, stress, f, tq) of the restarted run, of the two halves in one LAMMPS, and of the
+    run from the data file."""
     workdir = pathlib.Path(workdir)
     (workdir / "one").mkdir(parents=True, exist_ok=True)
     (workdir / "one" / "scene.data").write_text(data_file(ref))
     n = int(ref["run_steps"])
     half = n // 2
-    first = setup(ref) + f"thermo {half}\nrun {half}\nwrite_restart half.restart\n" + force_dump(n) + f"run {half}\n"
+    first = (setup(ref) + f"thermo {half}\nrun {half}\nwrite_restart half.restart\nwrite_data half.data\n"
+             + force_dump(n) + f"run {half}\n")
     out1 = lammps.run(first, workdir / "one")
     whole = (thermo(out1, 1)[n],) + read_forces(workdir / "one" / f"forces.{n}.txt")[1:]
     (workdir / "two").mkdir(exist_ok=True)
@@ -140,7 +143,13 @@ def run_split(ref, workdir):
               + f"thermo {half}\n" + force_dump(n) + f"run {half}\n")
     out2 = lammps.run(second, workdir / "two")
     split = (thermo(out2)[n],) + read_forces(workdir / "two" / f"forces.{n}.txt")[1:]
-    return flatten(split), flatten(whole)
+    # The control: the same state from a data file, which has no contact history
+    (workdir / "data").mkdir(exist_ok=True)
+    (workdir / "data" / "scene.data").write_bytes((workdir / "one" / "half.data").read_bytes())
+    fresh = setup(ref) + f"reset_timestep {half}\nthermo {half}\n" + force_dump(n) + f"run {half}\n"
+    out3 = lammps.run(fresh, workdir / "data")
+    control = (thermo(out3)[n],) + read_forces(workdir / "data" / f"forces.{n}.txt")[1:]
+    return flatten(split), flatten(whole), flatten(control)
 
 
 def flatten(t):

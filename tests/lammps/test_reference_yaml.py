@@ -93,10 +93,14 @@ def test_run0_and_run_with_newton_off(path, tmp_path):
 @pytest.mark.parametrize("path", FILES, ids=ids(FILES))
 def test_restart_continues_the_run(path, tmp_path):
     # Measured identical; 1e-12 leaves room for atoms sorted in another order after read_restart.
+    # The control shows that the history matters at the split: the same state from a data file
+    # (no tangential or rolling displacements, every contact forming anew) ends elsewhere.
     ref = ry.load(path)
-    split, whole = ry.run_split(ref, tmp_path)
+    split, whole, control = ry.run_split(ref, tmp_path)
     for name, a, b in zip(("energy", "stress", "forces", "torques"), split, whole):
         close(f"restart {name}", a, b, 1e-12)
+    f_whole, f_control = whole[2], control[2]
+    assert np.max(np.abs(f_control - f_whole)) > 1e-3 * np.max(np.abs(f_whole)), "the history made no difference"
 
 
 # --- single() against compute() and the law: pair styles -------------------------------------
@@ -174,7 +178,9 @@ def test_each_contact_at_rest_follows_the_normal_law(path, tmp_path):
         E, gamma = ry.material(coeff, int(a[1]), int(b[1]))
         E, gamma = ry.reduced(E, gamma, style)
         want = ry.normal_force(law, delta, ri * rj / (ri + rj), E, gamma)
-        assert row[FNE] == pytest.approx(want, rel=1e-10), (law, int(row[0]), int(row[1]))
+        # Relative to the pull-off force: near the equilibrium overlap the force itself is near 0
+        scale = 3.0 * math.pi * gamma * ri * rj / (ri + rj) if gamma > 0 else abs(want)
+        assert row[FNE] == pytest.approx(want, rel=1e-10, abs=1e-10 * scale), (law, int(row[0]), int(row[1]))
         assert row[FN] == pytest.approx(row[FNE], rel=1e-14)          # at rest: no damping
         checked += 1
     assert checked >= 20
@@ -233,7 +239,7 @@ def test_each_wall_contact_at_rest_follows_the_normal_law(path, tmp_path):
     touching = 0
     for i, force in zip(ids_, f):
         a = rows[int(i)]
-        r, want = a[2] / 2, np.zeros(3)
+        r, want, scale = a[2] / 2, np.zeros(3), 0.0
         for command in walls:
             (Ew, nuw, gamma), touch = wall_geometry(command)
             m = coeff[(int(a[1]), int(a[1]))]
@@ -242,9 +248,11 @@ def test_each_wall_contact_at_rest_follows_the_normal_law(path, tmp_path):
             for delta, n in touch(a[4:7], r):
                 if delta > 0.0:
                     want += ry.normal_force(style.get("normal", "jkr"), delta, r, E, gamma) * n
+                    scale = max(scale, 3.0 * math.pi * gamma * r)
                     touching += 1
         if np.any(want):
-            close(f"wall force on atom {int(i)}", force, want, 1e-10)
+            err = np.max(np.abs(force - want))
+            assert err <= 1e-10 * max(np.max(np.abs(want)), scale), f"wall force on atom {int(i)}: {force} for {want}"
         else:
             assert np.all(force == 0.0), f"atom {int(i)} touches no wall but feels {force}"
     assert touching >= 6
