@@ -184,7 +184,10 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
         jkrflow::error_one(lmp, FLERR, "fix cfd/couple: environment file '{}' cannot be read (the bash file the solver's "
                           "launcher sources first, e.g. /usr/share/openfoam/etc/bashrc)", v);
     } else if (key == "arg_template") {
-      arg_template = v;
+      if (std::string(v).find_first_not_of(" \t") == std::string::npos)
+        error->all(FLERR, "fix cfd/couple: arg_template is empty (arg_template none appends no arguments)");
+      arg_template_given = true;
+      arg_template = std::strcmp(v, "none") == 0 ? std::string() : std::string(v);
     } else if (key == "margin") {
       margin = utils::numeric(FLERR, v, false, lmp);
       if (!(margin >= 0.0)) error->all(FLERR, "fix cfd/couple: margin = {} must be >= 0", margin);
@@ -197,7 +200,7 @@ FixCfdCouple::FixCfdCouple(LAMMPS *lmp, int narg, char **arg) :
   if (nevery == 0) error->all(FLERR, "fix cfd/couple: missing 'every N' (DEM steps per CFD step)");
   if (command.empty()) error->all(FLERR, "fix cfd/couple: missing 'solver \"CMD [ARGS]\"'");
   if (force_id.empty()) error->all(FLERR, "fix cfd/couple: missing 'force ID' (the fix fluid/force whose forces go to the fluid)");
-  if (arg_template.empty()) arg_template = lesdemfoam_args;
+  if (!arg_template_given) arg_template = lesdemfoam_args;
   {
     std::vector<std::string> words;
     std::string why;

@@ -52,6 +52,7 @@ class FixCfdCouple : public Fix {
   std::vector<std::string> extra_args; // the 'args' keyword's words
   std::string case_dir;
   std::string arg_template;  // the arguments appended to the solver's ('arg_template'; default: lesDemFoam's)
+  bool arg_template_given = false;   // 'arg_template none' appends nothing
   std::string environment;   // bash file the launcher sources before starting the solver
   int ncfd;
   std::string force_id;

@@ -217,7 +217,8 @@ def test_unknown_volume_fraction_method_is_named(tmp_path):
     ("smoothing { widht 1e-4; }", "smoothing: unknown entry widht"),
     ("particleLocator octree;", "particleLocator octree is not one of: faceWalk"),
     ("fluidSampler cellAverage;", "fluidSampler cellAverage is not one of: cellPoint"),
-    ("log { type nosuchLog; }", "Unknown function type nosuchLog"),
+    ("log { type nosuchLog; }", "log { type nosuchLog; } is not a function object"),
+    ("handshakeTimeout 0;", "handshakeTimeout 0 must be > 0 (s)"),
     ("exchangeTimeout 0;", "exchangeTimeout 0 must be > 0 (s)"),
     ("disconnectTimeout -1;", "disconnectTimeout -1 must be > 0 (s)"),
 ])
@@ -230,7 +231,7 @@ def test_bad_coupling_properties_are_named(tmp_path, props, message):
 def test_the_coupling_settings_are_echoed_with_their_values(tmp_path):
     # The solver's log line lists every setting of constant/demCouplingProperties with the value in
     # force: the run-time selected types (their defaults here), alphaMin and the timeouts (two set,
-    # the handshake's the default); the timeout the case sets is the one the session waits with.
+    # the handshake's the default); demCoupling checks that the connection waits with these.
     case(tmp_path, props="exchangeTimeout 200;\ndisconnectTimeout 30;\nalphaMin 0.1;\n")
     out, _, dat = lmp(tmp_path, FRESH, STRADDLING, run="run 10")
     echo = out[out.index("demCouplingProperties: "):].split("\n")[0]

@@ -95,42 +95,47 @@ int main(int argc, char *argv[])
 
     if (coupled)
     {
-        const dimensionedScalar nu("nu", dimViscosity, laminarTransport);
-        demCoupling coupling
-        (
-            connection, runTime, mesh, nu, U, p, pRefCell, alpha, alphaPhi, phi, alphaHistory
-        );
-        const momentumCoupling& particles = coupling.momentum();
-        alphaVaries = coupling.twoWay();
-        continuityCorrection = coupling.continuityCorrection();
-
-        Info<< "\nStarting the coupled time loop\n" << endl;
-        runTime.functionObjects().start();
-        try
+        scalar disconnectTimeout = 0;
         {
-            while (coupling.loop())
+            const dimensionedScalar nu("nu", dimViscosity, laminarTransport);
+            demCoupling coupling
+            (
+                connection, runTime, mesh, nu, U, p, pRefCell, alpha, alphaPhi, phi, alphaHistory
+            );
+            const momentumCoupling& particles = coupling.momentum();
+            alphaVaries = coupling.twoWay();
+            continuityCorrection = coupling.continuityCorrection();
+
+            Info<< "\nStarting the coupled time loop\n" << endl;
+            runTime.functionObjects().start();
+            try
             {
-                coupling.receive();
-                if (coupling.stepping())
+                while (coupling.loop())
                 {
-                    coupling.startStep();
-                    #include "fluidStep.H"
-                    coupling.finishStep();
-                    runTime.printExecutionTime(Info);
+                    coupling.receive();
+                    if (coupling.stepping())
+                    {
+                        coupling.startStep();
+                        #include "fluidStep.H"
+                        coupling.finishStep();
+                        runTime.printExecutionTime(Info);
 
-                    #include "CourantNo.H"
-                    coupling.checkCourant(CoNum, maxCo);
+                        #include "CourantNo.H"
+                        coupling.checkCourant(CoNum, maxCo);
+                    }
+                    coupling.send();
                 }
-                coupling.send();
+                runTime.functionObjects().end();
+                coupling.end();
             }
-            runTime.functionObjects().end();
-            coupling.end();
+            catch (const std::exception& e)
+            {
+                FatalErrorInFunction << e.what() << exit(FatalError);
+            }
+            disconnectTimeout = coupling.disconnectTimeout();
         }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction << e.what() << exit(FatalError);
-        }
-        connection.close(coupling.disconnectTimeout());
+        // The coupling, which refers to the session, ends before the connection ends the session
+        connection.close(disconnectTimeout);
         Info<< "End\n" << endl;
         return 0;
     }

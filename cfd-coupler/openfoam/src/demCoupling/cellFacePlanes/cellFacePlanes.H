@@ -11,7 +11,9 @@ Description
 
     A mesh object (cellFacePlanes::New(mesh)): the locator and the sampler
     share one copy (hundreds of MB on the paper's mesh), built at first use and
-    cleared when the mesh moves.
+    cleared when the mesh moves. They hold it by reference, which is valid for
+    lesDemFoam's static mesh; a moving mesh would have them call New(mesh)
+    again after each move.
 
     walk() crosses, from a seed cell, the face whose plane the point lies
     farthest beyond until the point is inside every plane (exact for planar

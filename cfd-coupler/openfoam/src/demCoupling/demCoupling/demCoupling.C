@@ -8,7 +8,9 @@
 #include "jkrflow/coupler/layout.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
@@ -91,8 +93,29 @@ Foam::demCoupling::demCoupling
     // (alpha and the flow hold the effect of other particles).
     std::string error = connection.startError();
     {
-        const bool recorded = state_.found("demStep");
-        const std::int64_t written = recorded ? std::stoll(state_.get<Foam::string>("demStep")) : -1;
+        bool recorded = state_.found("demStep");
+        std::int64_t written = -1;
+        if (recorded)
+        {
+            // A file edited or cut short by hand must give the refusal's message, not an abort
+            const std::string text = state_.get<Foam::string>("demStep");
+            char* end = nullptr;
+            errno = 0;
+            const long long value = std::strtoll(text.c_str(), &end, 10);
+            if (text.empty() || *end != '\0' || errno == ERANGE)
+            {
+                recorded = false;
+                if (error.empty())
+                {
+                    error = "the DEM step recorded in " + runTime.timeName() + "/uniform/jkrflowCoupling, '" + text
+                        + "', is not a step number";
+                }
+            }
+            else
+            {
+                written = value;
+            }
+        }
         if (setup_.restarted && error.empty() && written != setup_.step)
         {
             error = "the fields of time " + runTime.timeName() + " were written at DEM step "
@@ -150,9 +173,34 @@ Foam::demCoupling::demCoupling
             FatalIOErrorInFunction(dict_) << t.first << ' ' << t.second << " must be > 0 (s)" << exit(FatalIOError);
         }
     }
+    // The values the connection waits with must be these (it read the file before the case)
+    if (connection.coupled()
+     && (handshakeTimeout_ != connection.handshakeTimeout() || exchangeTimeout_ != connection.exchangeTimeout()))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "handshakeTimeout " << handshakeTimeout_ << " and exchangeTimeout " << exchangeTimeout_
+            << " differ from the " << connection.handshakeTimeout() << " and " << connection.exchangeTimeout()
+            << " s the connection waits with: it could not read " << dict_.objectPath()
+            << " before the case" << (connection.timeoutsError().empty() ? "" : ": ")
+            << connection.timeoutsError().c_str() << exit(FatalIOError);
+    }
     // The log of each exchange: a function object run by this coupling, not by the controlDict
     dictionary logDict(dict_.subOrEmptyDict("log"));
     if (!logDict.found("type")) logDict.add("type", word("demCouplingLog"));
+    {
+        // Named here as the log entry's error, not as functionObject's list of every type: the
+        // libraries it names first, as functionObject::New would
+        const word logType(logDict.get<word>("type"));
+        if (logDict.found("libs"))
+        {
+            const_cast<Time&>(runTime).libs().open(logDict, "libs", functionObject::dictionaryConstructorTablePtr_);
+        }
+        if (!functionObject::dictionaryConstructorTablePtr_->found(logType))
+        {
+            FatalIOErrorInFunction(dict_) << "log { type " << logType << "; } is not a function object"
+                << " (demCouplingLog is the coupling's own; libs must load another)" << exit(FatalIOError);
+        }
+    }
     log_ = functionObject::New("demCouplingLog", runTime, logDict);
 
     OStringStream settings;

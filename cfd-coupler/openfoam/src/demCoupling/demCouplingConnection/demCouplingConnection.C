@@ -10,6 +10,7 @@
 
 #include "jkrflow/coupler/intercomm.h"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <regex>
@@ -24,7 +25,9 @@ Foam::demCouplingConnection::demCouplingConnection(int& argc, char**& argv)
 :
     coupled_(false),
     ownMpi_(false),
-    inter_(MPI_COMM_NULL)
+    inter_(MPI_COMM_NULL),
+    handshakeTimeout_(handshakeTimeoutDefault),
+    exchangeTimeout_(exchangeTimeoutDefault)
 {
     // Coupled, MPI must be up to reach the parent: with -parallel OpenFOAM starts it, without
     // (one CFD rank) this solver does.
@@ -47,9 +50,10 @@ void Foam::demCouplingConnection::connect(const argList& args)
     if (!coupled_) return;
 
     // The timeouts of the handshake and the session, needed before the case is read: from the
-    // case's coupling dictionary if it reads, else the defaults (demCoupling reads it again,
-    // checks the values and names any error once the DEM side watches this process).
-    scalar handshake = handshakeTimeoutDefault, exchange = exchangeTimeoutDefault;
+    // case's coupling dictionary if it reads, else the defaults. demCoupling reads it again, checks
+    // the values against these and names any error once the DEM side watches this process.
+    handshakeTimeout_ = handshakeTimeoutDefault;
+    exchangeTimeout_ = exchangeTimeoutDefault;
     {
         const fileName path(args.rootPath()/args.globalCaseName()/"constant"/"demCouplingProperties");
         const bool throwing = FatalError.throwExceptions(true);
@@ -60,23 +64,28 @@ void Foam::demCouplingConnection::connect(const argList& args)
             if (is.good())
             {
                 const dictionary props(is);
-                const scalar h = props.lookupOrDefault<scalar>("handshakeTimeout", handshake);
-                const scalar e = props.lookupOrDefault<scalar>("exchangeTimeout", exchange);
-                if (h > 0) handshake = h;
-                if (e > 0) exchange = e;
+                handshakeTimeout_ = props.lookupOrDefault<scalar>("handshakeTimeout", handshakeTimeout_);
+                exchangeTimeout_ = props.lookupOrDefault<scalar>("exchangeTimeout", exchangeTimeout_);
             }
         }
-        catch (const Foam::error&)
-        {}
+        catch (const Foam::error& e)
+        {
+            timeoutsError_ = e.message();
+            handshakeTimeout_ = handshakeTimeoutDefault;
+            exchangeTimeout_ = exchangeTimeoutDefault;
+        }
         FatalError.throwExceptions(throwing);
         FatalIOError.throwExceptions(throwingIO);
+        // A value the wait cannot use: the defaults for the handshake, the error from demCoupling
+        if (!(handshakeTimeout_ > 0) || !std::isfinite(handshakeTimeout_)) handshakeTimeout_ = handshakeTimeoutDefault;
+        if (!(exchangeTimeout_ > 0) || !std::isfinite(exchangeTimeout_)) exchangeTimeout_ = exchangeTimeoutDefault;
     }
 
     try
     {
         inter_ = jkrflow::coupler::parent_intercomm();
-        jkrflow::coupler::handshake(inter_, MPI_COMM_WORLD, jkrflow::coupler::Role::cfd, handshake);
-        session_.reset(new jkrflow::coupler::CfdSession(inter_, MPI_COMM_WORLD, exchange));
+        jkrflow::coupler::handshake(inter_, MPI_COMM_WORLD, jkrflow::coupler::Role::cfd, handshakeTimeout_);
+        session_.reset(new jkrflow::coupler::CfdSession(inter_, MPI_COMM_WORLD, exchangeTimeout_));
         setup_ = session_->receive_setup();
     }
     catch (const std::exception& e)

@@ -54,6 +54,11 @@ class demCouplingConnection
     //- A reason to refuse the setup found before the coupling is built (the start time)
     std::string startError_;
 
+    //- The timeouts the handshake and the session wait with (s), and why the case's coupling
+    //  dictionary could not give them before the case was read (empty: it did, or has none)
+    scalar handshakeTimeout_, exchangeTimeout_;
+    std::string timeoutsError_;
+
 public:
 
     //- The timeouts' defaults (s)
@@ -77,6 +82,9 @@ public:
     jkrflow::coupler::CfdSession& session() { return *session_; }
     const jkrflow::coupler::Setup& setup() const { return setup_; }
     const std::string& startError() const { return startError_; }
+    scalar handshakeTimeout() const { return handshakeTimeout_; }
+    scalar exchangeTimeout() const { return exchangeTimeout_; }
+    const std::string& timeoutsError() const { return timeoutsError_; }
 
     //- End the session and disconnect (collective; guarded by `timeout` s), then end MPI if it
     //  was started here

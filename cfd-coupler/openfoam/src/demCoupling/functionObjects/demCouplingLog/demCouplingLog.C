@@ -48,6 +48,11 @@ bool Foam::functionObjects::demCouplingLog::read(const dictionary& dict)
 
 bool Foam::functionObjects::demCouplingLog::execute()
 {
+    if (!mesh_.foundObject<demCoupling>(demCoupling::typeName))
+    {
+        FatalErrorInFunction << "demCouplingLog logs a coupled lesDemFoam run's exchanges: name it in the"
+            << " log entry of constant/demCouplingProperties, not in controlDict's functions" << exit(FatalError);
+    }
     const demCoupling& coupling = mesh_.lookupObject<demCoupling>(demCoupling::typeName);
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
     const volScalarField& alpha = coupling.particleAlpha();
