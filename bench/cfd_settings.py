@@ -8,7 +8,7 @@ from the same spun-up turbulent field as a reference with tight tolerances, and 
          mesh compares too); the floor is the reference rerun at a tenth of its tolerances;
   cost:  solver seconds per step (ExecutionTime, steps 3..N-1: the last one writes the fields; one
          rank unless --ncfd), and the
-         speed-up against the LES study's settings (pipe_case --solvers study).
+         speed-up against the LES study's settings (pipe.case --solvers study).
 
     PYTHONPATH=python /usr/bin/python3 bench/cfd_settings.py [--mesh demo|m177k|medium] [--spinup 2]
         [--steps 40] [--ncfd 1] [--only NAME ...] [--ref-tol 1e-10] [--ref-renumber] [--keep DIR] [-o OUT]
@@ -31,19 +31,19 @@ import numpy as np
 REPO = pathlib.Path(__file__).resolve().parents[1]
 os.environ.setdefault("JKRFLOW_LESDEMFOAM", str(REPO / "build/bin/lesDemFoam"))
 sys.path.insert(0, str(REPO / "python"))
-from jkrflow import foam, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh   # noqa: E402
+from jkrflow import foam, lammps, pipe   # noqa: E402
 
-MESHES = {"demo": (pipe_demo.DEMO_GROUPS, pipe_demo.DEMO_MESH),
-          "m177k": (pipe_demo.DEMO_GROUPS, pipe_mesh.PRESETS["m177k"]),
-          "medium": (pipe_case.table2()[11][0], pipe_mesh.PRESETS["medium"])}
+MESHES = {"demo": (pipe.demo.DEMO_GROUPS, pipe.demo.DEMO_MESH),
+          "m177k": (pipe.demo.DEMO_GROUPS, pipe.mesh.PRESETS["m177k"]),
+          "medium": (pipe.case.table2()[11][0], pipe.mesh.PRESETS["medium"])}
 
 def _entries(block):
-    """The p, pFinal and U entries of a pipe_case.SOLVERS solvers block."""
+    """The p, pFinal and U entries of a pipe.case.SOLVERS solvers block."""
     e = dict(re.findall(r"^\s*(\w+|\"\(U\|UFinal\)\")\s*\{ (.*) \}\s*$", block, re.M))
     return {"p": e["p"], "pFinal": e["pFinal"], "U": e['"(U|UFinal)"']}
 
 
-STUDY = _entries(pipe_case.SOLVERS["study"][0])   # the LES study's settings, the base of the comparison
+STUDY = _entries(pipe.case.SOLVERS["study"][0])   # the LES study's settings, the base of the comparison
 
 
 def solvers(p=None, pFinal=None, U=None, UFinal=None):
@@ -58,7 +58,7 @@ GAMG = "solver GAMG; smoother GaussSeidel; relTol 0; "
 VARIANTS = {   # name -> (what it changes, solvers block, renumber)
     "reference": ("p and pFinal 1e-10 absolute, U 1e-12", None, False),   # set by reference(), from --ref-tol
     "floor": ("the reference at a tenth of its tolerances", None, False),
-    "study": ("pipe_case --solvers study: p GAMG GaussSeidel 1e-6 relTol 0.05, pFinal relTol 0, U 1e-6", solvers(), False),
+    "study": ("pipe.case --solvers study: p GAMG GaussSeidel 1e-6 relTol 0.05, pFinal relTol 0, U 1e-6", solvers(), False),
     "p_rel0.2": ("p relTol 0.2 (first corrector)", solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0.2;"), False),
     "pFinal_1e-5": ("pFinal tolerance 1e-5", solvers(pFinal="$p; tolerance 1e-5; relTol 0;"), False),
     "pFinal_rel0.01": ("pFinal relTol 0.01 (tolerance 1e-6)", solvers(pFinal="$p; relTol 0.01;"), False),
@@ -77,9 +77,9 @@ VARIANTS = {   # name -> (what it changes, solvers block, renumber)
     "p_rel0_first": ("p relTol 0 on the first corrector too (tolerance 1e-6)",
                      solvers(p="solver GAMG; smoother GaussSeidel; tolerance 1e-6; relTol 0;"), False),
     "renumber": ("renumberMesh (cell order by bandwidth) with the study's solvers", solvers(), True),
-    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01 (pipe_case's default, 'fast')",
+    "renumber+pFinal_rel0.01": ("renumberMesh, pFinal relTol 0.01 (pipe.case's default, 'fast')",
                                 solvers(pFinal="$p; relTol 0.01;"), True),
-    "renumber+pFinal_rel0.05": ("renumberMesh, pFinal relTol 0.05 (pipe_case's 'fast_pfinal0.05')", solvers(pFinal="$p; relTol 0.05;"), True),
+    "renumber+pFinal_rel0.05": ("renumberMesh, pFinal relTol 0.05 (pipe.case's 'fast_pfinal0.05')", solvers(pFinal="$p; relTol 0.05;"), True),
     "renumber+pcg_gamg": ("renumberMesh, p PCG preconditioned by GAMG",
                           solvers(p="solver PCG; preconditioner { preconditioner GAMG; smoother GaussSeidel; } tolerance 1e-6; relTol 0.05;"), True),
     "renumber+DIC+pFinal_rel0.01": ("renumberMesh, GAMG smoother DIC, pFinal relTol 0.01",
@@ -164,7 +164,7 @@ def main(argv=None):
     ap.add_argument("--mesh", choices=sorted(MESHES), default="demo")
     ap.add_argument("--spinup", type=float, default=2.0, help="t+ of single-phase spin-up before the runs")
     ap.add_argument("--steps", type=int, default=40, help="CFD steps of each run")
-    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (pipe_case.decompose: the cross-section cut)")
+    ap.add_argument("--ncfd", type=int, default=1, help="CFD ranks (pipe.case.decompose: the cross-section cut)")
     ap.add_argument("--only", nargs="+", choices=sorted(VARIANTS), help="these variants (and the reference)")
     ap.add_argument("--ref-tol", type=float, default=1e-10,
                     help="the reference's absolute p tolerance (U at a hundredth); the floor runs at a tenth")
@@ -183,25 +183,25 @@ def main(argv=None):
         ap.error("--reuse-reference needs --keep DIR (the reference is kept there)")
     reference(a.ref_tol, a.ref_renumber)
     groups, mesh = MESHES[a.mesh]
-    env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
+    env = dict(foam.environment(), **pipe.demo.MALLOC, **lammps.MPI_ENV)
     tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-cfd-settings-")
     root = (a.keep or pathlib.Path(tmp.name)) / a.mesh
     base = root / "spunup"
-    p = pipe_case.physical(groups)
-    tag = f"{a.spinup} {pipe_case.prepared_tag(a.ncfd, 'study')}"   # a kept spin-up of other ranks or decomposition is redone
+    p = pipe.case.physical(groups)
+    tag = f"{a.spinup} {pipe.case.prepared_tag(a.ncfd, 'study')}"   # a kept spin-up of other ranks or decomposition is redone
     if not (base / "done").exists() or (base / "done").read_text() != tag:
         if base.exists():
             shutil.rmtree(base)
         # The base is in blockMesh's cell order (the study's settings): the renumber variants
         # renumber their copies.
-        pipe_case.write_case(base, groups, mesh, ncfd=a.ncfd, spinup_plus=a.spinup, average_plus=0.0, solvers="study")
-        pipe_flow.write_initial_field(base)
+        pipe.case.write_case(base, groups, mesh, ncfd=a.ncfd, spinup_plus=a.spinup, average_plus=0.0, solvers="study")
+        pipe.flow.write_initial_field(base)
         if (base / "cfd" / "log.renumberMesh").exists():
             raise SystemExit("bench/cfd_settings.py: the base case was renumbered (it must keep blockMesh's order)")
         cfd = base / "cfd"
         set_control(cfd, writeInterval=repr(a.spinup * p["tau_e"]))
         if a.ncfd > 1:
-            pipe_case.decompose(cfd, a.ncfd)
+            pipe.case.decompose(cfd, a.ncfd)
         print(f"spin-up: t+ = {a.spinup} on {a.ncfd} rank(s)", flush=True)
         solve(cfd, a.ncfd, env, cfd / "log.spinup")
         if a.ncfd > 1:
@@ -216,7 +216,7 @@ def main(argv=None):
         case = root / name
         cfd = case / "cfd"
         stamp = json.dumps({"block": block, "renumber": renumber, "start": start, "steps": a.steps, "ncfd": a.ncfd,
-                            "decomposition": list(pipe_case.split(a.ncfd))})
+                            "decomposition": list(pipe.case.split(a.ncfd))})
         if name == "reference" and a.reuse_reference and (case / "done").exists() and (case / "done").read_text() == stamp:
             final = latest(cfd)
             centres, order = cell_order(cfd, final)
@@ -240,7 +240,7 @@ def main(argv=None):
         if renumber:
             foam.run("renumberMesh", cfd, ["-overwrite"], log=cfd / "log.renumberMesh")
         if a.ncfd > 1:
-            pipe_case.decompose(cfd, a.ncfd)
+            pipe.case.decompose(cfd, a.ncfd)
         per_step = float("inf")
         for r in range(a.repeat):
             for d in foam.time_folders(cfd):

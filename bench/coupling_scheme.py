@@ -35,7 +35,7 @@ import numpy as np
 REPO = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "bench"))
 import pipe as pipe_bench   # noqa: E402  (bench/pipe.py: the demo's preparation)
-from jkrflow import foam, h5, lammps, particles, pipe_case, pipe_demo   # noqa: E402
+from jkrflow import foam, h5, lammps, particles, pipe   # noqa: E402
 
 VARIANTS = (("sequential", "sequential", 0.0, None), ("lagged", "lagged", 0.0, None),
             ("sequential, nudged", "sequential", 1e-6, None), ("sequential, seed 2019", "sequential", 0.0, 2019))
@@ -51,7 +51,7 @@ def run_variant(base, work, name, scheme, nudge, seed, tplus, ndem, env, start, 
     shutil.copytree(base, case, symlinks=True)
     pipe_bench.reset(case / "cfd", start)
     U = p["U"]
-    if seed is not None:   # another realisation: the particles placed as pipe_case places them
+    if seed is not None:   # another realisation: the particles placed as pipe.case places them
         R_wall = json.loads((case / "params.json").read_text())["R_wall"]
         x = particles.random_in_pipe(p["n_p"], p["d_p"], R_wall, p["L"], seed=seed)
         hb = 1.02 * p["R"]
@@ -85,12 +85,12 @@ def main(argv=None):
     ap.add_argument("-o", "--out", type=pathlib.Path, default=REPO / "bench" / "results")
     a = ap.parse_args(argv)
     groups, mesh, spinup = pipe_bench.CASES["demo"]
-    env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
+    env = dict(foam.environment(), **pipe.demo.MALLOC, **lammps.MPI_ENV)
     os.environ.update(lammps.MPI_ENV)
     tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-scheme-bench-")
     work = a.keep or pathlib.Path(tmp.name)
     base = work / "demo"
-    marker = base / f"prepared_for_{pipe_case.prepared_tag(a.cfd, 'fast')}"
+    marker = base / f"prepared_for_{pipe.case.prepared_tag(a.cfd, 'fast')}"
     t0 = time.time()
     if marker.exists():
         p = json.loads((base / "params.json").read_text())["physical"]

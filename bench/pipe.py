@@ -15,7 +15,7 @@ sizes of lmp and lesDemFoam seen during the runs.
         [--exchanges A B] [--solvers fast|fast_pfinal0.05|study] [--scheme sequential|lagged] [--spinup T] [--keep DIR] [-o OUT]
 
 The demo is spun up for T = 0.3 t+ on 2 CFD ranks first (single phase); the big meshes start
-from the perturbed mean profile (jkrflow.pipe_flow), T = 0 (a spin-up of them is hours). Writes
+from the perturbed mean profile (jkrflow.pipe.flow), T = 0 (a spin-up of them is hours). Writes
 OUT/pipe_MESH_DxC_SOLVERS.md (default bench/results) and prints it."""
 import argparse
 import datetime
@@ -37,14 +37,14 @@ for var, path in (("JKRFLOW_LMP", "build/deps/lammps-build/lmp"), ("JKRFLOW_PLUG
                   ("JKRFLOW_LESDEMFOAM", "build/bin/lesDemFoam")):
     os.environ.setdefault(var, str(REPO / path))
 sys.path.insert(0, str(REPO / "python"))
-from jkrflow import foam, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh   # noqa: E402
+from jkrflow import foam, lammps, pipe   # noqa: E402
 
 CASES = {   # mesh name -> (groups, mesh, default spin-up t+)
-    "demo": (pipe_demo.DEMO_GROUPS, pipe_demo.DEMO_MESH, 0.3),
-    "coarse": (pipe_case.table2()[4][0], pipe_mesh.PRESETS["coarse"], 0.0),
-    "medium": (pipe_case.table2()[11][0], pipe_mesh.PRESETS["medium"], 0.0),
+    "demo": (pipe.demo.DEMO_GROUPS, pipe.demo.DEMO_MESH, 0.3),
+    "coarse": (pipe.case.table2()[4][0], pipe.mesh.PRESETS["coarse"], 0.0),
+    "medium": (pipe.case.table2()[11][0], pipe.mesh.PRESETS["medium"], 0.0),
 }
-STEPS_PER_TPLUS = pipe_case.CFD_PER_D_OVER_U
+STEPS_PER_TPLUS = pipe.case.CFD_PER_D_OVER_U
 
 
 class PeakMemory(threading.Thread):
@@ -71,28 +71,28 @@ class PeakMemory(threading.Thread):
 
 
 def prepare(case, groups, mesh, ncfd, spinup, env, solvers):
-    """The case folder with its mesh, initial field and decomposition; returns pipe_case.physical."""
+    """The case folder with its mesh, initial field and decomposition; returns pipe.case.physical."""
     t0 = time.time()
-    p, _ = pipe_case.write_case(case, groups, mesh, ncfd=ncfd, tplus=0.0, spinup_plus=spinup, average_plus=0.0,
+    p, _ = pipe.case.write_case(case, groups, mesh, ncfd=ncfd, tplus=0.0, spinup_plus=spinup, average_plus=0.0,
                                 solvers=solvers)
     cfd = case / "cfd"
-    pipe_flow.write_initial_field(case)
+    pipe.flow.write_initial_field(case)
     control = cfd / "system" / "controlDict"
     # Binary output: the final write of a 4.9M-cell case in ascii takes minutes (it cancels out of
     # the difference, but is waited for twice).
     control.write_text(control.read_text().replace("writeFormat     ascii;", "writeFormat     binary;"))
     print(f"  mesh and initial field: {mesh.cells} cells ({time.time() - t0:.0f} s)", flush=True)
     if spinup > 0:
-        pipe_case.decompose(cfd, 2)
+        pipe.case.decompose(cfd, 2)
         with open(cfd / "log.spinup", "w") as log:
             subprocess.run(["mpiexec", "-n", "2", os.environ["JKRFLOW_LESDEMFOAM"], "-case", str(cfd), "-parallel"],
                            stdout=log, stderr=subprocess.STDOUT, env=env, check=True)
         foam.run("reconstructPar", cfd, ["-latestTime"], log=cfd / "log.reconstructPar")
         shutil.rmtree(cfd / "processor0"), shutil.rmtree(cfd / "processor1")
-        pipe_case.decompose(cfd, 1)
+        pipe.case.decompose(cfd, 1)
         print(f"  spin-up t+ = {spinup} on 2 CFD ranks ({time.time() - t0:.0f} s)", flush=True)
     if ncfd > 1:
-        pipe_case.decompose(cfd, ncfd, latest=True)
+        pipe.case.decompose(cfd, ncfd, latest=True)
         print(f"  decomposed for {ncfd} CFD ranks ({time.time() - t0:.0f} s)", flush=True)
     return p
 
@@ -147,8 +147,8 @@ def main(argv=None):
     ap.add_argument("--cfd", type=int, default=1, help="CFD (lesDemFoam) ranks")
     ap.add_argument("--exchanges", type=int, nargs=2, metavar=("A", "B"),
                     help="the two runs' exchanges (default: demo 4 24, else 2 6)")
-    ap.add_argument("--solvers", choices=sorted(pipe_case.SOLVERS), default="fast",
-                    help="the CFD linear solver settings (pipe_case.SOLVERS; default fast)")
+    ap.add_argument("--solvers", choices=sorted(pipe.case.SOLVERS), default="fast",
+                    help="the CFD linear solver settings (pipe.case.SOLVERS; default fast)")
     ap.add_argument("--scheme", choices=("sequential", "lagged"), default="sequential",
                     help="fix cfd/couple's coupling scheme (default sequential, the paper's)")
     ap.add_argument("--spinup", type=float, help="single-phase spin-up t+ before the runs (demo 0.3, else 0)")
@@ -161,7 +161,7 @@ def main(argv=None):
         ap.error("--exchanges A B needs 1 <= A < B")
     groups, mesh, spinup = CASES[a.mesh]
     spinup = spinup if a.spinup is None else a.spinup
-    env = dict(foam.environment(), **pipe_demo.MALLOC, **lammps.MPI_ENV)
+    env = dict(foam.environment(), **pipe.demo.MALLOC, **lammps.MPI_ENV)
     os.environ.update(lammps.MPI_ENV)
     a.out.mkdir(parents=True, exist_ok=True)
     tmp = None if a.keep else tempfile.TemporaryDirectory(prefix="jkrflow-pipe-bench-")
@@ -170,7 +170,7 @@ def main(argv=None):
     mem.start()
     print(f"bench/pipe.py: {a.mesh}, {a.dem} DEM + {a.cfd} CFD ranks, runs of {A} and {B} exchanges in {case}", flush=True)
     t0 = time.time()
-    marker = case / f"prepared_for_{pipe_case.prepared_tag(a.cfd, a.solvers)}"   # holds the prepared field's time
+    marker = case / f"prepared_for_{pipe.case.prepared_tag(a.cfd, a.solvers)}"   # holds the prepared field's time
     if a.keep and marker.exists():   # a kept case of the same decomposition and solvers: reused
         p = json.loads((case / "params.json").read_text())["physical"]
         print("  reusing the prepared case", flush=True)

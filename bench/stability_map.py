@@ -1,7 +1,7 @@
 """Stability map of the extreme corners: for each scene, whether it runs, warns or stops with a named
 error, and its invariants (energy never rising where nothing feeds it, momentum where the fluid is
 coupled, no NaN anywhere). Every scene takes its values from the paper's groups
-(jkrflow.pipe_case.physical: Re 10 000, eps 5e-3, and the St_e, lambda, Ad, phi of the row) at the
+(jkrflow.pipe.case.physical: Re 10 000, eps 5e-3, and the St_e, lambda, Ad, phi of the row) at the
 case's DEM step dt = D/(80 000 U) unless the row says otherwise.
 
   contacts   64 spheres at phi = 0.1 in a periodic box, random velocities of rms U/2, no fluid,
@@ -35,7 +35,7 @@ for var, path in (("JKRFLOW_LMP", "build/deps/lammps-build/lmp"), ("JKRFLOW_PLUG
     os.environ.setdefault(var, str(REPO / path))
 sys.path.insert(0, str(REPO / "python"))
 
-from jkrflow import lammps, pipe_case, theory   # noqa: E402
+from jkrflow import lammps, pipe, theory   # noqa: E402
 
 HEAD = lammps.preamble("${lo} ${hi} ${lo} ${hi} ${lo} ${hi}", "${boundary}") + """
 ${atoms}
@@ -81,8 +81,8 @@ def outcome(work, text, v):
 
 
 def contact_scene(work, lam, Ad, resolved):
-    g = pipe_case.Groups(St_e=1.0, lam=lam, Ad=Ad, phi=0.1)
-    p = pipe_case.physical(g)
+    g = pipe.case.Groups(St_e=1.0, lam=lam, Ad=Ad, phi=0.1)
+    p = pipe.case.physical(g)
     d = p["d_p"]
     n_side = 4
     L = (n_side**3 * math.pi / 6 * d**3 / 0.1) ** (1 / 3)
@@ -110,7 +110,7 @@ def contact_scene(work, lam, Ad, resolved):
 
 
 def drag_scene(work, St_e, scheme):
-    p = pipe_case.physical(pipe_case.Groups(St_e=St_e, lam=500.0, Ad=0.05))
+    p = pipe.case.physical(pipe.case.Groups(St_e=St_e, lam=500.0, Ad=0.05))
     d = p["d_p"]
     L = 20 * d
     nsteps = max(int(min(5 * p["tau_p"], 0.01 * p["tau_e"]) / p["dt_dem"]), 20)
@@ -131,7 +131,7 @@ def drag_scene(work, St_e, scheme):
 
 
 def dense_scene(work):
-    p = pipe_case.physical(pipe_case.Groups(St_e=1.0, lam=500.0, Ad=0.64, phi=0.1))
+    p = pipe.case.physical(pipe.case.Groups(St_e=1.0, lam=500.0, Ad=0.64, phi=0.1))
     d = p["d_p"]
     n_side = 6
     L = (n_side**3 * math.pi / 6 * d**3 / 0.1) ** (1 / 3)
@@ -149,7 +149,7 @@ def dense_scene(work):
 
 
 def wall_scene(work, lam, Ad):
-    p = pipe_case.physical(pipe_case.Groups(St_e=1.0, lam=lam, Ad=Ad))
+    p = pipe.case.physical(pipe.case.Groups(St_e=1.0, lam=lam, Ad=Ad))
     d = p["d_p"]
     R = 10 * d
     n = 80

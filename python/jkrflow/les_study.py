@@ -8,15 +8,15 @@ MATRIX.json: {"defaults": {...}, "cases": [{"name": ..., ...}, ...]}; a case's k
 defaults: cells [N_theta, N_r, N_x], expansion (radial grading), length (L/D), scheme (LUST,
 linear, limitedLinear: a TVD-bounded central scheme), sgs (WALE, none), steps_per_tplus (CFD steps
 per D/U: 160 is the paper's time step), spinup and average (t+), Re, ncfd (CFD ranks), solvers
-(pipe_case.SOLVERS: "study", the default here, which every summary before the key ran, "fast",
-pipe_case's default, or "fast_pfinal0.05"), series ("mesh" marks the cases of one refinement path: the table fits and
+(pipe.case.SOLVERS: "study", the default here, which every summary before the key ran, "fast",
+pipe.case's default, or "fast_pfinal0.05"), series ("mesh" marks the cases of one refinement path: the table fits and
 extrapolates the error over them).
 
 Each case runs in OUT/runs/NAME and leaves OUT/summaries/NAME.json: its settings, the flow
-statistics of jkrflow.pipe_stats (Re_tau from the wall shear stress with its correlated error,
+statistics of jkrflow.pipe.stats (Re_tau from the wall shear stress with its correlated error,
 the U+ and u_x,rms+ profiles, U_c/U_b), the largest Courant number, the wall time per t+ and the
 peak memory of the solver and the decomposition (several ranks: the cross-section cut,
-pipe_case.decompose). A case whose summary exists is skipped (resume after a stop: the
+pipe.case.decompose). A case whose summary exists is skipped (resume after a stop: the
 summaries are small, commit them; the run folders are not), except a case on several ranks whose
 summary records no decomposition: it was cut across the pipe's axis, which OpenFOAM v1912 does not
 solve as the serial case, and is rerun. --only runs only the cases named (its summary replaced only
@@ -24,7 +24,7 @@ when it is such a stale one); a summary whose settings differ from
 its matrix entry (an edited case) stops the study with the keys that differ. A case whose solver stops with an error (an unstable setting) leaves a summary that
 says so, and the study goes on; delete that summary to retry it. Then OUT/table.md, OUT/table.csv,
 OUT/profiles.png and, for a mesh series, OUT/trend.png are written from every summary, with the
-errors against the pipe DNS (jkrflow.pipe_dns) at the case's Re_b recomputed from the stored
+errors against the pipe DNS (jkrflow.pipe.dns) at the case's Re_b recomputed from the stored
 profiles; --report writes them from the finished cases alone.
 """
 import argparse
@@ -38,11 +38,11 @@ import subprocess
 import sys
 import time
 
-from jkrflow import foam, lammps, pipe_case, pipe_dns, pipe_flow, pipe_mesh
+from jkrflow import foam, lammps, pipe
 
 DEFAULTS = {"cells": [48, 12, 42], "expansion": 1.2, "length": 2.0, "scheme": "LUST", "sgs": "WALE",
             "steps_per_tplus": 160, "spinup": 20.0, "average": 30.0, "Re": 1.0e4, "ncfd": 1, "series": "",
-            "solvers": "study"}   # pipe_case.SOLVERS: the summaries before the key existed ran "study"
+            "solvers": "study"}   # pipe.case.SOLVERS: the summaries before the key existed ran "study"
 SCHEMES = {"LUST": "Gauss LUST grad(U)", "linear": "Gauss linear", "limitedLinear": "Gauss limitedLinearV 1"}
 SGS = ("WALE", "none")
 SERIES = ("", "mesh")
@@ -78,11 +78,11 @@ def settings(matrix):
             raise ValueError(f"case {s['name']}: scheme '{s['scheme']}' is not one of {sorted(SCHEMES)}")
         if s["sgs"] not in SGS:
             raise ValueError(f"case {s['name']}: sgs '{s['sgs']}' is not one of {SGS}")
-        if s["solvers"] not in pipe_case.SOLVERS:
-            raise ValueError(f"case {s['name']}: solvers '{s['solvers']}' is not one of {sorted(pipe_case.SOLVERS)}")
+        if s["solvers"] not in pipe.case.SOLVERS:
+            raise ValueError(f"case {s['name']}: solvers '{s['solvers']}' is not one of {sorted(pipe.case.SOLVERS)}")
         if not (s["steps_per_tplus"] > 0 and s["average"] > 0 and s["spinup"] >= 0):
             raise ValueError(f"case {s['name']}: steps_per_tplus and average must be > 0, spinup >= 0")
-        pipe_mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])   # checks the mesh
+        pipe.mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])   # checks the mesh
         cases.append(s)
     if not cases:
         raise ValueError("the matrix has no cases")
@@ -103,23 +103,23 @@ def settings_differ(summary, s):
 
 
 def write_case(folder, s):
-    """The pipe case of one study case: pipe_case's files with the case's scheme, SGS model and
+    """The pipe case of one study case: pipe.case's files with the case's scheme, SGS model and
     time step (the particles are not used)."""
-    g = pipe_case.Groups(Re=s["Re"], phi=1e-5, length_over_d=s["length"])
-    mesh = pipe_mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])
-    p, _ = pipe_case.write_case(folder, g, mesh, ncfd=s["ncfd"], spinup_plus=s["spinup"], average_plus=s["average"],
+    g = pipe.case.Groups(Re=s["Re"], phi=1e-5, length_over_d=s["length"])
+    mesh = pipe.mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])
+    p, _ = pipe.case.write_case(folder, g, mesh, ncfd=s["ncfd"], spinup_plus=s["spinup"], average_plus=s["average"],
                                 solvers=s["solvers"])
     cfd = folder / "cfd"
     dt = p["D"] / (p["U"] * s["steps_per_tplus"])
     control = cfd / "system" / "controlDict"
     text, n = re.subn(r"^deltaT\s+[^;]+;", f"deltaT          {dt!r};", control.read_text(), flags=re.M)
     if n != 1:
-        raise RuntimeError(f"{control}: no single deltaT entry to set (pipe_case's controlDict changed?)")
+        raise RuntimeError(f"{control}: no single deltaT entry to set (pipe.case's controlDict changed?)")
     control.write_text(text)
     schemes = cfd / "system" / "fvSchemes"
     text = schemes.read_text()
     if not re.search(r"^\s*div\(phi,U\)\s+" + re.escape(SCHEMES["LUST"]), text, re.M):   # and div(alphaPhi,U)
-        raise RuntimeError(f"{schemes}: no 'div(phi,U) {SCHEMES['LUST']}' to replace (pipe_case's fvSchemes changed?)")
+        raise RuntimeError(f"{schemes}: no 'div(phi,U) {SCHEMES['LUST']}' to replace (pipe.case's fvSchemes changed?)")
     schemes.write_text(text.replace(SCHEMES["LUST"], SCHEMES[s["scheme"]]))
     params = folder / "params.json"   # the run folder's record says the time step it ran
     record = json.loads(params.read_text())
@@ -127,7 +127,7 @@ def write_case(folder, s):
     params.write_text(json.dumps(record, indent=1) + "\n")
     if s["sgs"] == "none":
         (cfd / "constant" / "turbulenceProperties").write_text(
-            pipe_case.foam_header("dictionary", "turbulenceProperties") + "simulationType  laminar;\n")
+            pipe.case.foam_header("dictionary", "turbulenceProperties") + "simulationType  laminar;\n")
     return p
 
 
@@ -144,7 +144,7 @@ def run_solver(cfd, ncfd, log):
     env = dict(foam.environment(), **lammps.MPI_ENV, MALLOC_MMAP_MAX_="0", MALLOC_TRIM_THRESHOLD_="17179869184")
     cmd = [foam.solver_executable(), "-case", str(cfd)]
     if ncfd > 1:
-        pipe_case.decompose(cfd, ncfd)
+        pipe.case.decompose(cfd, ncfd)
         cmd = ["mpiexec", "-n", str(ncfd), "--oversubscribe"] + cmd + ["-parallel"]
     t0 = time.time()
     with open(log, "w") as out:
@@ -195,14 +195,14 @@ def run_case(out, s, log=print, matrix="MATRIX"):
         import shutil
         shutil.rmtree(folder)   # an unfinished run: start it over
     p = write_case(folder, s)
-    pipe_flow.write_initial_field(folder)
-    mesh = pipe_mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])
+    pipe.flow.write_initial_field(folder)
+    mesh = pipe.mesh.PipeMesh(*s["cells"], length_over_d=s["length"], expansion=s["expansion"])
     try:
         seconds, mib, courant = run_solver(folder / "cfd", s["ncfd"], folder / "cfd" / "log.spinup")
     except SolverFailed as err:
         why = failure_reason(str(err))
         summary = {"settings": s, "cells": mesh.cells,
-                   "resolution_at_blasius": mesh.resolution(p["D"], pipe_case.blasius_re_tau(s["Re"])),
+                   "resolution_at_blasius": mesh.resolution(p["D"], pipe.case.blasius_re_tau(s["Re"])),
                    "failed": f"lesDemFoam stopped: {why[:200]} (log: {folder / 'cfd' / 'log.spinup'})",
                    "command": f"python3 -m jkrflow.les_study {matrix} -o {out} (case {s['name']})"}
         write_summary(out / "summaries" / f"{s['name']}.json", summary)
@@ -214,7 +214,7 @@ def run_case(out, s, log=print, matrix="MATRIX"):
                "courant_max": courant, "wall_seconds": seconds,
                "seconds_per_tplus": seconds / (s["spinup"] + s["average"]), "memory_mib": mib,
                "command": f"python3 -m jkrflow.les_study {matrix} -o {out} (case {s['name']})",
-               "decomposition": list(pipe_case.split(s["ncfd"])), "stats": stats}
+               "decomposition": list(pipe.case.split(s["ncfd"])), "stats": stats}
     write_summary(out / "summaries" / f"{s['name']}.json", summary)
     return summary
 
@@ -227,17 +227,17 @@ STATS_KEPT = ("re_tau", "re_tau_stderr", "re_tau_stderr_correlated", "wall_shear
 
 
 def flow_stats(folder):
-    """jkrflow.pipe_stats on a finished run: the statistics a summary keeps."""
-    proc = subprocess.run([sys.executable, "-m", "jkrflow.pipe_stats", str(folder)], capture_output=True, text=True,
+    """jkrflow.pipe.stats on a finished run: the statistics a summary keeps."""
+    proc = subprocess.run([sys.executable, "-m", "jkrflow.pipe.stats", str(folder)], capture_output=True, text=True,
                           env=dict(os.environ))
     if proc.returncode != 0:
-        raise RuntimeError(f"pipe_stats failed on {folder}:\n{proc.stdout}{proc.stderr}")
+        raise RuntimeError(f"pipe.stats failed on {folder}:\n{proc.stdout}{proc.stderr}")
     stats = json.loads((folder / "flow_stats.json").read_text())
     return {k: stats.get(k) for k in STATS_KEPT}
 
 
 def write_summary(dest, summary):
-    from jkrflow.pipe_stats import _json_safe
+    from jkrflow.pipe.stats import _json_safe
     dest.parent.mkdir(parents=True, exist_ok=True)
     tmp = dest.with_suffix(".tmp")
     tmp.write_text(json.dumps(_json_safe(summary), indent=1, allow_nan=False) + "\n")
@@ -248,7 +248,7 @@ STUDY = pathlib.Path(__file__).resolve().parents[2] / "bench" / "les_study"   # 
 
 
 def measured(mesh, Re, steps_per_tplus=DEFAULTS["steps_per_tplus"], study=STUDY):
-    """The finished study case of this mesh (a jkrflow.pipe_mesh.PipeMesh) at Re with pipe_case's
+    """The finished study case of this mesh (a jkrflow.pipe.mesh.PipeMesh) at Re with pipe.case's
     own settings (LUST, WALE, the time step), or None: what a case's mesh is known to be worth.
     Of several realisations the one with the longest window (spin-up + averaging), then the first
     by name; its "others" lists the other realisations' Re_tau."""
@@ -300,18 +300,18 @@ def targets_text():
 
 
 def fidelity(s):
-    """A summary's flow against the pipe DNS at its Re_b (jkrflow.pipe_dns), from its stored
+    """A summary's flow against the pipe DNS at its Re_b (jkrflow.pipe.dns), from its stored
     profiles (so the table can be remade without rerunning a case); None outside the DNS range."""
     st = s.get("stats")
     if not st:
         return None   # a failed case
     try:
-        ref = pipe_dns.at_bulk_reynolds(s["settings"]["Re"])
+        ref = pipe.dns.at_bulk_reynolds(s["settings"]["Re"])
     except ValueError:
         return None
     if not st.get("y_plus") or st.get("re_tau") is None:
         return None
-    return pipe_dns.fidelity(st["y_plus"], st["U_plus"], st["re_tau"], ref, st.get("u_rms_plus"),
+    return pipe.dns.fidelity(st["y_plus"], st["U_plus"], st["re_tau"], ref, st.get("u_rms_plus"),
                              st.get("U_centre_over_U_bulk"))
 
 
@@ -392,7 +392,7 @@ def reference_line(summaries):
     lines = []
     for re_b in sorted(res):
         try:
-            ref = pipe_dns.at_bulk_reynolds(re_b)
+            ref = pipe.dns.at_bulk_reynolds(re_b)
         except ValueError:
             lines.append(f"Re_b = {re_b:g}: outside the DNS range, no reference.")
             continue
@@ -502,7 +502,7 @@ def write_table(out, summaries):
         "in the window; on a record of a few correlation times the correlated error is biased low, so repeat a case "
         "to see the scatter between realisations); halves: Re_tau over the first and the second half of the window. "
         "U+ errors "
-        "against the pipe DNS reference (jkrflow.pipe_dns) at the case's Re_b, in the case's own wall units; "
+        "against the pipe DNS reference (jkrflow.pipe.dns) at the case's Re_b, in the case's own wall units; "
         "dr_w+ RdTheta+ dx+: the wall cells in wall units at the Blasius Re_tau; Co max: the largest Courant number "
         "of the run; ranks: CFD ranks; s per t+: wall seconds per D/U_b on this machine; core-s per t+: times the "
         "ranks; MiB: the solver's peak resident memory (of the largest rank); "
@@ -551,7 +551,6 @@ def write_figure(out, summaries, t=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    from jkrflow import pipe_stats
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     for k, s in enumerate(summaries):
         if not s.get("stats"):
@@ -564,7 +563,7 @@ def write_figure(out, summaries, t=None):
             b.semilogx(y, s["stats"]["u_rms_plus"], label=s["settings"]["name"], **style)
     res = sorted({s["settings"]["Re"] for s in summaries})
     try:
-        ref = pipe_dns.at_bulk_reynolds(res[0])
+        ref = pipe.dns.at_bulk_reynolds(res[0])
     except ValueError:
         ref = None
     if ref is not None:
@@ -572,7 +571,7 @@ def write_figure(out, summaries, t=None):
         a.semilogx(ref.y_plus[sel], ref.U_plus[sel], "k--", lw=2, label=f"DNS, Re_tau = {ref.re_tau:.0f}")
         b.semilogx(ref.y_plus[sel], ref.u_rms_plus[sel], "k--", lw=2, label="DNS")
     yl = np.geomspace(1, 1000, 200)
-    a.semilogx(yl, pipe_stats.reichardt(yl), "k:", label="Reichardt (1951)")
+    a.semilogx(yl, pipe.stats.reichardt(yl), "k:", label="Reichardt (1951)")
     a.set_xlabel("$y^+$")
     a.set_ylabel("$U^+$")
     b.set_xlabel("$y^+$")
@@ -609,7 +608,7 @@ def main(argv=None):
     ap.add_argument("--dry-run", action="store_true", help="list the cases and which are done, run nothing")
     ap.add_argument("--restat", action="store_true",
                     help="recompute the statistics of the finished cases whose run folders are here (after a "
-                         "change to pipe_stats), then report")
+                         "change to pipe.stats), then report")
     ap.add_argument("--readme", help="also write the table's main columns and the trend into this README, between "
                                      "its <!-- les_study:table --> and <!-- les_study:trend --> markers")
     ap.add_argument("--only", nargs="+", metavar="NAME", help="run only these cases (of those without a summary, or "

@@ -107,10 +107,10 @@ def radial_runs(runs, which="C_agglomerates", time=None, labels=None):
 
 
 def velocity_profile(stats, label="LES", ref=None):
-    """U+ against y+ with the viscous sub-layer and log law (Fig. 3) and, where pipe_stats measured
-    it, u_x,rms+ in a second panel; ref (a jkrflow.pipe_dns.Profile): the DNS reference overlaid.
-    stats: pipe_stats' dict."""
-    from jkrflow import pipe_stats
+    """U+ against y+ with the viscous sub-layer and log law (Fig. 3) and, where pipe.stats measured
+    it, u_x,rms+ in a second panel; ref (a jkrflow.pipe.dns.Profile): the DNS reference overlaid.
+    stats: pipe.stats' dict."""
+    from jkrflow import pipe
     rms = bool(stats.get("u_rms_plus"))
     fig, axes = plt.subplots(1, 2 if rms else 1, figsize=(8.4 if rms else 4.5, 3.4), squeeze=False)
     ax = axes[0][0]
@@ -120,8 +120,8 @@ def velocity_profile(stats, label="LES", ref=None):
         sel = ref.y_plus > 0.5
         ax.semilogx(ref.y_plus[sel], ref.U_plus[sel], "--", color="C3", label=f"DNS, $Re_\\tau$ = {ref.re_tau:.0f}")
     yl = np.geomspace(1, max(y.max(), 30), 200)
-    ax.semilogx(yl, pipe_stats.law_of_the_wall(yl), ":", color="black",
-                label=f"$U^+ = y^+$; $\\ln(y^+)/{pipe_stats.KAPPA} + {pipe_stats.B}$")
+    ax.semilogx(yl, pipe.stats.law_of_the_wall(yl), ":", color="black",
+                label=f"$U^+ = y^+$; $\\ln(y^+)/{pipe.stats.KAPPA} + {pipe.stats.B}$")
     ax.set_xlabel("$y^+$")
     ax.set_ylabel("$U_x^+$")
     ax.legend(fontsize=7)

@@ -4,12 +4,12 @@ run, resumed after a stop; the paper's overlay figures and a CSV of the headline
     /usr/bin/python3 -m jkrflow.sweep SWEEP.json -o OUT [--only NAME ...] [--dry-run | --report]
 
 SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
-  "scale":    what every run shares unless it says otherwise: mesh (a jkrflow.pipe_mesh preset, or
+  "scale":    what every run shares unless it says otherwise: mesh (a jkrflow.pipe.mesh preset, or
               [N_theta, N_r, N_x]), expansion, length (L/D), eps, phi, tplus (the coupled run, t+),
-              spinup (single phase, t+), dem and cfd (MPI ranks), solvers (pipe_case.SOLVERS), seed;
-  "defaults": groups every run starts from (any jkrflow.pipe_case.Groups field: Re, St_e, lam, Ad, e, ...);
+              spinup (single phase, t+), dem and cfd (MPI ranks), solvers (pipe.case.SOLVERS), seed;
+  "defaults": groups every run starts from (any jkrflow.pipe.case.Groups field: Re, St_e, lam, Ad, e, ...);
   "runs":     [{"name": ..., "row": N (a Table 2 row's groups), <group or scale keys>, <knobs>}, ...], the
-              knobs of jkrflow.pipe_case.write_case: lift (true), cfd_per_tplus (160), dem_per_cfd (500),
+              knobs of jkrflow.pipe.case.write_case: lift (true), cfd_per_tplus (160), dem_per_cfd (500),
               flow_seed (2018: the initial perturbation of the spin-up, i.e. the flow realisation),
               coupling (implicit | explicit), volume_fraction (divided | centred), damping (hertz | contact);
   "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
@@ -52,14 +52,14 @@ import time
 
 import numpy as np
 
-from jkrflow import foam, h5, lammps, pipe_case, pipe_demo, pipe_flow, pipe_mesh
+from jkrflow import foam, h5, lammps, pipe
 
 SCALE_KEYS = {"mesh": "demo", "expansion": None, "length": None, "eps": None, "phi": None, "tplus": 10.0,
               "spinup": 8.0, "dem": 1, "cfd": 1, "solvers": "fast", "seed": 2018}
-RUN_KEYS = {"lift": True, "flow_seed": 2018, "cfd_per_tplus": pipe_case.CFD_PER_D_OVER_U, "dem_per_cfd": pipe_case.DEM_PER_CFD,
-            "coupling": "implicit", "volume_fraction": "divided", "damping": "hertz"}   # the coupled knobs (pipe_case.write_case)
-GROUP_KEYS = {f.name for f in dataclasses.fields(pipe_case.Groups)}
-MESHES = dict(pipe_mesh.PRESETS, demo=pipe_demo.DEMO_MESH)
+RUN_KEYS = {"lift": True, "flow_seed": 2018, "cfd_per_tplus": pipe.case.CFD_PER_D_OVER_U, "dem_per_cfd": pipe.case.DEM_PER_CFD,
+            "coupling": "implicit", "volume_fraction": "divided", "damping": "hertz"}   # the coupled knobs (pipe.case.write_case)
+GROUP_KEYS = {f.name for f in dataclasses.fields(pipe.case.Groups)}
+MESHES = dict(pipe.mesh.PRESETS, demo=pipe.demo.DEMO_MESH)
 HEADLINE = ("fraction_in_agglomerates", "mean_size", "max_size", "fraction_deposited")
 MAX_RECORDS = 401
 
@@ -114,15 +114,15 @@ def expand(sweep):
             raise SweepError(f"run {name}: unknown keys {sorted(bad)}")
         s = dict(scale, **RUN_KEYS)
         s.update({k: v for k, v in e.items() if k in SCALE_KEYS or k in RUN_KEYS})
-        if s["solvers"] not in pipe_case.SOLVERS:
-            raise SweepError(f"run {name}: solvers must be one of {sorted(pipe_case.SOLVERS)} (got {s['solvers']!r})")
+        if s["solvers"] not in pipe.case.SOLVERS:
+            raise SweepError(f"run {name}: solvers must be one of {sorted(pipe.case.SOLVERS)} (got {s['solvers']!r})")
         if set(sweep.get("defaults", {})) - GROUP_KEYS:
             raise SweepError(f"defaults: unknown groups {sorted(set(sweep['defaults']) - GROUP_KEYS)}")
         # A row sets every group itself (the defaults are for the runs without one); the scale and
         # the entry's own keys then replace what they name.
-        groups = dict(dataclasses.asdict(pipe_case.Groups()), **sweep.get("defaults", {}))
+        groups = dict(dataclasses.asdict(pipe.case.Groups()), **sweep.get("defaults", {}))
         if "row" in e:
-            rows = pipe_case.table2()
+            rows = pipe.case.table2()
             if e["row"] not in rows:
                 raise SweepError(f"run {name}: row must be one of 1..{max(rows)} (got {e['row']})")
             groups = dataclasses.asdict(rows[e["row"]][0])
@@ -131,7 +131,7 @@ def expand(sweep):
                 groups[k] = float(s[sk])
         groups.update({k: v for k, v in e.items() if k in GROUP_KEYS})
         try:
-            g = pipe_case.Groups(**{k: float(v) for k, v in groups.items()})
+            g = pipe.case.Groups(**{k: float(v) for k, v in groups.items()})
             g.check()
         except (TypeError, ValueError) as err:
             raise SweepError(f"run {name}: {err}")
@@ -141,11 +141,11 @@ def expand(sweep):
             if isinstance(s[key], bool) or not isinstance(s[key], (int, float)):
                 raise SweepError(f"run {name}: {key} must be a number (got {s[key]!r})")
         for key, allowed in (("coupling", ("implicit", "explicit")), ("volume_fraction", ("divided", "centred")),
-                             ("damping", tuple(sorted(pipe_case.DAMPING)))):
+                             ("damping", tuple(sorted(pipe.case.DAMPING)))):
             if s[key] not in allowed:
                 raise SweepError(f"run {name}: {key} must be one of {', '.join(allowed)} (got {s[key]!r})")
         try:
-            pipe_case.physical(g, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
+            pipe.case.physical(g, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
         except ValueError as err:
             raise SweepError(f"run {name}: {err}")
         s["name"], s["row"], s["groups"] = name, e.get("row"), dataclasses.asdict(g)
@@ -160,7 +160,7 @@ def mesh_of(s):
             raise SweepError(f"run {s['name']}: mesh '{m}' is not one of {sorted(MESHES)}")
         mesh = MESHES[m]
     else:
-        mesh = pipe_mesh.PipeMesh(*[int(n) for n in m])
+        mesh = pipe.mesh.PipeMesh(*[int(n) for n in m])
     mesh = dataclasses.replace(mesh, length_over_d=s["groups"]["length_over_d"])
     return dataclasses.replace(mesh, expansion=float(s["expansion"])) if s["expansion"] else mesh
 
@@ -173,15 +173,15 @@ def flow_key(s):
     m = mesh_of(s)
     seed = "" if s["flow_seed"] == RUN_KEYS["flow_seed"] else f"_seed{s['flow_seed']}"
     return (f"Re{s['groups']['Re']:g}_{m.n_theta}x{m.n_r}x{m.n_x}_q{m.expansion:g}_L{m.length_over_d:g}"
-            f"_{pipe_case.solvers_id(s['solvers'])}_t{s['spinup']:g}{seed}")
+            f"_{pipe.case.solvers_id(s['solvers'])}_t{s['spinup']:g}{seed}")
 
 
 def settings_of(s):
     """What a summary records of its run's settings (and compares on resume), the solvers'
     fingerprint among them."""
     out = {k: s[k] for k in sorted(s) if k != "name"}
-    out["solvers_id"] = pipe_case.solvers_id(s["solvers"])
-    out["decomposition"] = list(pipe_case.split(s["cfd"]))
+    out["solvers_id"] = pipe.case.solvers_id(s["solvers"])
+    out["decomposition"] = list(pipe.case.split(s["cfd"]))
     return out
 
 
@@ -195,7 +195,7 @@ def env():
 
 
 def _decompose(cfd, n, latest=False):
-    pipe_case.decompose(cfd, n, latest=latest)
+    pipe.case.decompose(cfd, n, latest=latest)
 
 
 def spinup_cost(out, s):
@@ -215,9 +215,9 @@ def spinup(out, s, log):
         shutil.rmtree(folder)
     log(f"spin-up {key}: single phase to t+ = {s['spinup']:g} on {s['cfd']} CFD rank(s)")
     t0 = time.time()
-    pipe_case.write_case(folder, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=0.0,
+    pipe.case.write_case(folder, pipe.case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=0.0,
                          spinup_plus=s["spinup"], solvers=s["solvers"])
-    pipe_flow.write_initial_field(folder, seed=int(s["flow_seed"]))
+    pipe.flow.write_initial_field(folder, seed=int(s["flow_seed"]))
     cfd = folder / "cfd"
     solver = foam.solver_executable()
     if s["spinup"] > 0:
@@ -242,7 +242,7 @@ def prepare(out, s, log):
     run = out / "runs" / s["name"]
     if run.exists():
         shutil.rmtree(run)   # an unfinished run starts over
-    p, _ = pipe_case.write_case(run, pipe_case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=s["tplus"],
+    p, _ = pipe.case.write_case(run, pipe.case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=s["tplus"],
                                 seed=int(s["seed"]), lift=bool(s["lift"]), title=f"sweep run {s['name']}",
                                 spinup_plus=s["spinup"], solvers=s["solvers"], cfd_per_tplus=s["cfd_per_tplus"],
                                 dem_per_cfd=s["dem_per_cfd"], coupling=s["coupling"], damping=s["damping"],
@@ -401,7 +401,7 @@ def times_of(sweep):
 
 def varied(runs):
     """The groups that differ between runs, in Groups' order."""
-    return [k for k in (f.name for f in dataclasses.fields(pipe_case.Groups))
+    return [k for k in (f.name for f in dataclasses.fields(pipe.case.Groups))
             if len({r["groups"][k] for r in runs}) > 1]
 
 
@@ -424,7 +424,7 @@ def report(out, sweep, runs, log=print):
     keys = varied(runs)
     with open(out / "headline.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["run"] + [f.name for f in dataclasses.fields(pipe_case.Groups)] +
+        w.writerow(["run"] + [f.name for f in dataclasses.fields(pipe.case.Groups)] +
                    ["mesh", "cells", "n_p", "seed", "lift", "t_plus"] + list(HEADLINE) + ["wall_s", "cpu_s"])
         for s in runs:
             sm = summaries.get(s["name"])
@@ -432,7 +432,7 @@ def report(out, sweep, runs, log=print):
                 continue
             m = s["mesh"] if isinstance(s["mesh"], str) else "x".join(map(str, s["mesh"]))
             for h in sm["headline"]:
-                w.writerow([s["name"]] + [s["groups"][k.name] for k in dataclasses.fields(pipe_case.Groups)] +
+                w.writerow([s["name"]] + [s["groups"][k.name] for k in dataclasses.fields(pipe.case.Groups)] +
                            [m, sm["cells"], sm["n_p"], s["seed"], s["lift"], f"{h['t_plus']:.4g}"] +
                            [f"{h[k]:.6g}" for k in HEADLINE] + [f"{sm['wall_s']:.0f}", f"{sm['cpu_s']:.0f}"])
     lines = [f"# Sweep {sweep.get('title', out.name)} ({len(summaries)} of {len(runs)} runs finished"
@@ -527,11 +527,11 @@ def predict(model, s, out):
     if model is None:
         return None
     cells = mesh_of(s).cells
-    p = pipe_case.physical(pipe_case.Groups(**s["groups"]), cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
+    p = pipe.case.physical(pipe.case.Groups(**s["groups"]), cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
     steps = s["tplus"] * s["cfd_per_tplus"]
     t = model[0] * cells * steps + model[1] * p["n_p"] * steps * s["dem_per_cfd"]
     if not (out / "spinups" / flow_key(s) / "done").exists():
-        t += model[0] * cells * s["spinup"] * pipe_case.CFD_PER_D_OVER_U
+        t += model[0] * cells * s["spinup"] * pipe.case.CFD_PER_D_OVER_U
     return t
 
 
@@ -574,8 +574,8 @@ def main(argv=None):
         model = cost_model(done.values())
         if a.dry_run:
             for s in todo:
-                g_ = pipe_case.Groups(**s["groups"])
-                p = pipe_case.physical(g_, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
+                g_ = pipe.case.Groups(**s["groups"])
+                p = pipe.case.physical(g_, cfd_per_tplus=s["cfd_per_tplus"], dem_per_cfd=s["dem_per_cfd"])
                 state = "done" if s["name"] in done else "to run"
                 t = predict(model, s, out)
                 cost = "" if state == "done" else (f", about {t / 60:.0f} min" if t else ", cost unknown")

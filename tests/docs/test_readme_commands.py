@@ -26,7 +26,7 @@ BUILD = pathlib.Path(os.environ.get("JKRFLOW_BUILD_DIR", REPO / "build"))
 READMES = ["README.md", "examples/pipe/README.md"]
 
 # A tiny pipe: 512 cells, 2 400 particles, a spin-up of 0.05 t+ (8 CFD steps), runs of 0.07 t+ (11 exchanges:
-# the wall shear stress is sampled every 5 CFD steps, and pipe_stats needs a sample in its window).
+# the wall shear stress is sampled every 5 CFD steps, and pipe.stats needs a sample in its window).
 TINY = "--cells 16 4 8 --length 2 --phi 1e-4 --spinup 0.05 --tplus 0.07"
 
 # ---- The substitutions: (README, the command as written, what runs instead, why) -------------------
@@ -35,10 +35,10 @@ SUBSTITUTIONS = [
      "bash scripts/demo.sh --spinup 0.1 --tplus 0.07", "long: the demo's 8 + 4 t+ shortened to 0.1 + 0.07 t+"),
     ("README.md", "bash scripts/test.sh",
      ": scripts/test.sh is the suite that runs this test", "the suite itself"),
-    ("README.md", "/usr/bin/python3 -m jkrflow.pipe_case --row 8 --mesh m60k -o CASE",
-     f"/usr/bin/python3 -m jkrflow.pipe_case --row 8 {TINY} -o CASE", "size: the tiny pipe"),
-    ("README.md", "/usr/bin/python3 -m jkrflow.pipe_flow CASE --spinup",
-     "/usr/bin/python3 -m jkrflow.pipe_flow CASE --spinup", "long: as written, on the tiny pipe"),
+    ("README.md", "/usr/bin/python3 -m jkrflow.pipe.case --row 8 --mesh m60k -o CASE",
+     f"/usr/bin/python3 -m jkrflow.pipe.case --row 8 {TINY} -o CASE", "size: the tiny pipe"),
+    ("README.md", "/usr/bin/python3 -m jkrflow.pipe.flow CASE --spinup",
+     "/usr/bin/python3 -m jkrflow.pipe.flow CASE --spinup", "long: as written, on the tiny pipe"),
     ("README.md", "(cd CASE && lmp -in pipe.in 2>&1 | tee log.run)",
      "(cd CASE && lmp -in pipe.in 2>&1 | tee log.run)", "long: as written, on the tiny pipe (0.07 t+)"),
     ("README.md", 'JKRFLOW_CMAKE_ARGS="-D LAMMPS_SOURCE_DIR=$HOME/lammps/src -D '
@@ -50,19 +50,19 @@ SUBSTITUTIONS = [
      "/usr/bin/python3 -m jkrflow.sweep examples/pipe/sweeps/knobs.json -o KNOBS --report",
      "long: the report of the sweep instead (none of its runs done: it says so)"),
     ("examples/pipe/README.md",
-     "/usr/bin/python3 -m jkrflow.pipe_case --row 29 --mesh m60k -o runs/row29",
-     f"/usr/bin/python3 -m jkrflow.pipe_case --row 29 {TINY} -o runs/row29", "size: the tiny pipe"),
-    ("examples/pipe/README.md", "/usr/bin/python3 -m jkrflow.pipe_flow runs/row29 --spinup",
-     "/usr/bin/python3 -m jkrflow.pipe_flow runs/row29 --spinup", "long: as written, on the tiny pipe"),
+     "/usr/bin/python3 -m jkrflow.pipe.case --row 29 --mesh m60k -o runs/row29",
+     f"/usr/bin/python3 -m jkrflow.pipe.case --row 29 {TINY} -o runs/row29", "size: the tiny pipe"),
+    ("examples/pipe/README.md", "/usr/bin/python3 -m jkrflow.pipe.flow runs/row29 --spinup",
+     "/usr/bin/python3 -m jkrflow.pipe.flow runs/row29 --spinup", "long: as written, on the tiny pipe"),
     ("examples/pipe/README.md", "lmp -in pipe.in -var tplus 100 2>&1 | tee log.run",
      "lmp -in pipe.in -var tplus 0.07 2>&1 | tee log.run", "long: 100 t+ shortened to 0.07"),
     ("examples/pipe/README.md",
-     "/usr/bin/python3 -m jkrflow.pipe_case --cells 96 16 64 --length 2 --spinup 20 --average 30 -o runs/les",
-     "/usr/bin/python3 -m jkrflow.pipe_case --cells 16 4 8 --length 2 --spinup 0.05 --average 0.1 -o runs/les",
+     "/usr/bin/python3 -m jkrflow.pipe.case --cells 96 16 64 --length 2 --spinup 20 --average 30 -o runs/les",
+     "/usr/bin/python3 -m jkrflow.pipe.case --cells 16 4 8 --length 2 --spinup 0.05 --average 0.1 -o runs/les",
      "size: the tiny pipe, 0.1 t+ of averaging"),
     ("examples/pipe/README.md",
-     "/usr/bin/python3 -m jkrflow.pipe_flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe_stats runs/les",
-     "/usr/bin/python3 -m jkrflow.pipe_flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe_stats runs/les",
+     "/usr/bin/python3 -m jkrflow.pipe.flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe.stats runs/les",
+     "/usr/bin/python3 -m jkrflow.pipe.flow runs/les --spinup && /usr/bin/python3 -m jkrflow.pipe.stats runs/les",
      "long: as written, on the tiny pipe"),
     ("examples/pipe/README.md", "/usr/bin/python3 bench/pipe.py --mesh demo --dem 1 --cfd 2 -o runs/bench",
      "/usr/bin/python3 bench/pipe.py --mesh demo --dem 1 --cfd 2 --spinup 0.05 --exchanges 1 2 -o runs/bench",

@@ -447,12 +447,12 @@ def test_bad_drag_integration_is_named(tmp_path):
 
 def test_responsive_particles_collide_at_the_cases_time_step_with_either_integration(tmp_path):
     # Two St_e = 0.01 spheres of the paper's groups (Re 10 000, eps 5e-3, lambda 500, Ad 0.05,
-    # e 0.3: jkrflow.pipe_case.physical) at the case's DEM time step, one thrown at the other at
+    # e 0.3: jkrflow.pipe.case.physical) at the case's DEM time step, one thrown at the other at
     # U/10 in still air: dt/tau_p = 1/(80 000 St_e) = 1.25e-3, so the explicit scheme runs too;
     # the exponential one gives the same collision (velocities after it within 1 % of the
     # explicit run's, both schemes first order in h there).
-    from jkrflow import pipe_case
-    p = pipe_case.physical(pipe_case.Groups(St_e=0.01, lam=500.0, Ad=0.05))
+    from jkrflow import pipe
+    p = pipe.case.physical(pipe.case.Groups(St_e=0.01, lam=500.0, Ad=0.05))
     assert p["dt_dem"] / p["tau_p"] == pytest.approx(1.25e-3, rel=1e-9)
     d = p["d_p"]
     res = {}
@@ -481,10 +481,10 @@ def test_responsive_particles_collide_at_the_cases_time_step_with_either_integra
 
 def _overdamped_pair(tmp_path, scheme, nsteps, every):
     # Two spheres of the paper's groups at St_e = 5e-6 (Re 10 000, eps 5e-3, lambda 500, Ad 0.05:
-    # jkrflow.pipe_case.physical), of diameters d and 1.5 d, pressed together to twice the JKR
+    # jkrflow.pipe.case.physical), of diameters d and 1.5 d, pressed together to twice the JKR
     # zero-force overlap, in still air, at the case's DEM step: h = dt/tau_p = 2.5 for the smaller.
-    from jkrflow import pipe_case
-    p = pipe_case.physical(pipe_case.Groups(St_e=5e-6, lam=500.0, Ad=0.05))
+    from jkrflow import pipe
+    p = pipe.case.physical(pipe.case.Groups(St_e=5e-6, lam=500.0, Ad=0.05))
     d1, d2 = p["d_p"], 1.5 * p["d_p"]
     R = d1 * d2 / (2 * (d1 + d2))
     E = theory.effective_modulus(p["E_p"], p["nu_p"], p["E_p"], p["nu_p"])

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from jkrflow import lammps, pipe_flow
+from jkrflow import lammps, pipe
 
 SOLVER = os.environ.get("JKRFLOW_LESDEMFOAM", "")
 pytestmark = pytest.mark.skipif(not SOLVER, reason="JKRFLOW_LESDEMFOAM not set")
@@ -19,11 +19,11 @@ pytestmark = pytest.mark.skipif(not SOLVER, reason="JKRFLOW_LESDEMFOAM not set")
 def case(tmp_path_factory):
     """A tiny pipe after its spin-up (512 cells, 2 400 particles, 0.05 t+)."""
     out = tmp_path_factory.mktemp("pipe") / "case"
-    subprocess.run(["/usr/bin/python3", "-m", "jkrflow.pipe_case", "--row", "8", "--cells", "16", "4", "8",
+    subprocess.run(["/usr/bin/python3", "-m", "jkrflow.pipe.case", "--row", "8", "--cells", "16", "4", "8",
                     "--length", "2", "--phi", "1e-4", "--spinup", "0.05", "--tplus", "0.02", "-o", str(out)],
                    check=True, capture_output=True)
-    pipe_flow.write_initial_field(out)
-    pipe_flow.spinup(out, SOLVER)
+    pipe.flow.write_initial_field(out)
+    pipe.flow.spinup(out, SOLVER)
     return out
 
 

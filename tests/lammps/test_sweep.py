@@ -12,7 +12,7 @@ import sys
 
 import pytest
 
-from jkrflow import pipe_demo, sweep
+from jkrflow import pipe, sweep
 
 LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
 needs_solver = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
@@ -90,7 +90,7 @@ def test_expand_resolves_rows_scale_and_grid():
     g = runs[0]["groups"]   # Table 2 row 12: St_e 6.4, lambda 500, Ad 0.05; the scale's eps and L/D
     assert (g["St_e"], g["lam"], g["Ad"], g["eps"], g["length_over_d"]) == (6.4, 500.0, 0.05, 0.01, 2.0)
     assert sweep.flow_key(runs[0]) == sweep.flow_key(runs[2])   # one spin-up for the three
-    assert sweep.mesh_of(runs[1]) == pipe_demo.DEMO_MESH
+    assert sweep.mesh_of(runs[1]) == pipe.demo.DEMO_MESH
 
 
 @pytest.mark.parametrize("spec,message", [
@@ -113,8 +113,8 @@ def test_an_edited_solvers_preset_gives_another_spin_up_and_an_outdated_summary(
     run = sweep.expand({"scale": {"mesh": "demo", "tplus": 5}, "runs": [{"name": "a"}]})[0]
     key, summary = sweep.flow_key(run), {"settings": sweep.settings_of(run)}
     assert sweep.differences(summary, run) == []
-    text, renumber = sweep.pipe_case.SOLVERS["fast"]
-    monkeypatch.setitem(sweep.pipe_case.SOLVERS, "fast", (text.replace("relTol 0.01;", "relTol 0.05;"), renumber))
+    text, renumber = sweep.pipe.case.SOLVERS["fast"]
+    monkeypatch.setitem(sweep.pipe.case.SOLVERS, "fast", (text.replace("relTol 0.01;", "relTol 0.05;"), renumber))
     assert sweep.flow_key(run) != key and sweep.flow_key(run).startswith(key.split("fast-")[0] + "fast-")
     assert sweep.differences(summary, run) == ["solvers_id"]
 

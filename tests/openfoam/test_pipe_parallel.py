@@ -1,6 +1,6 @@
-"""The pipe's LES on 2 CFD ranks is the serial one: the case pipe_case writes (its own schemes:
+"""The pipe's LES on 2 CFD ranks is the serial one: the case pipe.case writes (its own schemes:
 backward, LUST, WALE, PISO with 2 correctors, the default 'fast' solvers, renumbered mesh,
-latestTime), decomposed as pipe_case.decompose does it (the cross-section cut, each periodic pair
+latestTime), decomposed as pipe.case.decompose does it (the cross-section cut, each periodic pair
 on one rank), against the same steps on 1 rank. A decomposition that cuts the periodic pair
 (processorCyclic patches, OpenFOAM v1912) differs from serial by 6.6e-3 of the velocity
 fluctuations on this mesh after 6 steps (1.3e-2 on the demo mesh, spun up, where it also left a
@@ -16,10 +16,10 @@ import subprocess
 import numpy as np
 import pytest
 
-from jkrflow import foam, lammps, pipe_case, pipe_flow, pipe_mesh
+from jkrflow import foam, lammps, pipe
 
 LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
-MESH = pipe_mesh.PipeMesh(n_theta=48, n_r=8, n_x=16, expansion=1.2, length_over_d=2.0)
+MESH = pipe.mesh.PipeMesh(n_theta=48, n_r=8, n_x=16, expansion=1.2, length_over_d=2.0)
 STEPS = 6
 
 
@@ -41,17 +41,17 @@ def base(tmp_path_factory):
     if not os.access(LESDEMFOAM, os.X_OK):
         pytest.fail(f"lesDemFoam not built (JKRFLOW_LESDEMFOAM={LESDEMFOAM!r})")
     root = tmp_path_factory.mktemp("pipe_parallel")
-    g = pipe_case.Groups(eps=0.01, length_over_d=2.0)
-    p, _ = pipe_case.write_case(root / "base", g, MESH, ncfd=2, spinup_plus=STEPS / pipe_case.CFD_PER_D_OVER_U,
+    g = pipe.case.Groups(eps=0.01, length_over_d=2.0)
+    p, _ = pipe.case.write_case(root / "base", g, MESH, ncfd=2, spinup_plus=STEPS / pipe.case.CFD_PER_D_OVER_U,
                                 average_plus=0.0)
-    pipe_flow.write_initial_field(root / "base")
+    pipe.flow.write_initial_field(root / "base")
     assert json.loads((root / "base" / "params.json").read_text())["cfd_solvers"] == "fast"
     return root
 
 
 def hand_written(n, split):
     """A decomposeParDict as a user might write it: simple, without the periodic constraint."""
-    return (pipe_case.foam_header("dictionary", "decomposeParDict") + f"numberOfSubdomains {n};\nmethod simple;\n"
+    return (pipe.case.foam_header("dictionary", "decomposeParDict") + f"numberOfSubdomains {n};\nmethod simple;\n"
             f"coeffs {{ n ({split[0]} {split[1]} {split[2]}); }}\n")
 
 
@@ -60,7 +60,7 @@ def run_copy(base, name, n, split=None):
     shutil.copytree(base / "base", case)
     cfd = case / "cfd"
     if split is None:
-        pipe_case.decompose(cfd, n, latest=True)   # as the sweep and the benches call it
+        pipe.case.decompose(cfd, n, latest=True)   # as the sweep and the benches call it
     else:
         (cfd / "system" / "decomposeParDict").write_text(hand_written(n, split))
         foam.run("decomposePar", cfd, ["-force"], log=cfd / "log.decomposePar")
@@ -79,9 +79,9 @@ def difference(a, b, ref):
 
 
 def test_the_decomposition_cuts_the_cross_section_only():
-    assert [pipe_case.split(n) for n in (1, 2, 3, 4, 6, 8)] == [(1, 1, 1), (1, 2, 1), (1, 3, 1), (1, 2, 2), (1, 3, 2), (1, 4, 2)]
+    assert [pipe.case.split(n) for n in (1, 2, 3, 4, 6, 8)] == [(1, 1, 1), (1, 2, 1), (1, 3, 1), (1, 2, 2), (1, 3, 2), (1, 4, 2)]
     with pytest.raises(ValueError, match="ncfd must be >= 1"):
-        pipe_case.split(0)
+        pipe.case.split(0)
 
 
 def test_two_ranks_give_the_serial_solution(base, serial):
@@ -121,6 +121,6 @@ def test_no_periodic_pair_is_cut_on_more_ranks(base, ncfd):
     # constraint keeps each pair together (without it: cut faces on this mesh for ncfd 8).
     case = base / f"np{ncfd}"
     shutil.copytree(base / "base", case)
-    pipe_case.decompose(case / "cfd", ncfd)
+    pipe.case.decompose(case / "cfd", ncfd)
     assert len(list((case / "cfd").glob("processor*"))) == ncfd
     assert foam.processor_cyclic_faces(case / "cfd") == 0

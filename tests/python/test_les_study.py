@@ -84,8 +84,8 @@ def _summary(name, cells, re_tau_factor, u_factor, seconds, courant=0.4, series=
     """A synthetic finished case: the DNS reference's profile scaled by u_factor at Re_tau scaled by
     re_tau_factor."""
     import numpy as np
-    from jkrflow import pipe_dns
-    ref = pipe_dns.at_bulk_reynolds(1e4)
+    from jkrflow import pipe
+    ref = pipe.dns.at_bulk_reynolds(1e4)
     re_tau = re_tau_factor * ref.re_tau
     y = np.geomspace(1, 0.9 * re_tau, 50)
     s = dict(les_study.DEFAULTS, name=name, series=series)
@@ -149,12 +149,12 @@ def test_trend_refuses_to_extrapolate_what_does_not_converge():
 
 
 def test_a_case_says_what_its_mesh_is_measured_to_be_worth(tmp_path):
-    from jkrflow import pipe_mesh
+    from jkrflow import pipe
     s = _summary("m40k", 40000, 0.8, 1.25, 1.0)
     s["settings"].update(cells=[96, 16, 24], expansion=1.2, length=2.0)
     (tmp_path / "summaries").mkdir()
     (tmp_path / "summaries" / "m40k.json").write_text(json.dumps(s))
-    mesh = pipe_mesh.PipeMesh(96, 16, 24, length_over_d=2.0, expansion=1.2)
+    mesh = pipe.mesh.PipeMesh(96, 16, 24, length_over_d=2.0, expansion=1.2)
     text = les_study.fidelity_text(mesh, 1e4, study=tmp_path)
     assert "case m40k" in text and "-20 % against the pipe DNS's 315" in text and "U+ within 25 %" in text
     assert "other runs" not in text
@@ -164,7 +164,7 @@ def test_a_case_says_what_its_mesh_is_measured_to_be_worth(tmp_path):
     (tmp_path / "summaries" / "m40k_long.json").write_text(json.dumps(long))
     text = les_study.fidelity_text(mesh, 1e4, study=tmp_path)
     assert "case m40k_long, 30 + 30 t+" in text and "(other runs: 252)" in text and "-10 % against" in text
-    other = pipe_mesh.PipeMesh(96, 16, 24, length_over_d=4.0, expansion=1.2)
+    other = pipe.mesh.PipeMesh(96, 16, 24, length_over_d=4.0, expansion=1.2)
     assert "not measured" in les_study.fidelity_text(other, 1e4, study=tmp_path)
     assert "not measured" in les_study.fidelity_text(mesh, 1e4, steps_per_tplus=80, study=tmp_path)
 

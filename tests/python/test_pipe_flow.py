@@ -1,9 +1,9 @@
-"""The pipe's initial field (python/jkrflow/pipe_flow.py): the mean profile has the bulk velocity,
+"""The pipe's initial field (python/jkrflow/pipe/flow.py): the mean profile has the bulk velocity,
 the perturbation is divergence-free, periodic along the pipe and zero at the wall."""
 import numpy as np
 import pytest
 
-from jkrflow import pipe_flow
+from jkrflow import pipe
 
 R, L, U = 1e-3, 8e-3, 75.0
 
@@ -11,9 +11,9 @@ R, L, U = 1e-3, 8e-3, 75.0
 def test_mean_profile_has_the_bulk_velocity():
     # (2/R^2) int_0^R U(r) r dr = U for the 1/7 law with U_c = 60/49 U (midpoint rule, 1e-6).
     r = (np.arange(200000) + 0.5) * R / 200000
-    bulk = 2 / R**2 * np.sum(pipe_flow.mean_profile(r, R, U) * r) * R / 200000
+    bulk = 2 / R**2 * np.sum(pipe.flow.mean_profile(r, R, U) * r) * R / 200000
     assert bulk == pytest.approx(U, rel=1e-6)
-    assert pipe_flow.mean_profile(np.array([R, 1.1 * R]), R, U).tolist() == [0.0, 0.0]
+    assert pipe.flow.mean_profile(np.array([R, 1.1 * R]), R, U).tolist() == [0.0, 0.0]
 
 
 def test_perturbation_is_divergence_free_periodic_and_zero_at_the_wall():
@@ -22,11 +22,11 @@ def test_perturbation_is_divergence_free_periodic_and_zero_at_the_wall():
     rr = R * np.sqrt(rng.random(n)) * 0.95
     t = 2 * np.pi * rng.random(n)
     x = np.stack([L * rng.random(n), rr * np.cos(t), rr * np.sin(t)], axis=1)
-    u = pipe_flow.perturbation(x, R, L, 15.0)
+    u = pipe.flow.perturbation(x, R, L, 15.0)
     assert np.sqrt(np.mean(np.sum(u**2, axis=1))) == pytest.approx(15.0, rel=1e-12)
     # div u by central differences (h = 1e-4 R; the truncation error is ~1e-8 of |u|/R)
     h = 1e-4 * R
-    f = lambda y: pipe_flow.vortex_modes(y, R, L)   # noqa: E731
+    f = lambda y: pipe.flow.vortex_modes(y, R, L)   # noqa: E731
     div = np.zeros(n)
     for d in range(3):
         e = np.zeros(3)

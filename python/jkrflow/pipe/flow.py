@@ -6,8 +6,8 @@ g = (1 - r^2/R^2)^2 (u' = 0 at the wall, where g and grad g vanish) and a(x) a s
 Fourier modes periodic along the pipe, scaled to an rms of `amplitude` U. Random vortices of
 that size trip the flow to turbulence within a few D/U on a mesh that can sustain it.
 
-    /usr/bin/python3 -m jkrflow.pipe_flow CASE [--amplitude 0.2] [--spinup]
-      (CASE: a folder written by jkrflow.pipe_case; --spinup then runs lesDemFoam standalone
+    /usr/bin/python3 -m jkrflow.pipe.flow CASE [--amplitude 0.2] [--spinup]
+      (CASE: a folder written by jkrflow.pipe.case; --spinup then runs lesDemFoam standalone
        to the controlDict's endTime, so that the coupled run starts from developed flow)
 """
 import argparse
@@ -58,7 +58,7 @@ RENUMBERED = "renumbered"   # the marker (in cfd/) of a mesh renumberMesh has re
 
 def make_mesh(case):
     """The mesh of a pipe case: blockMesh unless it has one, then renumberMesh when its solver
-    settings ask for it (params.json's renumber_mesh, pipe_case.SOLVERS) and it has not been
+    settings ask for it (params.json's renumber_mesh, pipe.case.SOLVERS) and it has not been
     renumbered yet (the marker cfd/renumbered, written once renumberMesh has succeeded)."""
     case = pathlib.Path(case)
     params = json.loads((case / "params.json").read_text())
@@ -102,7 +102,7 @@ def spinup(case, solver=None, log=None, timeout=None):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="jkrflow.pipe_flow", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="jkrflow.pipe.flow", description=__doc__.split("\n\n")[0])
     ap.add_argument("case")
     ap.add_argument("--amplitude", type=float, default=0.2, help="rms perturbation / U (default 0.2)")
     ap.add_argument("--seed", type=int, default=2018)

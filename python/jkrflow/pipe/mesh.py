@@ -7,7 +7,7 @@ y = z = 0; patches: `wall` (wall), `inlet`/`outlet` (a cyclic pair). Counts foll
 Table 1: N_theta cells around the circumference, N_r across the outer blocks, N_x along the axis;
 the mesh has N_x (N_theta^2/16 + N_theta N_r) cells.
 
-    /usr/bin/python3 -m jkrflow.pipe_mesh --preset m60k --D 0.002 -o CASE/system/blockMeshDict
+    /usr/bin/python3 -m jkrflow.pipe.mesh --preset m60k --D 0.002 -o CASE/system/blockMeshDict
 """
 import argparse
 import dataclasses
@@ -65,7 +65,7 @@ PRESETS = {
     "m20k": PipeMesh(32, 8, 64),
     "m60k": PipeMesh(48, 12, 84),
     "m150k": PipeMesh(64, 16, 120),
-    # pipe_case's default: the finest L/D = 4 mesh the LES study measured (bench/les_study, case
+    # pipe.case's default: the finest L/D = 4 mesh the LES study measured (bench/les_study, case
     # m177k_LUST_WALE_L4: Re_tau 14 % below the pipe DNS; no affordable mesh met the 5 % target)
     "m177k": PipeMesh(96, 16, 84),
 }
@@ -105,7 +105,7 @@ def block_mesh_dict(mesh, D):
     outlet = ["(8 9 10 11)"] + [f"({c(k, 1)} {w(k, 1)} {w(k + 1, 1)} {c(k + 1, 1)})" for k in range(4)]
     nl = "\n    "
     return f"""FoamFile {{ version 2.0; format ascii; class dictionary; object blockMeshDict; }}
-// jkrflow.pipe_mesh: O-grid pipe, D = {D!r} m, L = {L!r} m, (N_theta, N_r, N_x) = ({mesh.n_theta}, {mesh.n_r}, {mesh.n_x}),
+// jkrflow.pipe.mesh: O-grid pipe, D = {D!r} m, L = {L!r} m, (N_theta, N_r, N_x) = ({mesh.n_theta}, {mesh.n_r}, {mesh.n_x}),
 // {mesh.cells} cells, radial expansion {mesh.expansion} per cell toward the wall.
 scale 1;
 vertices

@@ -3,13 +3,13 @@
 Re = 10 000 in a 2D-long periodic pipe of 67 584 cells (N_theta, N_r, N_x) = (96, 16, 32), which
 sustains turbulence (coarser O-grids relaminarised in trial runs); 3 000 adhesive spheres
 (eps = 0.01, St_e = 1, lambda = 500, Ad = 0.05, e = 0.3, phi = 1e-3). Stages, each printed:
-  1. the case from the groups (jkrflow.pipe_case), the mesh, the initial field (jkrflow.pipe_flow);
+  1. the case from the groups (jkrflow.pipe.case), the mesh, the initial field (jkrflow.pipe.flow);
   2. the single-phase spin-up on 2 CFD ranks (t+ = SPINUP);
   3. the coupled run, LAMMPS + lesDemFoam (t+ = TPLUS; LAMMPS prints t+ and the time left);
   4. the figures: agglomerate fraction and size against t+, C_r/C (jkrflow.plot) and the mean
-     velocity profile against the law of the wall (jkrflow.pipe_stats).
+     velocity profile against the law of the wall (jkrflow.pipe.stats).
 
-    /usr/bin/python3 -m jkrflow.pipe_demo OUT [--spinup 8] [--tplus 4]   (the tools: JKRFLOW_LMP,
+    /usr/bin/python3 -m jkrflow.pipe.demo OUT [--spinup 8] [--tplus 4]   (the tools: JKRFLOW_LMP,
     JKRFLOW_PLUGIN, JKRFLOW_LESDEMFOAM, else this repository's build)
 """
 import argparse
@@ -20,15 +20,15 @@ import subprocess
 import sys
 import time
 
-from jkrflow import foam, lammps, pipe_case, pipe_flow, pipe_mesh
+from jkrflow import foam, lammps, pipe
 
-DEMO_GROUPS = pipe_case.Groups(Re=1e4, eps=0.01, St_e=1.0, lam=500.0, Ad=0.05, e=0.3, phi=1e-3, length_over_d=2.0)
-DEMO_MESH = pipe_mesh.PipeMesh(96, 16, 32, length_over_d=2.0)
+DEMO_GROUPS = pipe.case.Groups(Re=1e4, eps=0.01, St_e=1.0, lam=500.0, Ad=0.05, e=0.3, phi=1e-3, length_over_d=2.0)
+DEMO_MESH = pipe.mesh.PipeMesh(96, 16, 32, length_over_d=2.0)
 MALLOC = {"MALLOC_MMAP_MAX_": "0", "MALLOC_TRIM_THRESHOLD_": "17179869184", "MALLOC_TOP_PAD_": "268435456"}
 
 
 def fidelity_line(flow, mesh):
-    """What this run's flow is worth: Re_tau and U+ against the pipe DNS (pipe_stats' comparison),
+    """What this run's flow is worth: Re_tau and U+ against the pipe DNS (pipe.stats' comparison),
     said plainly, with where the error of each mesh against its cost is measured."""
     d = flow.get("dns")
     window = flow["window_t_plus"]
@@ -53,15 +53,15 @@ def run_demo(out, spinup=8.0, tplus=4.0, groups=DEMO_GROUPS, mesh=DEMO_MESH, cfd
     out = pathlib.Path(out)
     lmp, plugin, solver = lammps.lmp_executable(), lammps.plugin_path(), foam.solver_executable()
     stage(t0, f"case: {out}")
-    _, text = pipe_case.write_case(out, groups, mesh, ncfd=1, tplus=tplus, title="jkrflow demo",
+    _, text = pipe.case.write_case(out, groups, mesh, ncfd=1, tplus=tplus, title="jkrflow demo",
                                    spinup_plus=spinup, average_plus=0.0)
     print(text, flush=True)
-    pipe_flow.write_initial_field(out)
+    pipe.flow.write_initial_field(out)
     cfd = out / "cfd"
     env = dict(foam.environment(), **MALLOC, **lammps.MPI_ENV)
     stage(t0, f"spin-up: single-phase LES to t+ = {spinup} on {cfd_ranks_spinup} ranks")
-    pipe_case.decompose(cfd, cfd_ranks_spinup, timeout=600)
-    tau_e = pipe_case.physical(groups)["tau_e"]
+    pipe.case.decompose(cfd, cfd_ranks_spinup, timeout=600)
+    tau_e = pipe.case.physical(groups)["tau_e"]
     with open(cfd / "log.spinup", "w") as log:
         proc = subprocess.Popen(["mpiexec", "-n", str(cfd_ranks_spinup), solver, "-case", str(cfd), "-parallel"],
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True)
@@ -97,14 +97,14 @@ def run_demo(out, spinup=8.0, tplus=4.0, groups=DEMO_GROUPS, mesh=DEMO_MESH, cfd
             raise SystemExit(f"jkrflow demo: the coupled run failed: see {out / 'log.run'}")
     stage(t0, "figures")
     subprocess.run([sys.executable, "-m", "jkrflow.plot", str(out)], check=True, env=dict(os.environ))
-    subprocess.run([sys.executable, "-m", "jkrflow.pipe_stats", str(out)], check=True, env=dict(os.environ))
+    subprocess.run([sys.executable, "-m", "jkrflow.pipe.stats", str(out)], check=True, env=dict(os.environ))
     print(fidelity_line(json.loads((out / "flow_stats.json").read_text()), mesh), flush=True)
     stage(t0, f"done: figures in {out}")
     return rows
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="jkrflow.pipe_demo", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="jkrflow.pipe.demo", description=__doc__.split("\n\n")[0])
     ap.add_argument("out")
     ap.add_argument("--spinup", type=float, default=8.0, help="spin-up length in t+ (default 8)")
     ap.add_argument("--tplus", type=float, default=4.0, help="coupled run length in t+ (default 4)")

@@ -1,7 +1,7 @@
 """Pipe-flow DNS reference profiles, and the fidelity of an LES measured against them.
 
 The data: El Khoury et al. (2013), Flow Turbul. Combust. 91:475, Re_tau = 181, 361 and 550 at
-Re_b = 5 300, 11 700 and 19 000 (the KTH files, CC BY 4.0, in data/pipe_dns; see its README).
+Re_b = 5 300, 11 700 and 19 000 (the KTH files, CC BY 4.0, in jkrflow/data/pipe_dns; see its README).
 The paper we reproduce runs Re_b = 10 000, between the first two cases, so `at_bulk_reynolds`
 interpolates between the two cases that bracket Re_b:
 - Re_tau: log-linear in Re_b (the two cases give Re_tau ~ Re_b^0.872, Blasius' 7/8);
@@ -9,7 +9,7 @@ interpolates between the two cases that bracket Re_b:
   the log law's way), each case read at y_k+ = y+ (Re_k/Re_tau)^(y+/Re_tau): the same y+ near
   the wall (inner scaling), the same y/R at the centre (outer scaling).
 
-    /usr/bin/python3 -m jkrflow.pipe_dns [RE_B]   (prints the reference's Re_tau, U_c/U_b, u_rms+ peak)
+    /usr/bin/python3 -m jkrflow.pipe.dns [RE_B]   (prints the reference's Re_tau, U_c/U_b, u_rms+ peak)
 """
 import argparse
 import dataclasses
@@ -20,7 +20,7 @@ import re
 
 import numpy as np
 
-DATA = pathlib.Path(__file__).with_name("data") / "pipe_dns"
+DATA = pathlib.Path(__file__).parents[1] / "data" / "pipe_dns"
 CASES = ("180", "360", "550")
 SOURCE = "El Khoury et al. (2013) pipe DNS"
 LOG_BAND = (30.0, 0.3)     # the log region: 30 < y+ < 0.3 Re_tau
@@ -60,7 +60,7 @@ class Profile:
 def load(case):
     """One DNS case ('180', '360' or '550') as a Profile; its Re_b and Re_tau from the header."""
     if case not in CASES:
-        raise ValueError(f"pipe_dns: no case '{case}' (cases: {', '.join(CASES)})")
+        raise ValueError(f"pipe.dns: no case '{case}' (cases: {', '.join(CASES)})")
     path = DATA / f"{case}_Re_1.dat"
     text = path.read_text()
     re_b = float(re.search(r"Re_b\s*=\s*([0-9.eE+]+)", text).group(1))
@@ -76,7 +76,7 @@ def at_bulk_reynolds(re_b, n=600, cases=CASES):
     that bracket it (see the module's docstring); ValueError outside the cases' range."""
     cases = sorted((load(c) for c in cases), key=lambda p: p.re_b)
     if not cases[0].re_b <= re_b <= cases[-1].re_b:
-        raise ValueError(f"pipe_dns: Re_b = {re_b:g} lies outside the DNS cases' range "
+        raise ValueError(f"pipe.dns: Re_b = {re_b:g} lies outside the DNS cases' range "
                          f"{cases[0].re_b:g} .. {cases[-1].re_b:g}")
     k = min(int(np.searchsorted([p.re_b for p in cases], re_b, side="right")) - 1, len(cases) - 2)
     lo, hi = cases[k], cases[k + 1]
@@ -129,7 +129,7 @@ def fidelity(y_plus, U_plus, re_tau, ref, u_rms_plus=None, U_centre_over_U_bulk=
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="jkrflow.pipe_dns", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="jkrflow.pipe.dns", description=__doc__.split("\n\n")[0])
     ap.add_argument("re_b", nargs="?", type=float, default=1e4, help="bulk Reynolds number (default 10 000)")
     a = ap.parse_args(argv)
     try:

@@ -5,7 +5,7 @@ wallShear function object; the mean pressure gradient of meanVelocityForce is re
 and the centreline autocorrelation rho(s) with its integral time scale tau_L = int_0^s0 rho ds
 (eq. 25, s0 the first zero crossing).
 
-    /usr/bin/python3 -m jkrflow.pipe_stats CASE [--time T] [-o DIR]
+    /usr/bin/python3 -m jkrflow.pipe.stats CASE [--time T] [-o DIR]
 """
 import argparse
 import json
@@ -163,7 +163,7 @@ def window_halves(times, stress, t0=-np.inf, t1=np.inf):
 
 def wall_distance(centres, R, n_theta=None, theta0=math.pi / 4):
     """Distance of points from the pipe wall: R - r for a round wall, or, for the O-grid's faceted
-    wall (n_theta planar faces between wall points at theta0 + 2 pi j/n_theta, jkrflow.pipe_mesh),
+    wall (n_theta planar faces between wall points at theta0 + 2 pi j/n_theta, jkrflow.pipe.mesh),
     the distance to the plane of the facet the point faces: R cos(pi/n) - r cos(theta - theta_c).
     The facets lie up to R (pi/n)^2/2 inside the circle, a tenth of the first cell's height at
     wall resolution."""
@@ -234,9 +234,9 @@ def read_probe(path):
 
 def dns_reference(p):
     """The DNS reference Profile at the case's bulk Reynolds number, or None outside the DNS range."""
-    from jkrflow import pipe_dns
+    from jkrflow import pipe
     try:
-        return pipe_dns.at_bulk_reynolds(p["U"] * p["D"] / p["nu_f"])
+        return pipe.dns.at_bulk_reynolds(p["U"] * p["D"] / p["nu_f"])
     except ValueError:
         return None
 
@@ -272,8 +272,8 @@ def write_h5(path, stats):
 
 
 def main(argv=None):
-    from jkrflow import foam, pipe_case
-    ap = argparse.ArgumentParser(prog="jkrflow.pipe_stats", description=__doc__.split("\n\n")[0])
+    from jkrflow import foam, pipe
+    ap = argparse.ArgumentParser(prog="jkrflow.pipe.stats", description=__doc__.split("\n\n")[0])
     ap.add_argument("case")
     ap.add_argument("--time", help="the time folder with UMean (default: the latest)")
     ap.add_argument("-o", "--output", help="folder for flow_stats.json (default: the case)")
@@ -283,12 +283,12 @@ def main(argv=None):
     p = json.loads((case / "params.json").read_text())["physical"]
     times = [d for d in foam.time_folders(cfd) if (d / "UMean").exists()]
     if not times:
-        raise SystemExit(f"jkrflow.pipe_stats: {cfd} has no time folder with UMean: the field average starts at "
+        raise SystemExit(f"jkrflow.pipe.stats: {cfd} has no time folder with UMean: the field average starts at "
                          "the end of the spin-up, so run the coupled run (lmp -in pipe.in) first, or write the "
-                         "case with 'pipe_case --average T' to average T t+ of single-phase flow after the spin-up")
+                         "case with 'pipe.case --average T' to average T t+ of single-phase flow after the spin-up")
     tdir = cfd / a.time if a.time else times[-1]
     if not (tdir / "UMean").exists():
-        raise SystemExit(f"jkrflow.pipe_stats: {tdir} holds no UMean (times with one: {[d.name for d in times]})")
+        raise SystemExit(f"jkrflow.pipe.stats: {tdir} holds no UMean (times with one: {[d.name for d in times]})")
     # The gradient over the averaging window of UMean (fieldAverage's timeStart), from the solver
     # output: the coupled run's (LAMMPS's screen, log.run) or the standalone run's.
     control = (cfd / "system" / "controlDict").read_text()
@@ -302,9 +302,9 @@ def main(argv=None):
     tau_e = p["D"] / p["U"]
     window = [max(t_start, 0.0) / tau_e, t_end / tau_e]
     if not t_end > t_start + half_step:
-        raise SystemExit(f"jkrflow.pipe_stats: the averaging window is empty: UMean at t = {t_end:g} s is where the "
+        raise SystemExit(f"jkrflow.pipe.stats: the averaging window is empty: UMean at t = {t_end:g} s is where the "
                          f"field average starts (t+ = {window[0]:g}). Run the coupled run (lmp -in pipe.in) to add "
-                         "samples, or write the case with 'pipe_case --average T' for T t+ of single-phase averaging")
+                         "samples, or write the case with 'pipe.case --average T' for T t+ of single-phase averaging")
     if not (tdir / "C").exists():
         foam.run("postProcess", cfd, ["-func", "writeCellCentres", "-time", tdir.name])
     centres = foam.read_vector_field(tdir / "C")
@@ -321,16 +321,16 @@ def main(argv=None):
         corr_rel, tau_int, n_eff = correlated_error(t, tau, t_start, t_end)
         source = "the wall shear stress"
         if n_wall == 0:
-            raise SystemExit(f"jkrflow.pipe_stats: no wall shear stress sample in the averaging window t+ = "
+            raise SystemExit(f"jkrflow.pipe.stats: no wall shear stress sample in the averaging window t+ = "
                              f"{window[0]:g} .. {window[1]:g} ({shear}; sampled every executeInterval CFD steps, "
-                             "cfd/system/controlDict): average longer (a longer coupled run, or pipe_case --average T)")
+                             "cfd/system/controlDict): average longer (a longer coupled run, or pipe.case --average T)")
     elif len(g):
         u_tau, u_tau_err, n_wall = u_tau_gradient, float("nan"), 0
         halves = [float("nan"), float("nan")]
         corr_rel, tau_int, n_eff = float("nan"), float("nan"), float("nan")
         source = "the mean pressure gradient (the case has no wallShear series)"
     else:
-        raise SystemExit(f"jkrflow.pipe_stats: {case} has neither a wall shear series ({shear}) nor solver logs with "
+        raise SystemExit(f"jkrflow.pipe.stats: {case} has neither a wall shear series ({shear}) nor solver logs with "
                          "the mean pressure gradient (log.run, cfd/log.spinup*): u_tau cannot be measured")
     n_theta = json.loads((case / "params.json").read_text()).get("mesh", {}).get("n_theta")
     yp, up, _ = wall_profile(centres, u_mean, p["R"], u_tau, p["nu_f"], n_theta=n_theta)
@@ -357,14 +357,13 @@ def main(argv=None):
            "re_tau_stderr": u_tau_err * p["R"] / p["nu_f"], "re_tau_halves": halves,
            "re_tau_stderr_correlated": corr_rel * u_tau * p["R"] / p["nu_f"],
            "wall_shear_tau_int_t_plus": tau_int / tau_e, "wall_shear_n_eff": n_eff,
-           "re_tau_blasius": pipe_case.blasius_re_tau(p["U"] * p["D"] / p["nu_f"]),
+           "re_tau_blasius": pipe.case.blasius_re_tau(p["U"] * p["D"] / p["nu_f"]),
            "log_law_max_rel_error": law_err, "sublayer_max_rel_error": sublayer_err,
            "y_plus": yp.tolist(), "U_plus": up.tolist(),
            "re_tau_history_gradient": gradient_history(logs, tau_e, p["R"], p["nu_f"]), **extra}
     ref = dns_reference(p)
     if ref is not None:   # the fidelity against the pipe DNS at this Re_b
-        from jkrflow import pipe_dns
-        out["dns"] = pipe_dns.fidelity(yp, up, re_tau, ref, extra.get("u_rms_plus"), extra["U_centre_over_U_bulk"])
+        out["dns"] = pipe.dns.fidelity(yp, up, re_tau, ref, extra.get("u_rms_plus"), extra["U_centre_over_U_bulk"])
     probe = sorted((cfd / "postProcessing" / "centreline").glob("*/U"))
     if probe:
         t, v = read_probe(probe[-1])
@@ -392,7 +391,7 @@ def _num(x, fmt, missing):
 
 
 def report(out, source, window, n_wall, p):
-    """One paragraph of what pipe_stats measured; every value that could not be computed says why."""
+    """One paragraph of what pipe.stats measured; every value that could not be computed says why."""
     re_grad = out["u_tau_gradient"] * p["R"] / p["nu_f"]
     err = _num(out["re_tau_stderr"], ".1f", "n/a (fewer than 2 samples)" if "wall" in source else
                "n/a (none from the gradient)")
@@ -430,7 +429,7 @@ def report(out, source, window, n_wall, p):
                         f"(DNS {d['ref_u_rms_plus_peak']:.2f} at y+ = {d['ref_u_rms_plus_peak_y_plus']:.1f})"
                         if "u_rms_plus_peak_rel_error" in d else ""))
     else:
-        parts.append("no DNS comparison (Re_b outside the pipe DNS range of jkrflow.pipe_dns)")
+        parts.append("no DNS comparison (Re_b outside the pipe DNS range of jkrflow.pipe.dns)")
     if "probe_samples" in out:
         parts.append(f"no rho(s): the centreline record has {out['probe_samples']} samples (average longer)")
     if "tau_L" in out:
