@@ -99,6 +99,19 @@ def test_case_folder_meshes_and_passes_checkmesh(tmp_path):
     assert f"{p['n_p']} atoms" in data
 
 
+def test_the_openfoam_files_are_the_templates_filled(tmp_path):
+    # Each file of cfd/ is its template under jkrflow/pipe/templates filled, and each template
+    # is written; OpenFOAM's own $p in fvSolution's pFinal comes with the solvers preset (a value,
+    # not template text) and reaches the case as it is; a placeholder without a value is an error.
+    pipe.case.write_case(tmp_path, pipe.case.table2()[29][0], pipe.mesh.PRESETS["m20k"])
+    cfd = tmp_path / "cfd"
+    written = sorted(f.relative_to(cfd) for f in cfd.rglob("*") if f.is_file())
+    assert written == sorted(f.relative_to(pipe.TEMPLATES) for f in pipe.TEMPLATES.rglob("*") if f.is_file())
+    assert "    pFinal { $p; relTol 0.01; }\n" in (cfd / "system" / "fvSolution").read_text()
+    with pytest.raises(KeyError, match="nu"):
+        pipe.template("constant/transportProperties")
+
+
 @pytest.mark.skipif(not (os.path.exists(foam.BASHRC) and os.access(os.environ.get("JKRFLOW_LESDEMFOAM", ""), os.X_OK)),
                     reason="OpenFOAM or lesDemFoam not available")
 def test_single_phase_spinup_and_statistics(tmp_path):

@@ -226,6 +226,8 @@ print       "jkrflow coupling: $(f_cpl[1]:%.0f) exchanges, $(f_cpl[2]:%.4g) s in
 
 
 def foam_header(cls, obj):
+    """The FoamFile line the templates start with, for a dictionary written without a template (the
+    LES study's laminar turbulenceProperties)."""
     return f"FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
 
 
@@ -303,11 +305,7 @@ def decompose_par_dict(ncfd):
     # simple sorts on coordinates turned by a small angle (delta 0.001), so a cut plane of y or z
     # that is not a grid line still parts some inlet cells from their outlet twins: the constraint
     # puts each cyclic face pair's cells on one rank whatever the method does.
-    return foam_header("dictionary", "decomposeParDict") + f"""numberOfSubdomains {ncfd};
-method          simple;         // Debian's v1912 scotch is a stub (checked)
-coeffs          {{ n ({nx} {ny} {nz}); }}   // the cross-section only
-constraints     {{ periodic {{ type preservePatches; patches (inlet outlet); }} }}   // every periodic pair on one rank
-"""
+    return pipe.template("system/decomposeParDict", ranks=ncfd, nx=nx, ny=ny, nz=nz)
 
 
 def decompose(cfd, ncfd, latest=False, timeout=3600):
@@ -328,10 +326,10 @@ def decompose(cfd, ncfd, latest=False, timeout=3600):
 
 def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fast", coupling="implicit",
                volume_fraction="divided"):
-    """The OpenFOAM case's dictionaries (path -> text) for lesDemFoam: WALE LES, PISO with 2
-    correctors (§2.1), meanVelocityForce at U, second-order schemes, the fluid's time step; a
-    standalone run (the spin-up) ends at t+ = spinup + average, and the field average of U and
-    the centreline probe (for rho(s), eq. 25) start at t+ = spinup."""
+    """The OpenFOAM case's dictionaries (path -> text), their templates (templates/) filled, for
+    lesDemFoam: WALE LES, PISO with 2 correctors (§2.1), meanVelocityForce at U, second-order
+    schemes, the fluid's time step; a standalone run (the spin-up) ends at t+ = spinup + average,
+    and the field average of U and the centreline probe (for rho(s), eq. 25) start at t+ = spinup."""
     D, U, dt = p["D"], p["U"], p["dt_cfd"]
     tau_e = D / U
     total = spinup_plus + average_plus
@@ -339,142 +337,23 @@ def foam_files(p, mesh, ncfd, spinup_plus, average_plus, write_plus, solvers="fa
         write_plus = total / math.ceil(total / write_plus - 1e-9)
     f = {}
     f["system/blockMeshDict"] = pipe.mesh.block_mesh_dict(mesh, D)
-    f["system/controlDict"] = foam_header("dictionary", "controlDict") + f"""application     lesDemFoam;
-startFrom       latestTime;     // a coupled run starts from the spun-up field
-startTime       0;
-stopAt          endTime;
-endTime         {(spinup_plus + average_plus) * tau_e!r};   // standalone only (coupled: LAMMPS decides)
-deltaT          {dt!r};
-writeControl    adjustableRunTime;
-writeInterval   {write_plus * tau_e!r};   // t+ = {write_plus}
-purgeWrite      0;              // keep every write: a LAMMPS restart file needs the fields written with it (N > 0 keeps the last N)
-writeFormat     ascii;
-writePrecision  12;
-writeCompression off;
-timeFormat      general;
-timePrecision   10;
-runTimeModifiable false;
-adjustTimeStep  no;
-functions
-{{
-    fieldAverage
-    {{
-        type            fieldAverage;
-        libs            (fieldFunctionObjects);
-        timeStart       {spinup_plus * tau_e!r};
-        writeControl    writeTime;
-        fields          ( U {{ mean on; prime2Mean on; base time; }} );
-    }}
-    // u_tau from the wall: the wall shear stress (kinematic), its area average over the wall
-    // every 5 steps of the averaging window (postProcessing/wallShear: jkrflow.pipe.stats)
-    wallShearStress
-    {{
-        type            wallShearStress;
-        libs            (fieldFunctionObjects);
-        patches         (wall);
-        timeStart       {spinup_plus * tau_e!r};
-        executeControl  timeStep;
-        executeInterval 5;
-        writeControl    none;
-        log             false;
-    }}
-    wallShear
-    {{
-        type            surfaceFieldValue;
-        libs            (fieldFunctionObjects);
-        regionType      patch;
-        name            wall;
-        operation       areaAverage;
-        fields          (wallShearStress);
-        writeFields     false;
-        timeStart       {spinup_plus * tau_e!r};
-        executeControl  timeStep;
-        executeInterval 5;
-        writeControl    timeStep;
-        writeInterval   5;
-        log             false;
-    }}
-    centreline
-    {{
-        type            probes;
-        libs            (sampling);
-        timeStart       {spinup_plus * tau_e!r};
-        writeControl    timeStep;
-        writeInterval   1;
-        fields          (U);
-        probeLocations  ( ({p["L"] / 2!r} 0 0) );
-    }}
-}}
-"""
-    f["system/fvSchemes"] = foam_header("dictionary", "fvSchemes") + """ddtSchemes      { default backward; }
-gradSchemes     { default Gauss linear; }
-divSchemes
-{
-    default         none;
-    div(phi,U)      Gauss LUST grad(U);
-    div(alphaPhi,U) Gauss LUST grad(U);
-    div((nuEff*dev2(T(grad(U))))) Gauss linear;
-    div((alphaNuEff*dev2(T(grad(U))))) Gauss linear;
-}
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes   { default corrected; }
-"""
-    f["system/fvSolution"] = foam_header("dictionary", "fvSolution") + SOLVERS[solvers][0] + """PIMPLE
-{
-    momentumPredictor yes;
-    nOuterCorrectors 1;
-    nCorrectors     2;
-    nNonOrthogonalCorrectors 0;
-    pRefCell        0;
-    pRefValue       0;
-}
-"""
+    f["system/controlDict"] = pipe.template(
+        "system/controlDict", end_time=repr(total * tau_e), dt=repr(dt), write_interval=repr(write_plus * tau_e),
+        write_plus=write_plus, average_start=repr(spinup_plus * tau_e), centre_x=repr(p["L"] / 2))
+    f["system/fvSchemes"] = pipe.template("system/fvSchemes")
+    # the preset's text as it is (its fingerprint, solvers_id), less the line break the template has
+    f["system/fvSolution"] = pipe.template("system/fvSolution", solvers=SOLVERS[solvers][0].rstrip("\n"))
     f["system/decomposeParDict"] = decompose_par_dict(ncfd)
-    f["constant/transportProperties"] = foam_header("dictionary", "transportProperties") + \
-        f"transportModel  Newtonian;\nnu              {p['nu_f']!r};\n"
-    f["constant/turbulenceProperties"] = foam_header("dictionary", "turbulenceProperties") + """simulationType  LES;
-LES
-{
-    LESModel        WALE;       // C_w = 0.325, the paper's (eq. 4)
-    turbulence      on;
-    printCoeffs     on;
-    delta           cubeRootVol;
-    cubeRootVolCoeffs { deltaCoeff 1; }
-}
-"""
-    f["constant/fvOptions"] = foam_header("dictionary", "fvOptions") + f"""// Mean-flow forcing beta (eq. 2): keeps the bulk velocity at U.
-momentumSource
-{{
-    type            meanVelocityForce;
-    selectionMode   all;
-    fields          (U);
-    Ubar            ({U!r} 0 0);
-}}
-"""
-    f["constant/demCouplingProperties"] = foam_header("dictionary", "demCouplingProperties") + \
-        f"momentumCoupling {coupling};   // {'the paper' if coupling == 'implicit' else 'not the paper'}'s (eq. 3)\n" \
-        f"volumeFraction   {volume_fraction};   // {'the paper' if volume_fraction == 'divided' else 'not the paper'}'s\n" \
-        "alphaMin         0.05;\n" \
-        "particleLocator  faceWalk;   // run-time selected pieces of lesDemFoam's coupling, at their defaults\n" \
-        "fluidSampler     cellPoint;\n" \
-        "sampling         local;\n" \
-        "log              { type demCouplingLog; }   // jkrflow.dat, jkrflow_timing.dat\n" \
-        "handshakeTimeout 300;   // s\n" \
-        "exchangeTimeout  300;\n" \
-        "disconnectTimeout 60;\n"
-    f["0/U"] = foam_header("volVectorField", "U") + f"""dimensions      [0 1 -1 0 0 0 0];
-internalField   uniform ({U!r} 0 0);
-boundaryField   {{ wall {{ type noSlip; }} "(inlet|outlet)" {{ type cyclic; }} }}
-"""
-    f["0/p"] = foam_header("volScalarField", "p") + """dimensions      [0 2 -2 0 0 0 0];
-internalField   uniform 0;
-boundaryField   { wall { type zeroGradient; } "(inlet|outlet)" { type cyclic; } }
-"""
-    f["0/nut"] = foam_header("volScalarField", "nut") + """dimensions      [0 2 -1 0 0 0 0];
-internalField   uniform 0;
-boundaryField   { wall { type zeroGradient; } "(inlet|outlet)" { type cyclic; } }
-"""
+    f["constant/transportProperties"] = pipe.template("constant/transportProperties", nu=repr(p["nu_f"]))
+    f["constant/turbulenceProperties"] = pipe.template("constant/turbulenceProperties")
+    f["constant/fvOptions"] = pipe.template("constant/fvOptions", U=repr(U))
+    f["constant/demCouplingProperties"] = pipe.template(
+        "constant/demCouplingProperties", coupling=coupling, volume_fraction=volume_fraction,
+        coupling_whose="the paper" if coupling == "implicit" else "not the paper",
+        volume_fraction_whose="the paper" if volume_fraction == "divided" else "not the paper")
+    f["0/U"] = pipe.template("0/U", U=repr(U))
+    f["0/p"] = pipe.template("0/p")
+    f["0/nut"] = pipe.template("0/nut")
     return f
 
 

@@ -14,6 +14,8 @@ import dataclasses
 import math
 import pathlib
 
+from jkrflow import pipe
+
 
 @dataclasses.dataclass(frozen=True)
 class PipeMesh:
@@ -76,7 +78,8 @@ def _v(p):
 
 
 def block_mesh_dict(mesh, D):
-    """The blockMeshDict text of `mesh` for a pipe of diameter D (coordinates in metres)."""
+    """The blockMeshDict text of `mesh` for a pipe of diameter D (coordinates in metres): its
+    template, templates/system/blockMeshDict, filled."""
     R, L = D / 2, mesh.length_over_d * D
     rc = mesh.core * R
     angle = [math.pi / 4 + k * math.pi / 2 for k in range(4)]
@@ -104,30 +107,10 @@ def block_mesh_dict(mesh, D):
     inlet = ["(0 3 2 1)"] + [f"({c(k)} {c(k + 1)} {w(k + 1)} {w(k)})" for k in range(4)]
     outlet = ["(8 9 10 11)"] + [f"({c(k, 1)} {w(k, 1)} {w(k + 1, 1)} {c(k + 1, 1)})" for k in range(4)]
     nl = "\n    "
-    return f"""FoamFile {{ version 2.0; format ascii; class dictionary; object blockMeshDict; }}
-// jkrflow.pipe.mesh: O-grid pipe, D = {D!r} m, L = {L!r} m, (N_theta, N_r, N_x) = ({mesh.n_theta}, {mesh.n_r}, {mesh.n_x}),
-// {mesh.cells} cells, radial expansion {mesh.expansion} per cell toward the wall.
-scale 1;
-vertices
-(
-    {nl.join(_v(p) for p in verts)}
-);
-blocks
-(
-    {nl.join(blocks)}
-);
-edges
-(
-    {nl.join(edges)}
-);
-boundary
-(
-    wall {{ type wall; faces ({' '.join(wall)}); }}
-    inlet {{ type cyclic; neighbourPatch outlet; faces ({' '.join(inlet)}); }}
-    outlet {{ type cyclic; neighbourPatch inlet; faces ({' '.join(outlet)}); }}
-);
-mergePatchPairs ();
-"""
+    return pipe.template("system/blockMeshDict", D=repr(D), L=repr(L), n_theta=mesh.n_theta, n_r=mesh.n_r,
+                         n_x=mesh.n_x, cells=mesh.cells, expansion=mesh.expansion,
+                         vertices=nl.join(_v(p) for p in verts), blocks=nl.join(blocks), edges=nl.join(edges),
+                         wall=" ".join(wall), inlet=" ".join(inlet), outlet=" ".join(outlet))
 
 
 def mesh_from_args(args):
