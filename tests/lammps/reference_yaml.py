@@ -235,8 +235,15 @@ def lammps_version(output):
     return m.group(1) if m else "unknown"
 
 
-def generate(path):
-    """Run the scene of path (newton on) and write its results into the file (the scene part as it is)."""
+def commit():
+    """The code the values come from: git describe of the repository, taken before any file is written."""
+    return subprocess.run(["git", "describe", "--always", "--dirty"], cwd=REPO, capture_output=True,
+                          text=True).stdout.strip()
+
+
+def generate(path, code):
+    """Run the scene of path (newton on) and write its results into the file (the scene part as it
+    is), naming code (commit()) as their source."""
     import tempfile
     text = pathlib.Path(path).read_text()
     scene = text.split("\ninit_energy:")[0].rstrip("\n") + "\n"
@@ -244,12 +251,10 @@ def generate(path):
     with tempfile.TemporaryDirectory() as tmp:
         res, out = run_scene(ref, tmp)
         ids = read_forces(pathlib.Path(tmp) / "forces.0.txt")[0]
-    commit = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=REPO, capture_output=True,
-                            text=True).stdout.strip()
     head = re.sub(r"^(lammps_version|date_generated|generated_by):.*\n", "", scene, flags=re.M)
     body = (f"lammps_version: {lammps_version(out)}\n"
             f"date_generated: {datetime.date.today().isoformat()}\n"
-            f"generated_by: tests/lammps/reference_yaml.py at {commit}\n")
+            f"generated_by: tests/lammps/reference_yaml.py at {code}\n")
     for key in ("init", "run"):
         pe, stress, f, tq = res[key]
         body += f"{key}_energy: {pe:.17g}\n"
@@ -269,6 +274,7 @@ def insert_provenance(head, body):
 
 
 if __name__ == "__main__":
+    code = commit()
     for p in sys.argv[1:]:
-        generate(p)
+        generate(p, code)
         print(f"wrote {p}")
