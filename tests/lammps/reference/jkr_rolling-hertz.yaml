@@ -1,7 +1,7 @@
 ---
 lammps_version: 29 Sep 2021 - Update 2
 date_generated: 2026-12-25
-generated_by: tests/lammps/reference_yaml.py at d49e543-dirty
+generated_by: tests/lammps/reference_yaml.py at 00f4880
 description: pair_style jkr/rolling without adhesion (gamma = 0, the Hertz-Mindlin path) with friction and damping; the scene of jkr_rolling.yaml
 epsilon: 5.0e-12
 style: pair jkr/rolling

@@ -1,7 +1,7 @@
 ---
 lammps_version: 29 Sep 2021 - Update 2
 date_generated: 2026-12-25
-generated_by: tests/lammps/reference_yaml.py at d49e543-dirty
+generated_by: tests/lammps/reference_yaml.py at 00f4880
 description: pair_style jkr/rolling, JKR with hysteresis, damping hertz; two materials, the unlike contact mixed from the like ones; a periodic cluster of 24 spheres (a 3x3x3 lattice 0.2 % closer than touching, jittered, three sites empty) moving and spinning, so that contacts load, unload and slide
 epsilon: 5.0e-12
 style: pair jkr/rolling

@@ -1,7 +1,7 @@
 ---
 lammps_version: 29 Sep 2021 - Update 2
 date_generated: 2026-12-25
-generated_by: tests/lammps/reference_yaml.py at d49e543-dirty
+generated_by: tests/lammps/reference_yaml.py at 00f4880
 description: fix wall/jkr, a cylinder along x of radius 25 um (rigid, adhesive) in a box periodic in x; 10 spheres of two materials around it at overlaps from -5 nm to 40 nm, moving and spinning; no two spheres touch
 epsilon: 1.0e-12
 style: fix wall/jkr

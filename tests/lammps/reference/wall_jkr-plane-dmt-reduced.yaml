@@ -1,7 +1,7 @@
 ---
 lammps_version: 29 Sep 2021 - Update 2
 date_generated: 2026-12-25
-generated_by: tests/lammps/reference_yaml.py at 05f1edb-dirty
+generated_by: tests/lammps/reference_yaml.py at 00f4880
 description: fix wall/jkr under pair_style jkr/rolling normal dmt with a stiffness reduction of 0.1 (the walls follow the pair style's law and reduction); the scene of wall_jkr-plane.yaml, both walls adhesive
 epsilon: 1.0e-12
 style: fix wall/jkr
