@@ -21,6 +21,7 @@ import pathlib
 import re
 import subprocess
 import sys
+import tempfile
 
 import numpy as np
 import yaml
@@ -72,9 +73,9 @@ def setup(ref, newton="on", static=False):
     return text + tail(ref)
 
 
-def tail(ref):
-    return f"""timestep {ref['timestep']!r}
-fix integrate all nve/sphere
+def tail(ref, timestep=True):
+    """The integrator and the outputs; the time step unless it comes from a restart file."""
+    return (f"timestep {ref['timestep']!r}\n" if timestep else "") + """fix integrate all nve/sphere
 compute press all pressure NULL virial
 thermo_style custom step pe c_press[1] c_press[2] c_press[3] c_press[4] c_press[5] c_press[6]
 thermo_modify format float %.17g norm no
@@ -139,7 +140,7 @@ def run_split(ref, workdir):
     (workdir / "two" / "half.restart").write_bytes((workdir / "one" / "half.restart").read_bytes())
     second = ("plugin load ${plugin}\nread_restart half.restart\n"
               + "comm_modify vel yes\nneighbor    1.0e-6 bin\nneigh_modify delay 0 every 1 check yes\n"
-              + (ref.get("fix_commands") or "").strip() + "\n" + tail(ref).split("\n", 1)[1]
+              + (ref.get("fix_commands") or "").strip() + "\n" + tail(ref, timestep=False)
               + f"thermo {half}\n" + force_dump(n) + f"run {half}\n")
     out2 = lammps.run(second, workdir / "two")
     split = (thermo(out2)[n],) + read_forces(workdir / "two" / f"forces.{n}.txt")[1:]
@@ -244,7 +245,6 @@ def commit():
 def generate(path, code):
     """Run the scene of path (newton on) and write its results into the file (the scene part as it
     is), naming code (commit()) as their source."""
-    import tempfile
     text = pathlib.Path(path).read_text()
     scene = text.split("\ninit_energy:")[0].rstrip("\n") + "\n"
     ref = yaml.safe_load(scene)
