@@ -17,7 +17,8 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "label":    the group that labels the overlays (default: the one the runs vary);
   "figures":  {"NAME": [run names]}: overlay sets (default: one, "all", of every run);
   "reference", "seeds": a run and its realisations (other seeds): table.md then compares every run
-              with the reference at the last time, against the seeds' scatter and in cost.
+              with the reference at the last time, against the seeds' scatter and in cost;
+  "findings": the paper's findings checked on the summaries, into OUT/findings.md (jkrflow.findings).
 
 "defaults" are for the runs without a row (a row sets every group); the scale's eps, phi, length
 and mesh replace a row's (a scaled case keeps the row's Re, St_e, lambda, Ad and e). Runs of the same flow (Re, mesh, L/D, CFD solvers, spin-up) share one
@@ -80,7 +81,7 @@ def _name_value(v):
 def expand(sweep):
     """The runs of a sweep: a list of dicts, each with every scale, group and run key resolved."""
     unknown = set(sweep) - {"scale", "defaults", "runs", "grid", "times", "label", "figures", "title", "about",
-                            "reference", "seeds"}
+                            "reference", "seeds", "findings"}
     if unknown:
         raise SweepError(f"unknown sweep keys: {sorted(unknown)}")
     scale = dict(SCALE_KEYS)
@@ -405,8 +406,10 @@ def varied(runs):
             if len({r["groups"][k] for r in runs}) > 1]
 
 
-def report(out, sweep, runs, log=print):
-    """headline.csv, table.md and the figures from the summaries there are; returns their count."""
+def report(out, sweep, runs, log=print, base=None):
+    """headline.csv, table.md and the figures from the summaries there are, and findings.md when
+    the sweep has a "findings" entry (its paths relative to base, the sweep file's folder);
+    returns their count."""
     from jkrflow import plot
     summaries = {}
     for s in runs:
@@ -468,6 +471,12 @@ def report(out, sweep, runs, log=print):
             label = sweep.get("label") if sweep.get("label") in inside else (inside[0] if inside else None)
             plot.write_figures(have, out / "figures" / set_name, label_key={"lam": "lambda"}.get(label, label),
                                times=[t for t in times if t <= min(r.t_plus()[-1] for r in have) * (1 + 1e-9)])
+    if sweep.get("findings"):
+        from jkrflow import findings
+        try:
+            findings.write(sweep, base or pathlib.Path("."), out, runs)
+        except findings.FindingsError as err:
+            raise SweepError(str(err)) from err
     return len(summaries)
 
 
@@ -568,7 +577,7 @@ def main(argv=None):
                                      "delete it to rerun, or restore the entry")
                 done[s["name"]] = sm
         if a.report:
-            report(out, sweep, runs)
+            report(out, sweep, runs, base=a.sweep.parent)
             return 0
         pending = [s for s in todo if s["name"] not in done]
         model = cost_model(done.values())
@@ -630,8 +639,8 @@ def main(argv=None):
             model = cost_model(done.values())
             if "failed" not in sm:
                 log(f"done in {sm['wall_s']:.0f} s ({sm['cpu_s'] / 3600:.2f} core-hours)")
-            report(out, sweep, runs, log=lambda t: None)
-        n = report(out, sweep, runs)
+            report(out, sweep, runs, log=lambda t: None, base=a.sweep.parent)
+        n = report(out, sweep, runs, base=a.sweep.parent)
         print(f"jkrflow sweep: {n} of {len(runs)} runs finished; {out / 'headline.csv'}, {out / 'table.md'}, "
               f"{out / 'figures'}", flush=True)
         return 0
