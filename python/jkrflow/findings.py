@@ -494,7 +494,7 @@ def context(sweep, base, out, runs):
     cfg = sweep.get("findings")
     if not cfg:
         raise FindingsError("the sweep has no 'findings' entry")
-    sets = sweep.get("figures", {})
+    sets = {k: (v["runs"] if isinstance(v, dict) else v) for k, v in sweep.get("figures", {}).items()}
     for need in ("stokes", "adhesion", "nonadhesive", "lambda"):
         if need not in sets:
             raise FindingsError(f"findings: the sweep has no figure set '{need}'")

@@ -42,14 +42,15 @@ def run_label(run, key=None):
     return run.name
 
 
-def series(runs, key, labels=None):
-    """One line per run of the statistic `key` against t+ (or t)."""
+def series(runs, key, labels=None, styles=None):
+    """One line per run of the statistic `key` against t+ (or t). styles: per run a (colour, line
+    style) pair (paired overlays, Figs. 7, 8); default: matplotlib's colours, a new style each 10."""
     fig, ax = plt.subplots(figsize=(5.5, 4.0))
     xlabel = None
     for n, run in enumerate(runs):
         t, xlabel = run.time_axis()
-        ax.plot(t, run.stats[key], STYLES[(n // 10) % len(STYLES)],
-                label=labels[n] if labels else run_label(run))
+        color, ls = styles[n] if styles else (None, STYLES[(n // 10) % len(STYLES)])
+        ax.plot(t, run.stats[key], ls, color=color, label=labels[n] if labels else run_label(run))
     ax.set_xlabel(xlabel)
     ax.set_ylabel(SERIES.get(key, key))
     ax.set_ylim(bottom=0)
@@ -154,11 +155,28 @@ def autocorrelation(stats, D, U):
     return fig
 
 
-def write_figures(runs, out, label_key=None, times=(25, 50, 75, 100)):
-    """Writes the figures; returns the paths written."""
+def pair_styles(runs, label_key, style_key):
+    """A colour per value of label_key and a line style per value of style_key (Fig. 8: a colour
+    per St_e, solid for lambda = 500 and dashed for 5000), and the labels that name both."""
+    def value(r, k):
+        return r.params.get(k)
+    colours = {v: f"C{i % 10}" for i, v in enumerate(sorted({value(r, label_key) for r in runs}, key=str))}
+    lines = {v: STYLES[i % len(STYLES)] for i, v in enumerate(sorted({value(r, style_key) for r in runs}, key=str))}
+    styles = [(colours[value(r, label_key)], lines[value(r, style_key)]) for r in runs]
+    labels = [f"{run_label(r, label_key)}, {run_label(r, style_key)}" for r in runs]
+    return styles, labels
+
+
+def write_figures(runs, out, label_key=None, times=(25, 50, 75, 100), style_key=None):
+    """Writes the figures; returns the paths written. style_key: a paired overlay (pair_styles),
+    of the time series only."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    labels = [run_label(r, label_key) for r in runs]
+    styles = None
+    if style_key:
+        styles, labels = pair_styles(runs, label_key, style_key)
+    else:
+        labels = [run_label(r, label_key) for r in runs]
     written = []
 
     def save(fig, name):
@@ -169,8 +187,8 @@ def write_figures(runs, out, label_key=None, times=(25, 50, 75, 100)):
 
     for key, name in (("fraction_in_agglomerates", "fraction.png"), ("mean_size", "mean_size.png"),
                       ("fraction_deposited", "deposited.png")):
-        save(series(runs, key, labels), name)
-    if all(r.radial for r in runs):
+        save(series(runs, key, labels, styles), name)
+    if all(r.radial for r in runs) and not style_key:
         for which, name in (("C_agglomerates", "radial_agglomerates.png"), ("C_particles", "radial_particles.png")):
             if len(runs) == 1:
                 fig, _ = radial(runs[0], which, times)

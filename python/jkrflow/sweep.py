@@ -15,7 +15,9 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "grid":     {"KEY": [v1, v2, ...], ...}: the runs of every combination (named KEY=v,...), after "runs";
   "times":    the t+ of the headline numbers (default [25, 50, 75, 100], those within tplus);
   "label":    the group that labels the overlays (default: the one the runs vary);
-  "figures":  {"NAME": [run names]}: overlay sets (default: one, "all", of every run);
+  "figures":  {"NAME": [run names] | {"runs": [run names], "style": GROUP}}: overlay sets (default:
+              one, "all", of every run); with "style", a paired overlay: a line style per value
+              of GROUP and a colour per value of the other group the runs vary (Fig. 8: lam, St_e);
   "reference", "seeds": a run and its realisations (other seeds): table.md then compares every run
               with the reference at the last time, against the seeds' scatter and in cost;
   "findings": the paper's findings checked on the summaries, into OUT/findings.md (jkrflow.findings).
@@ -78,6 +80,11 @@ def _name_value(v):
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 
+def set_members(members):
+    """The run names of a "figures" set (a list, or a dict with "runs")."""
+    return members["runs"] if isinstance(members, dict) else members
+
+
 def expand(sweep):
     """The runs of a sweep: a list of dicts, each with every scale, group and run key resolved."""
     unknown = set(sweep) - {"scale", "defaults", "runs", "grid", "times", "label", "figures", "title", "about",
@@ -99,7 +106,13 @@ def expand(sweep):
         raise SweepError("the sweep has no runs (give 'runs' or 'grid')")
     named = {e.get("name") for e in entries}
     for set_name, members in sweep.get("figures", {}).items():
-        missing = [n for n in members if n not in named]
+        if isinstance(members, dict):
+            if set(members) - {"runs", "style"} or not isinstance(members.get("runs"), list):
+                raise SweepError(f"figures: set {set_name} must be a list of runs or {{\"runs\": [...], \"style\": GROUP}}")
+            if members.get("style") is not None and members["style"] not in GROUP_KEYS:
+                raise SweepError(f"figures: set {set_name}: style '{members['style']}' is not a group "
+                                 f"(one of {sorted(GROUP_KEYS)})")
+        missing = [n for n in set_members(members) if n not in named]
         if missing:
             raise SweepError(f"figures: set {set_name} names runs that are not in the sweep: {missing}")
     runs, names = [], set()
@@ -462,15 +475,19 @@ def report(out, sweep, runs, log=print, base=None):
     (out / "table.md").write_text("\n".join(lines) + "\n")
     sets = sweep.get("figures") or {"all": [s["name"] for s in runs]}
     by_name = {s["name"]: s for s in runs}
-    for set_name, names in sets.items():
+    lam = {"lam": "lambda"}   # the name jkrflow.plot knows the group by
+    for set_name, members in sets.items():
+        names = set_members(members)
+        style = members.get("style") if isinstance(members, dict) else None
         have = [SummaryRun(summaries[n]) for n in names if n in summaries]
         if have:
             # The legend: the sweep's label if it varies within the set, else the first group that
-            # does, else the run names.
-            inside = varied([by_name[n] for n in names])
+            # does (other than a paired set's style), else the run names.
+            inside = [k for k in varied([by_name[n] for n in names]) if k != style]
             label = sweep.get("label") if sweep.get("label") in inside else (inside[0] if inside else None)
-            plot.write_figures(have, out / "figures" / set_name, label_key={"lam": "lambda"}.get(label, label),
-                               times=[t for t in times if t <= min(r.t_plus()[-1] for r in have) * (1 + 1e-9)])
+            plot.write_figures(have, out / "figures" / set_name, label_key=lam.get(label, label),
+                               times=[t for t in times if t <= min(r.t_plus()[-1] for r in have) * (1 + 1e-9)],
+                               style_key=lam.get(style, style))
     if sweep.get("findings"):
         from jkrflow import findings
         try:
