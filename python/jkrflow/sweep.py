@@ -492,7 +492,8 @@ def report(out, sweep, runs, log=print, base=None):
         from jkrflow import findings
         try:
             findings.write(sweep, base or pathlib.Path("."), out, runs)
-        except findings.FindingsError as err:   # the runs and the rest of the report stand
+        except (findings.FindingsError, KeyError, ValueError, TypeError, ArithmeticError) as err:
+            # the runs and the rest of the report stand
             print(f"jkrflow.sweep: findings.md not written: {err}", file=sys.stderr, flush=True)
     return len(summaries)
 

@@ -18,8 +18,11 @@ AD = [0.001, 0.002, 0.004, 0.008, 0.016, 0.032, 0.064]
 T = np.arange(0.0, 100.0 + 1e-9, 0.5)
 # sigma as the knob realisations give it, 4 degrees of freedom: a difference of two runs is within
 # the scatter up to t(0.975, 4) sqrt(2) sigma = 3.93 sigma (0.049 in the fraction, 11.8 % in the mean size)
+# (measured at a fraction of 0.5 and 100 agglomerates: the made-up runs below scale by about 1)
 NOISE = {"fraction_in_agglomerates": 0.0125, "fraction_deposited": 0.005, "mean_size_rel": 0.03, "df": 4,
-         "dispersion": {"C_particles": 1.0, "C_agglomerates": 1.0}, "t_plus": 25.0, "runs": ["a", "b"]}
+         "fraction_mean": 0.5, "n_agglomerates_mean": 100.0, "D_agglomerates": 1.0, "t_plus": 25.0,
+         "runs": ["a", "b"]}
+EDGES = np.linspace(0.0, 1.0, 11).tolist()
 
 
 def c_of_counts(counts):
@@ -30,17 +33,19 @@ def c_of_counts(counts):
 
 
 def summary(name, St_e=1.0, Ad=0.05, lam=500.0, fraction=lambda t: 0.5 + 0 * t, mean=lambda t: 3.0 + 0 * t,
-            particles=None, agglomerates=None, n_p=3000):
-    """A summary of the sweep's form: series of t+ and radial counts (10 sections) at every record."""
+            particles=None, agglomerates=None, n_p=3000, particles_at=None):
+    """A summary of the sweep's form: series of t+ and radial counts (10 sections) at every record;
+    particles_at(t): the particle counts of the record at t (default: `particles` at every one)."""
     particles = np.full(10, n_p / 10.0) if particles is None else np.asarray(particles, float)
     agglomerates = np.full(10, 10.0) if agglomerates is None else np.asarray(agglomerates, float)
+    p_rec = [np.asarray(particles_at(t), float) if particles_at else particles for t in T]
     return {"name": name, "settings": {"groups": {"St_e": St_e, "Ad": Ad, "lam": lam}},
             "stats": {"t_plus": T.tolist(), "fraction_in_agglomerates": fraction(T).tolist(),
                       "mean_size": mean(T).tolist(), "fraction_deposited": (0.3 + 0 * T).tolist(),
-                      "n_particles": [particles.sum()] * len(T), "n_agglomerates": [agglomerates.sum()] * len(T)},
-            "radial": {"C_particles": [c_of_counts(particles).tolist()] * len(T),
+                      "n_particles": [p.sum() for p in p_rec], "n_agglomerates": [agglomerates.sum()] * len(T)},
+            "radial": {"C_particles": [c_of_counts(p).tolist() for p in p_rec],
                        "C_agglomerates": [c_of_counts(agglomerates).tolist()] * len(T)},
-            "headline": [{"t_plus": 100.0}]}
+            "r_edges": EDGES, "headline": [{"t_plus": 100.0}]}
 
 
 def spec(name, St_e, Ad, lam):
@@ -82,7 +87,7 @@ def test_counts_of_a_committed_run_are_whole_and_add_up():
             c = fd.radial_counts(sm, which, t)
             assert np.abs(c - np.rint(c)).max() < 1e-6
             assert c.sum() == pytest.approx(fd.at(sm, total, t))
-    with pytest.raises(fd.Unresolved, match="no radial record at t\\+ = 150"):
+    with pytest.raises(fd.Unresolved, match="no record at t\\+ = 150"):
         fd.radial_counts(sm, "C_agglomerates", 150.0)
 
 
@@ -97,8 +102,8 @@ def test_noise_of_the_knobs_realisations():
                                                            abs=1e-4)
     sizes = [2.787, 2.622, 2.611, 2.705, 2.676]
     assert nz["mean_size_rel"] == pytest.approx(np.std(sizes, ddof=1) / np.mean(sizes), abs=2e-4)
-    assert nz["dispersion"]["C_particles"] > 2.0   # particles in agglomerates move together
-    assert nz["dispersion"]["C_agglomerates"] >= 1.0
+    assert nz["fraction_mean"] == pytest.approx(np.mean([0.5667, 0.5357, 0.5457, 0.5500, 0.5620]), abs=1e-4)
+    assert nz["D_agglomerates"] >= 1.0
     with pytest.raises(fd.FindingsError, match="two or more"):
         fd.noise_of(sms[:1])
 
@@ -112,33 +117,48 @@ def test_limits():
 
 
 def test_combine():
-    R, P, N, U, X = fd.REPRODUCED, fd.PARTLY, fd.NOT, fd.UNRESOLVED, fd.UNREACHABLE
+    R, P, N, U, X, W = fd.REPRODUCED, fd.PARTLY, fd.NOT, fd.UNRESOLVED, fd.UNREACHABLE, fd.TESTABLE
     for parts, want in (([R, R], R), ([R, N], P), ([P, N, N], P), ([P, P, P], P), ([P, U, N], P), ([N, U], N),
-                        ([N, N], N), ([X, X], X), ([U, X], U), ([R, U], P), ([], U)):
+                        ([N, N], N), ([X, X], X), ([U, X], U), ([R, U], W), ([R, X], W), ([W, N], P), ([W, R], W),
+                        ([], U)):
         assert fd.combine(parts) == want, parts
 
 
-def test_radial_false_alarms():
+def test_radial_contrasts():
     rng = np.random.default_rng(1)
     area = (2 * np.arange(10) + 1) / 100.0
-    draws = [rng.multinomial(3000, area) for _ in range(1000)]
-    # a uniform profile of 3 000 counts is almost uniform in every draw, and has no 2-sigma centre excess in 97 %
-    assert all(fd.almost_uniform(d, 0, 9, 1.0)[0] == fd.REPRODUCED for d in draws)
-    z = np.array([fd.excess(d, range(0, 5), range(5, 9), 1.0)[1] for d in draws])
-    assert 0.005 < np.mean(z > 2.0) < 0.045
-    # a wall section twice as dense, or a centre 1.5 times as dense, is found
-    p = area.copy()
-    p[-1] *= 2
-    assert fd.peak_test(np.rint(3000 * p / p.sum()), [9], range(9), 1.0)[0] == fd.REPRODUCED
-    centre = profile(3000, [1.5] * 5 + [1.0] * 5)
-    assert fd.peak_test(centre, range(0, 5), range(5, 9), 1.0)[0] == fd.REPRODUCED
-    # against the mean that centre departs by +30 %, within TOL_UNIFORM and the noise; twice as dense does not
-    assert fd.almost_uniform(centre, 0, 9, 1.0)[0] == fd.REPRODUCED
-    assert fd.almost_uniform(profile(3000, [2.0] * 5 + [1.0] * 5), 0, 9, 1.0)[0] == fd.NOT
-    # at a dispersion of 4 the same centre in 600 counts is within the noise of "almost uniform"
-    assert fd.almost_uniform(profile(600, [1.5] * 5 + [1.0] * 5), 0, 9, 4.0)[0] == fd.REPRODUCED
+    inner, outer = range(0, 5), range(5, 9)
+
+    def draws(centre, n=3000, k=1000):
+        p = area * np.where(np.arange(10) < 5, centre, 1.0)
+        return [rng.multinomial(n, p / p.sum()) for _ in range(k)]
+    # a centre exactly TOL_UNIFORM denser is "flat" in at least 97.7 % of draws and "up" in almost none
+    at_tol = [fd.contrast(d, inner, outer, 1.0) for d in draws(1.0 + fd.TOL_UNIFORM)]
+    assert np.mean([fd.flat(c) == fd.REPRODUCED for c in at_tol]) > 0.975
+    assert np.mean([fd.up(c) == fd.REPRODUCED for c in at_tol]) < 0.025
+    # up and flat exclude each other on every draw
+    assert all((fd.up(c) == fd.REPRODUCED) != (fd.flat(c) == fd.REPRODUCED) or fd.up(c) == fd.NOT
+               for c in at_tol)
+    # a centre 1.6 times as dense (about TOL + 6 sigma at 3 000 counts) is "up" in nearly every draw
+    assert np.mean([fd.up(fd.contrast(d, inner, outer, 1.0)) == fd.REPRODUCED for d in draws(1.6, k=200)]) > 0.97
+    # a uniform profile is almost uniform, a centre twice as dense is not
+    split = (range(0, 5), range(5, 9))
+    assert fd.almost_uniform(profile(3000, [1.0] * 10), range(9), 1.0, split)[0] == fd.REPRODUCED
+    assert fd.almost_uniform(profile(3000, [2.0] * 5 + [1.0] * 5), range(9), 1.0, split)[0] == fd.NOT
     # too few counts do not decide
-    assert fd.almost_uniform(np.array([0, 0, 0, 1, 0, 1, 0, 1, 0, 1]), 0, 10, 1.0)[0] == fd.UNRESOLVED
+    assert fd.contrast(np.array([0, 0, 0, 1, 0, 1, 0, 1, 0, 1]), inner, outer, 1.0) is None
+    assert fd.almost_uniform(np.array([0, 0, 0, 1, 0, 1, 0, 1, 0, 1]), range(10), 1.0, split)[0] == fd.UNRESOLVED
+
+
+def test_own_dispersion():
+    """A run's particle dispersion from its own records: about 1 for independent (Poisson) counts,
+    about 2 when the particles come in pairs."""
+    rng = np.random.default_rng(2)
+    area = (2 * np.arange(10) + 1) / 100.0
+    singles = summary("s", particles_at=lambda t: rng.multinomial(3000, area))
+    pairs = summary("p", particles_at=lambda t: 2 * rng.multinomial(1500, area))
+    assert 0.5 < fd.own_dispersion(singles) < 1.7   # floored at 1
+    assert 1.3 < fd.own_dispersion(pairs) < 3.2
 
 
 def test_mean_size_peak():
@@ -185,7 +205,10 @@ def test_ad_range_and_steady_state():
     # short of 0.7 at the top and still rising: not reachable at this scale (with the bottom below 0.03: partly)
     short = adhesion(lambda a, t: 0.02 + 0.5 * (a / 0.064) * t / 100)
     f = fd.ad_fraction_range(ctx(short))
-    assert f.verdict == fd.PARTLY and fd.UNREACHABLE in " ".join(f.details)
+    assert f.verdict == fd.TESTABLE and fd.UNREACHABLE in " ".join(f.details)
+    # at the bottom: below 0.03 but rising fast is not reachable either; above it and steady is not reproduced
+    climbing = adhesion(lambda a, t: 0.005 + 0.00115 * np.clip(t - 80, 0, None) if a == 0.001 else 0.75 + 0 * t)
+    assert fd.ad_fraction_range(ctx(climbing)).verdict == fd.TESTABLE
     # short and falling: not reproduced
     falling = adhesion(lambda a, t: 0.02 + (a / 0.064) * (0.6 - 0.001 * t))
     assert fd.NOT in " ".join(fd.ad_fraction_range(ctx(falling)).details)
@@ -223,9 +246,13 @@ def test_radial_regimes():
     # the centre regime with its maximum at the very centre instead of 0.2-0.3: that part fails
     inner = profile(600, [6.0, 2.6, 1.8, 1.6, 1.3, 1.0, 0.9, 0.9, 0.9, 0.9])
     f = fd.radial_regimes(ctx(adhesion(lambda a, t: 0.3 + 0 * t, radial={0.002: inner, 0.016: uniform, 0.064: wall})))
-    assert f.verdict == fd.PARTLY and "densest within the noise [not reproduced]" in f.measured
+    assert f.verdict == fd.PARTLY and "and the rest [not reproduced]" in f.measured
     few = adhesion(lambda a, t: 0.3 + 0 * t, radial={0.002: profile(8, [1.0] * 10), 0.016: uniform, 0.064: wall})
-    assert fd.radial_regimes(ctx(few)).verdict == fd.PARTLY
+    assert fd.radial_regimes(ctx(few)).verdict == fd.TESTABLE
+    # one profile for the intermediate and the high Ad (the wall 1.6 times as dense) cannot pass both
+    same = profile(400, [1.0] * 9 + [1.6])
+    both = adhesion(lambda a, t: 0.3 + 0 * t, radial={0.002: centre, 0.016: same, 0.064: same})
+    assert fd.radial_regimes(ctx(both)).verdict == fd.PARTLY
     assert fd.radial_regimes(ctx({k: v for k, v in runs.items() if "0.064" not in k})).verdict == fd.NOT_RUN
 
 
@@ -242,6 +269,21 @@ def test_particles_radial_fig5():
     assert fd.particles_radial(ctx(runs(no_wall))).verdict == fd.PARTLY
     outwards = lambda s: profile(3000, [0.4, 0.5, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 1.0])
     assert fd.particles_radial(ctx(runs(outwards))).verdict == fd.NOT
+    # one profile at every St_e (centre 1.3-1.4 times the outer part, wall twice) cannot be both uniform and centred
+    for centre in (1.3, 1.35, 1.4):
+        same = lambda s: profile(3000, [centre] * 5 + [1.0] * 4 + [2.0])
+        assert fd.particles_radial(ctx(runs(same))).verdict == fd.PARTLY
+
+
+def test_agglomerates_against_st():
+    def runs(profiles):
+        return {f"stokes_St{s:g}": summary(f"stokes_St{s:g}", St_e=s, agglomerates=profiles(s)) for s in ST}
+    paper = lambda s: profile(400, [2.0] * 5 + [1.0] * 4 + [1.5] if s == 6.4 else [1.0] * 9 + [3.0])
+    assert fd.st_agglomerates_radial(ctx(runs(paper))).verdict == fd.REPRODUCED
+    flat_64 = lambda s: profile(400, [1.0] * 9 + [3.0])
+    assert fd.st_agglomerates_radial(ctx(runs(flat_64))).verdict == fd.PARTLY
+    outwards = lambda s: profile(400, [0.4, 0.5, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 1.0])
+    assert fd.st_agglomerates_radial(ctx(runs(outwards))).verdict == fd.NOT
 
 
 def test_lambda_invariance_and_mesh():
