@@ -18,8 +18,9 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "figures":  {"NAME": [run names] | {"runs": [run names], "style": GROUP}}: overlay sets (default:
               one, "all", of every run); with "style", a paired overlay: a line style per value
               of GROUP and a colour per value of the other group the runs vary (Fig. 8: lam, St_e);
-  "reference", "seeds": a run and its realisations (other seeds): table.md then compares every run
-              with the reference at the last time, against the seeds' scatter and in cost;
+  "reference", "seeds": a run and its realisations (the reference and other seeds or flows):
+              table.md then compares every run with the realisations' mean at the last time, against a
+              95 % prediction interval of one more realisation, and with the reference in cost;
   "findings": the paper's findings checked on the summaries, into OUT/findings.md (jkrflow.findings).
 
 "defaults" are for the runs without a row (a row sets every group); the scale's eps, phi, length
@@ -499,24 +500,34 @@ def report(out, sweep, runs, log=print, base=None):
 
 
 def compare(sweep, runs, summaries, failed):
-    """The error-against-cost table of a sweep with a "reference" run (and "seeds": realisations
-    of it): each run's headline numbers at the last time against the reference's, the scatter of
-    the seeds (their range), whether a difference exceeds it, and the cost against the reference."""
+    """The error-against-cost table of a sweep with a "reference" run and "seeds" (realisations of
+    it, the reference among them): each run's headline numbers at the last time against the
+    realisations' mean, whether the difference exceeds what one more realisation would show (the
+    95 % prediction interval t(0.975, n-1) s sqrt(1 + 1/n), s their sample standard deviation), and
+    the cost against the reference."""
+    from scipy import stats as sps
     ref = summaries.get(sweep["reference"])
     if not ref or not ref["headline"]:
         return [f"(the reference run {sweep['reference']} has not finished: no comparison yet)"]
     t = ref["headline"][-1]["t_plus"]
     keys = ("fraction_in_agglomerates", "mean_size", "fraction_deposited")
-    seeds = [summaries[n]["headline"][-1] for n in sweep.get("seeds", []) if n in summaries and summaries[n]["headline"]]
-    scatter = {k: (max(h[k] for h in seeds) - min(h[k] for h in seeds)) if len(seeds) > 1 else None for k in keys}
-    lines = [f"## Against the reference ({sweep['reference']}) at t+ = {t:.3g}", "",
-             f"Scatter: the range over {len(seeds)} realisations (" + ", ".join(sweep.get("seeds", [])) + "); "
-             "'*' marks a difference from the reference larger than that range.", "",
-             "| run | in agglomerates | Δ | mean size | Δ | deposited | Δ | wall per t+ (s) | cost vs reference |",
+    names = [n for n in sweep.get("seeds", []) if n in summaries and summaries[n]["headline"]]
+    seeds = [summaries[n]["headline"][-1] for n in names]
+    n = len(seeds)
+    mean = {k: float(np.mean([h[k] for h in seeds])) for k in keys} if seeds else {k: ref["headline"][-1][k] for k in keys}
+    sd = {k: float(np.std([h[k] for h in seeds], ddof=1)) if n > 1 else None for k in keys}
+    lim = {k: float(sps.t.ppf(0.975, n - 1)) * sd[k] * (1 + 1 / n) ** 0.5 if n > 1 else None for k in keys}
+
+    def cells(values):
+        return " | ".join(("" if values[k] is None else f"{values[k]:.3g}") + " | " for k in keys)
+    lines = [f"## Against the realisations of the reference ({sweep['reference']}) at t+ = {t:.3g}", "",
+             f"Scatter: {n} realisations (" + ", ".join(names) + "): their mean, their standard deviation s, "
+             "and the limit t(0.975, n-1) s sqrt(1 + 1/n) of one more realisation's difference from their mean "
+             "(a 95 % prediction interval); Δ is a run's difference from the mean, '*' marks one beyond the limit.",
+             "", "| run | in agglomerates | Δ | mean size | Δ | deposited | Δ | wall per t+ (s) | cost vs reference |",
              "|---|---|---|---|---|---|---|---|---|",
-             "| seeds' range | | " + " | ".join(("" if scatter[k] is None else f"{scatter[k]:.3g}") + " | "
-                                                 for k in keys) + " | |"]
-    r = ref["headline"][-1]
+             "| realisations' mean | " + " | ".join(f"{mean[k]:.4g} | " for k in keys) + " | |",
+             "| s | | " + cells(sd) + " | |", "| limit | | " + cells(lim) + " | |"]
     for s in runs:
         sm = summaries.get(s["name"])
         if s["name"] in failed:
@@ -525,12 +536,12 @@ def compare(sweep, runs, summaries, failed):
         if not sm or not sm["headline"] or abs(sm["headline"][-1]["t_plus"] - t) > 1e-6 * t:
             continue
         h = sm["headline"][-1]
-        cells = []
+        row = []
         for k in keys:
-            d = h[k] - r[k]
-            mark = "*" if scatter[k] is not None and abs(d) > scatter[k] else ""
-            cells.append(f"{h[k]:.4g} | {d:+.3g}{mark}")
-        lines.append(f"| {s['name']} | " + " | ".join(cells) +
+            d = h[k] - mean[k]
+            mark = "*" if lim[k] is not None and abs(d) > lim[k] else ""
+            row.append(f"{h[k]:.4g} | {d:+.3g}{mark}")
+        lines.append(f"| {s['name']} | " + " | ".join(row) +
                      f" | {sm['wall_s_per_tplus']:.1f} | {sm['wall_s_per_tplus'] / ref['wall_s_per_tplus']:.2f} |")
     return lines
 

@@ -144,7 +144,7 @@ def test_a_run_that_fails_is_recorded_and_the_sweep_goes_on(tmp_path, monkeypatc
     assert "1 of 2 runs finished, 1 failed" in table and "| bad |" in table and "failed: the coupled run failed" in table
 
 
-def test_comparison_with_the_reference_marks_differences_beyond_the_seeds_range():
+def test_comparison_marks_differences_beyond_one_more_realisation():
     def sm(frac, size, dep, wall):
         return {"headline": [{"t_plus": 25.0, "fraction_in_agglomerates": frac, "mean_size": size,
                               "fraction_deposited": dep}], "wall_s_per_tplus": wall}
@@ -153,9 +153,11 @@ def test_comparison_with_the_reference_marks_differences_beyond_the_seeds_range(
     runs = [{"name": n} for n in ("ref", "s2", "s3", "cheap", "broken")]
     lines = sweep.compare({"reference": "ref", "seeds": ["ref", "s2", "s3"]}, runs, summaries, {"broken": "why"})
     rows = {l.split(" | ")[0][2:]: l for l in lines if l.startswith("| ")}
-    assert "| 0.03 |" in rows["seeds' range"] and "| 0.2 |" in rows["seeds' range"]   # ranges: 0.12-0.09, 2.2-2.0
-    assert "+0.1*" in rows["cheap"] and "+0.05 |" in rows["cheap"] and rows["cheap"].endswith("| 10.0 | 0.50 |")
-    assert "-0.01 |" in rows["s3"] and "failed: why" in rows["broken"]
+    # fractions 0.10, 0.12, 0.09: mean 0.1033, s 0.01528; limit t(0.975, 2) = 4.303 times s sqrt(4/3): 0.0759
+    assert "| 0.1033 |" in rows["realisations' mean"] and "| 0.0153 |" in rows["s"] and "| 0.0759 |" in rows["limit"]
+    # cheap: +0.0967 beyond it; its mean size 2.15 is +0.05 from 2.1, within 4.303 * 0.1 * 1.155 = 0.497
+    assert "+0.0967*" in rows["cheap"] and "+0.05 |" in rows["cheap"] and rows["cheap"].endswith("| 10.0 | 0.50 |")
+    assert "-0.0133 |" in rows["s3"] and "failed: why" in rows["broken"]
 
 
 @pytest.mark.parametrize("code,text,expected", [
