@@ -509,7 +509,7 @@ def ad_mean_size_steady(ctx):
 def ad0_fraction(ctx, t0=80.0, t1=100.0):
     runs, missing, failed = members(ctx, "nonadhesive", key="St_e")
     f = Finding("Ad = 0: fraction in agglomerates below 0.003", "non-adhesive particles (Ad = 0) still form a "
-                "few agglomerates in resolved collisions: below 0.003", "§3.5", runs.values())
+                "few agglomerates in resolved collisions: below 0.003", "§3.9", runs.values())
     sm = ctx["summaries"]
     parts, rows = [], []
     for st, n in runs.items():
