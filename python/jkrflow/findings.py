@@ -300,6 +300,15 @@ def almost_uniform(counts, idx, D, centre, wall=None):
     return v, text
 
 
+def wall_on_uniform(counts, inside, wall, split, D):
+    """(verdict, text): the wall sections denser than the rest ("up") on an almost uniform inside
+    (Fig. 11's St_e = 0.8, Fig. 17's high Ad)."""
+    w = contrast(counts, wall, inside, D)
+    v1 = up(w)
+    v2, text = almost_uniform(counts, inside, D, split)
+    return combine([v1, v2]), f"wall {fmt_c(w)} [{v1}], inside 0.9 {text} [{v2}]"
+
+
 # --- the findings -------------------------------------------------------------------------------
 
 class Finding:
@@ -565,11 +574,9 @@ def radial_regimes(ctx, t=100.0):
             parts.append(v)
             rows.append(f"Ad {ad:g}: {text} [{v}]")
         else:
-            wal = contrast(c, wall, inside, D)
-            v1 = up(wal)
-            v2, text = almost_uniform(c, inside, D, split)
-            parts.append(combine([v1, v2]))
-            rows.append(f"Ad {ad:g}: wall {fmt_c(wal)} [{v1}], inside 0.9 {text} [{v2}]")
+            v, text = wall_on_uniform(c, inside, wall, split, D)
+            parts.append(v)
+            rows.append(f"Ad {ad:g}: {text}")
     f.measured = "; ".join(rows)
     if not incomplete(f, missing, failed):
         f.verdict = combine(parts)
@@ -639,10 +646,9 @@ def st_agglomerates_radial(ctx, t=100.0):
         wal = contrast(c, wall, inside, D)
         f.details.append(f"St_e {st:g} ({n}): {c.sum():.0f} agglomerates; C_r/C by section: {fmt_profile(c)}")
         if math.isclose(st, 0.8):
-            v1 = up(wal)
-            v2, text = almost_uniform(c, inside, D, split)
-            parts.append(combine([v1, v2]))
-            rows.append(f"St_e 0.8: wall {fmt_c(wal)} [{v1}], inside 0.9 {text} [{v2}]")
+            v, text = wall_on_uniform(c, inside, wall, split, D)
+            parts.append(v)
+            rows.append(f"St_e 0.8: {text}")
         elif math.isclose(st, 6.4):
             parts.append(up(cen))
             rows.append(f"St_e 6.4: r/R < 0.5 against 0.5-0.9 {fmt_c(cen)} [{parts[-1]}]")
