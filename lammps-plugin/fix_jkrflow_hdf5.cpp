@@ -18,6 +18,9 @@
 #include "update.h"
 #include "version.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <numeric>
@@ -35,7 +38,7 @@ std::string snapshot_path(bigint step)
 }  // namespace
 
 FixJkrflowHDF5::FixJkrflowHDF5(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), agg(nullptr), stats_every(0), snapshot_every(0), xdmf(true), initialised(false),
+    Fix(lmp, narg, arg), agg(nullptr), stats_every(0), snapshot_every(0), xdmf(true), append(false), initialised(false),
     last_stats(-1), last_snapshot(-1)
 {
   if (narg < 4) error->all(FLERR, "fix jkrflow/hdf5: expected a file name: fix ID group jkrflow/hdf5 FILE.h5 keyword values ...");
@@ -67,8 +70,14 @@ FixJkrflowHDF5::FixJkrflowHDF5(LAMMPS *lmp, int narg, char **arg) :
       if (v != "yes" && v != "no") error->all(FLERR, "fix jkrflow/hdf5: xdmf must be yes or no, not '{}'", v);
       xdmf = v == "yes";
       iarg += 2;
+    } else if (key == "append") {
+      need(1);
+      const std::string v = arg[iarg + 1];
+      if (v != "yes" && v != "no") error->all(FLERR, "fix jkrflow/hdf5: append must be yes or no, not '{}'", v);
+      append = v == "yes";
+      iarg += 2;
     } else {
-      error->all(FLERR, "fix jkrflow/hdf5: unknown keyword '{}' (expected stats, snapshot, attribute or xdmf)", key);
+      error->all(FLERR, "fix jkrflow/hdf5: unknown keyword '{}' (expected stats, snapshot, attribute, xdmf or append)", key);
     }
   }
   if (stats_every == 0 && snapshot_every == 0)
@@ -76,7 +85,21 @@ FixJkrflowHDF5::FixJkrflowHDF5(LAMMPS *lmp, int narg, char **arg) :
   nevery = stats_every && snapshot_every ? std::gcd(stats_every, snapshot_every) : stats_every + snapshot_every;
   const std::size_t dot = filename.rfind('.');
   xdmfname = (dot == std::string::npos || filename.find('/', dot) != std::string::npos ? filename : filename.substr(0, dot)) + ".xdmf";
-  guarded("opening the file", [&] { file = std::make_unique<jkrflow::h5::File>(filename, world); });
+  // A run continued from a restart file (it starts past step 0) would truncate the file of the
+  // run it continues: refused, so that no records are lost.
+  if (!append && update->ntimestep > 0) {
+    int there = 0;
+    if (comm->me == 0) there = access(filename.c_str(), F_OK) == 0;
+    MPI_Bcast(&there, 1, MPI_INT, 0, world);
+    if (there)
+      error->all(FLERR, "fix jkrflow/hdf5: {} exists and this run starts at step {} (a continued run?): "
+                 "'append yes' continues its series, or name another file; the file is left as it is",
+                 filename, update->ntimestep);
+  }
+  guarded("opening the file", [&] {
+    file = std::make_unique<jkrflow::h5::File>(filename, world,
+                                               append ? jkrflow::h5::File::Mode::append : jkrflow::h5::File::Mode::create);
+  });
 }
 
 FixJkrflowHDF5::~FixJkrflowHDF5() = default;
@@ -161,10 +184,105 @@ void FixJkrflowHDF5::open_layout()
   f.flush();
 }
 
+// The series of an existing file continue at this run's first step: the records and snapshots
+// of that step and later (a killed run may have gone past its last restart file) are dropped,
+// the earlier ones kept. Everything is checked before anything is changed, so a file that does
+// not fit (another case's parameters, another layout) is left as it is.
+std::string FixJkrflowHDF5::continue_layout()
+{
+  auto &f = *file;
+  const bigint start = update->ntimestep;
+  for (const auto &a : attributes) {
+    if (!f.has_attribute("/parameters", a.first)) continue;
+    const bool number = utils::is_double(a.second);
+    std::string theirs;
+    bool same;
+    if (f.attribute_is_string("/parameters", a.first)) {
+      theirs = f.read_string_attribute("/parameters", a.first);
+      same = !number && theirs == a.second;
+    } else {
+      const double v = f.read_attribute("/parameters", a.first);
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%.17g", v);
+      theirs = buf;
+      same = number && std::stod(a.second) == v;
+    }
+    if (!same) return "its parameter " + a.first + " is " + theirs + ", this run's is " + a.second;
+  }
+  std::vector<std::pair<std::string, int>> series;   // path, width
+  if (agg) {
+    if (!f.exists("/stats")) return "it has no statistics (/stats) and this fix writes them (stats keyword)";
+    series.emplace_back("/stats/step", 0);
+    series.emplace_back("/stats/time", 0);
+    for (int k = 0; k < ComputeAgglomerate::N_SCALARS; k++)
+      series.emplace_back(std::string("/stats/") + ComputeAgglomerate::vector_name(k), 0);
+    series.emplace_back("/stats/size_histogram", agg->histogram_bins());
+    if (agg->has_radial() != f.exists("/stats/radial"))
+      return agg->has_radial() ? "it has no radial profiles and compute " + compute_id + " has radial sections"
+                               : "it has radial profiles and compute " + compute_id + " has no radial sections";
+    if (agg->has_radial())
+      for (int c = ComputeAgglomerate::C_PARTICLES; c < ComputeAgglomerate::N_COLS; c++)
+        series.emplace_back(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c),
+                            agg->radial_sections().nbins);
+  } else if (f.exists("/stats")) {
+    return "it has statistics (/stats) and this fix has no stats keyword";
+  }
+  std::uint64_t keep = 0;
+  if (agg) {
+    const std::vector<double> steps = f.read_series("/stats/step");
+    keep = std::find_if(steps.begin(), steps.end(), [&](double s) { return s >= double(start); }) - steps.begin();
+    for (const auto &s : series) {
+      if (!f.exists(s.first)) return "it has no " + s.first;
+      try {
+        keep = std::min(keep, f.open_series(s.first, s.second, s.first == "/stats/step"));
+      } catch (std::exception &e) {
+        return e.what();
+      }
+    }
+  }
+  // Checked: now the file is changed.
+  for (const auto &s : series) f.truncate(s.first, keep);
+  if (f.exists("/snapshots")) {
+    for (const std::string &name : f.children("/snapshots")) {
+      const std::string g = "/snapshots/" + name;
+      const bigint step = bigint(f.read_attribute(g, "step"));
+      if (step >= start)
+        f.remove(g);
+      else
+        snaps.push_back({step, f.read_attribute(g, "time"), bigint(f.extent(g + "/id"))});
+    }
+    std::sort(snaps.begin(), snaps.end(), [](const Snap &a, const Snap &b) { return a.step < b.step; });
+  } else if (snapshot_every) {
+    f.group("/snapshots");
+    f.attribute("/snapshots", "every", double(snapshot_every));
+  }
+  f.group("/parameters");
+  for (const auto &a : attributes) {
+    if (f.has_attribute("/parameters", a.first)) continue;
+    if (utils::is_double(a.second))
+      f.attribute("/parameters", a.first, std::stod(a.second));
+    else
+      f.attribute("/parameters", a.first, a.second);
+  }
+  f.flush();
+  if (xdmf && comm->me == 0 && !snaps.empty()) write_xdmf();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "fix jkrflow/hdf5: appending to {} from step {}: {} statistics records and {} snapshots "
+                   "before it kept\n", filename, start, keep, snaps.size());
+  return "";
+}
+
 void FixJkrflowHDF5::setup(int)
 {
   if (!initialised) {
-    guarded("writing the layout", [&] { open_layout(); });
+    if (file->existed()) {
+      std::string why;
+      guarded("reading the file to append to", [&] { why = continue_layout(); });
+      if (!why.empty())
+        error->all(FLERR, "fix jkrflow/hdf5: cannot append to {}: {}; the file is left as it is", filename, why);
+    } else {
+      guarded("writing the layout", [&] { open_layout(); });
+    }
     initialised = true;
   }
   end_of_step();

@@ -37,6 +37,7 @@ class FixJkrflowHDF5 : public Fix {
   class ComputeAgglomerate *agg;
   int stats_every, snapshot_every;
   bool xdmf;
+  bool append;   // continue an existing file's series (a run continued from a restart file)
   std::vector<std::pair<std::string, std::string>> attributes;   // name, value as given
   bool initialised;
   bigint last_stats, last_snapshot;
@@ -44,6 +45,7 @@ class FixJkrflowHDF5 : public Fix {
   std::vector<Snap> snaps;
 
   void open_layout();
+  std::string continue_layout();   // append to an existing file: "" or why it cannot be
   void write_stats();
   void write_snapshot();
   void write_xdmf() const;

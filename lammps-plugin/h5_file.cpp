@@ -2,7 +2,9 @@
 #include "h5_file.h"
 
 #include <hdf5.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <type_traits>
 
@@ -50,7 +52,7 @@ hid_t open_object(hid_t file, const std::string &object)
 
 }  // namespace
 
-File::File(const std::string &path, MPI_Comm c) : name(path), comm(c), rank(0), file(-1)
+File::File(const std::string &path, MPI_Comm c, Mode mode) : name(path), comm(c), rank(0), file(-1)
 {
   MPI_Comm_rank(comm, &rank);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);   // errors are reported by the exceptions below
@@ -58,8 +60,17 @@ File::File(const std::string &path, MPI_Comm c) : name(path), comm(c), rank(0), 
   H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
   H5Pset_all_coll_metadata_ops(fapl, true);
   H5Pset_coll_metadata_write(fapl, true);
-  file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  if (file < 0) fail(path, "cannot be created (check the folder exists and is writable)");
+  int there = 0;   // decided on rank 0, so that every rank opens the same way
+  if (mode == Mode::append && rank == 0) there = access(path.c_str(), F_OK) == 0;
+  MPI_Bcast(&there, 1, MPI_INT, 0, comm);
+  if (there) {
+    file = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    if (file < 0) fail(path, "exists but cannot be opened to append to it (not an HDF5 file, or not writable)");
+    was_there = true;
+  } else {
+    file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    if (file < 0) fail(path, "cannot be created (check the folder exists and is writable)");
+  }
 }
 
 File::~File()
@@ -158,6 +169,125 @@ void File::append(const std::string &path, const double *row)
   }
   if (status < 0) fail(name, "cannot write a row of " + path);
   nrows[path] = n + 1;
+}
+
+bool File::exists(const std::string &path) const
+{
+  return path == "/" || H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::uint64_t File::open_series(const std::string &path, int width, bool integer)
+{
+  Id d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), name, "no dataset " + path), H5Dclose);
+  Id space(H5Dget_space(d), H5Sclose);
+  const int nd = H5Sget_simple_extent_ndims(space);
+  const int want = width > 0 ? 2 : 1;
+  hsize_t dims[2] = {0, 0}, maxdims[2] = {0, 0};
+  if (nd == want) H5Sget_simple_extent_dims(space, dims, maxdims);
+  if (nd != want || maxdims[0] != H5S_UNLIMITED || (width > 0 && dims[1] != hsize_t(width))) {
+    const std::string found = nd == want && width > 0 ? "rows of " + std::to_string(dims[1]) + " values"
+                                                       : std::to_string(nd) + "-D";
+    fail(name, path + " is not a series of " +
+                   (width > 0 ? "rows of " + std::to_string(width) + " values" : std::string("single values")) +
+                   " (found " + found + ")");
+  }
+  nrows[path] = dims[0];
+  widths[path] = width;
+  integers[path] = integer;
+  return dims[0];
+}
+
+std::vector<double> File::read_series(const std::string &path) const
+{
+  Id d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), name, "no dataset " + path), H5Dclose);
+  Id space(H5Dget_space(d), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<double> v(n > 0 ? std::size_t(n) : 0);
+  if (!v.empty() && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail(name, "cannot read " + path);
+  return v;
+}
+
+void File::truncate(const std::string &path, std::uint64_t rows)
+{
+  Id d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), name, "no dataset " + path), H5Dclose);
+  hsize_t dims[2] = {rows, hsize_t(widths.at(path))};
+  if (H5Dset_extent(d, dims) < 0) fail(name, "cannot shorten " + path);
+  nrows[path] = rows;
+}
+
+void File::remove(const std::string &path)
+{
+  if (H5Ldelete(file, path.c_str(), H5P_DEFAULT) < 0) fail(name, "cannot remove " + path);
+}
+
+std::vector<std::string> File::children(const std::string &group) const
+{
+  Id g(check(H5Gopen2(file, group.c_str(), H5P_DEFAULT), name, "no group " + group), H5Gclose);
+  H5G_info_t info;
+  if (H5Gget_info(g, &info) < 0) fail(name, "cannot list " + group);
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; i++) {
+    const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) fail(name, "cannot list " + group);
+    std::string s(std::size_t(len) + 1, '\0');
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, &s[0], s.size(), H5P_DEFAULT);
+    s.resize(std::size_t(len));
+    names.push_back(s);
+  }
+  return names;
+}
+
+bool File::has_attribute(const std::string &object, const std::string &attr) const
+{
+  if (!exists(object)) return false;
+  Id obj(check(open_object(file, object), name, "no object " + object), H5Oclose);
+  return H5Aexists(obj, attr.c_str()) > 0;
+}
+
+bool File::attribute_is_string(const std::string &object, const std::string &attr) const
+{
+  Id a(check(H5Aopen_by_name(file, object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT), name,
+             "no attribute " + object + "@" + attr),
+       H5Aclose);
+  Id type(H5Aget_type(a), H5Tclose);
+  return H5Tget_class(type) == H5T_STRING;
+}
+
+double File::read_attribute(const std::string &object, const std::string &attr) const
+{
+  Id a(check(H5Aopen_by_name(file, object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT), name,
+             "no attribute " + object + "@" + attr),
+       H5Aclose);
+  Id space(H5Aget_space(a), H5Sclose);
+  std::vector<double> v(std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space)));
+  if (H5Aread(a, H5T_NATIVE_DOUBLE, v.data()) < 0) fail(name, "cannot read attribute " + object + "@" + attr);
+  return v[0];
+}
+
+std::string File::read_string_attribute(const std::string &object, const std::string &attr) const
+{
+  Id a(check(H5Aopen_by_name(file, object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT), name,
+             "no attribute " + object + "@" + attr),
+       H5Aclose);
+  Id type(H5Aget_type(a), H5Tclose);
+  if (H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) > 0)
+    fail(name, "attribute " + object + "@" + attr + " is not a fixed-length string");
+  std::string s(H5Tget_size(type), '\0');
+  if (H5Aread(a, type, &s[0]) < 0) fail(name, "cannot read attribute " + object + "@" + attr);
+  s.resize(s.find_last_not_of('\0') == std::string::npos ? 0 : s.find_last_not_of('\0') + 1);
+  return s;
+}
+
+std::uint64_t File::extent(const std::string &dataset) const
+{
+  Id d(check(H5Dopen2(file, dataset.c_str(), H5P_DEFAULT), name, "no dataset " + dataset), H5Dclose);
+  Id space(H5Dget_space(d), H5Sclose);
+  const int nd = H5Sget_simple_extent_ndims(space);
+  if (nd < 1) return 1;
+  std::vector<hsize_t> dims(nd);
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  return dims[0];
 }
 
 void File::write_blocks(const std::string &path, const double *data, std::uint64_t nlocal, int width,

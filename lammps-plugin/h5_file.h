@@ -16,9 +16,12 @@ namespace h5 {
 
 class File {
  public:
-  // Creates (truncates) path. The file keeps the default (1.8-compatible) format: a file whose
-  // writer was killed opens with the records flushed before the kill.
-  File(const std::string &path, MPI_Comm comm);
+  // create: creates (truncates) path. append: opens path for writing when it exists (a killed
+  // writer's file included), else creates it; existed() tells which. The file keeps the default
+  // (1.8-compatible) format: a file whose writer was killed opens with the records flushed
+  // before the kill.
+  enum class Mode { create, append };
+  File(const std::string &path, MPI_Comm comm, Mode mode = Mode::create);
   ~File();
   File(const File &) = delete;
   File &operator=(const File &) = delete;
@@ -35,6 +38,21 @@ class File {
   void append(const std::string &path, const double *row);
   std::uint64_t rows(const std::string &path) const { return nrows.at(path); }
 
+  // Reading back an existing file (append mode); every rank reads the same values.
+  bool existed() const { return was_there; }
+  bool exists(const std::string &path) const;
+  // An existing series made writable: returns its rows; throws if it is not a series of `width`.
+  std::uint64_t open_series(const std::string &path, int width, bool integer = false);
+  std::vector<double> read_series(const std::string &path) const;   // a 1-D series, every row
+  void truncate(const std::string &path, std::uint64_t rows);       // a series keeps its first rows
+  void remove(const std::string &path);                             // unlinks an object
+  std::vector<std::string> children(const std::string &group) const;
+  bool has_attribute(const std::string &object, const std::string &name) const;
+  bool attribute_is_string(const std::string &object, const std::string &name) const;
+  double read_attribute(const std::string &object, const std::string &name) const;   // a number
+  std::string read_string_attribute(const std::string &object, const std::string &name) const;
+  std::uint64_t extent(const std::string &dataset) const;            // its rows (first dimension)
+
   // A dataset of `total` rows of `width` values (width 0: 1-D) of which this rank writes
   // `nlocal` rows starting at row `offset` (offsets from an exclusive scan of nlocal).
   void write_blocks(const std::string &path, const double *data, std::uint64_t nlocal, int width,
@@ -49,6 +67,7 @@ class File {
   MPI_Comm comm;
   int rank;
   std::int64_t file;   // hid_t (kept out of this header so its users need not see hdf5.h)
+  bool was_there = false;
   std::map<std::string, std::uint64_t> nrows;
   std::map<std::string, int> widths;
   std::map<std::string, bool> integers;

@@ -204,3 +204,78 @@ run 0
 def test_bad_input_is_named(tmp_path, line, message):
     with pytest.raises(RuntimeError, match=message):
         lammps.run(BAD.replace("${line}", line), tmp_path)
+
+
+# --- a run continued from a restart file (append yes) -----------------------------------------
+
+RESUMED = """variable plugin index jkrflow.so
+variable Dpipe  index 2.0e-4
+variable d      index 1.0e-5
+variable gamma  index 0.5
+variable v0     index 0.1
+variable nsteps index 10000
+variable dt     index 1.0e-8
+variable every  index 500
+variable snap   index 5000
+plugin load ${plugin}
+read_restart restart.5000
+comm_modify vel yes
+variable    R equal ${Dpipe}/2
+""" + EXAMPLE[EXAMPLE.index("variable    skin"):].replace("attribute scene dry_pipe", "attribute scene dry_pipe append yes") \
+    .replace("run         ${nsteps}", "run         ${nsteps} upto")
+
+
+def first_part(d, nprocs=1):
+    """The example to step 7000 with a restart file at 5000: the file then holds records past
+    the restart, as a run killed after its last restart file does."""
+    text = EXAMPLE.replace("run         ${nsteps}", "restart     5000 restart.*\nrun         ${nsteps}")
+    lammps.run(text, d, dict(nsteps=7000, every=500, snap=5000), nprocs=nprocs)
+    assert (d / "restart.5000").exists()
+    return h5.load(d / "agglomeration.h5")
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_continued_run_appends_from_its_first_step(tmp_path, nprocs):
+    # The continued run's records replace the first run's from the restart step on (5000: both
+    # wrote it, the first also 5500-7000); the earlier ones stay as they were, and every kept
+    # or new record is the one its own run printed (thermo, %.17g).
+    first = first_part(tmp_path, nprocs)
+    before = thermo_rows(tmp_path / "log.lammps")
+    assert first.stats["step"].tolist() == list(range(0, 7001, 500))
+    out = lammps.run(RESUMED, tmp_path, dict(nsteps=10000), nprocs=nprocs)
+    assert "appending to agglomeration.h5 from step 5000: 10 statistics records and 1 snapshots" in out
+    after = thermo_rows(tmp_path / "log.lammps")
+    run = h5.load(tmp_path / "agglomeration.h5")
+    assert run.stats["step"].tolist() == list(range(0, 10001, 500))
+    assert after[0, 0] == 5000 and after[-1, 0] == 10000
+    expected = np.vstack([before[before[:, 0] < 5000], after])
+    for k, name in enumerate(h5.SCALARS):
+        assert run.stats[name].tolist() == expected[:, 1 + k].tolist(), name
+    # The restart holds the positions exactly: the record at 5000 is the first run's again.
+    i = list(first.stats["step"]).index(5000)
+    assert run.stats["fraction_in_agglomerates"][10] == first.stats["fraction_in_agglomerates"][i]
+    assert run.stats["n_contacts"][10] == first.stats["n_contacts"][i]
+    for name in h5.RADIAL:
+        assert np.array_equal(run.radial[name][:10], first.radial[name][:10]), name
+    assert run.snapshot_steps == [0, 5000, 10000]
+    for step in (0, 5000):   # the kept one, and the continued run's own at the restart step
+        assert np.array_equal(run.snapshot(step)["position"], first.snapshot(step)["position"])
+    grids = ET.parse(tmp_path / "agglomeration.xdmf").getroot().findall(".//Grid[@GridType='Uniform']")
+    assert [g.get("Name") for g in grids] == ["step 0", "step 5000", "step 10000"]
+
+
+@pytest.mark.parametrize("change,message", [
+    (("append yes", "append no"), "agglomeration.h5 exists and this run starts at step 5000"),
+    (("attribute scene dry_pipe", "attribute scene wet_pipe"), "its parameter scene is dry_pipe, this run's is wet_pipe"),
+    (("histogram 10", "histogram 12"), "is not a series of rows of 12 values \\(found rows of 10 values\\)"),
+    (("radial x 0.0 0.0 ${R} 10 ", ""), "it has radial profiles and compute agg has no radial sections"),
+])
+def test_continued_run_that_does_not_fit_leaves_the_file(tmp_path, change, message):
+    # A continued run without append, or one whose parameters or layout differ from the file's,
+    # is refused by name, and the file is left byte for byte as it was.
+    first_part(tmp_path)
+    data = (tmp_path / "agglomeration.h5").read_bytes()
+    assert change[0] in RESUMED
+    with pytest.raises(RuntimeError, match=message):
+        lammps.run(RESUMED.replace(*change), tmp_path, dict(nsteps=10000))
+    assert (tmp_path / "agglomeration.h5").read_bytes() == data
