@@ -38,7 +38,7 @@ std::string snapshot_path(bigint step)
 }  // namespace
 
 FixJkrflowHDF5::FixJkrflowHDF5(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), agg(nullptr), stats_every(0), snapshot_every(0), xdmf(true), append(false), initialised(false),
+    Fix(lmp, narg, arg), agg(nullptr), stats_every(0), snapshot_every(0), xdmf(true), append(false), time_offset(0.0), initialised(false),
     last_stats(-1), last_snapshot(-1)
 {
   if (narg < 4) error->all(FLERR, "fix jkrflow/hdf5: expected a file name: fix ID group jkrflow/hdf5 FILE.h5 keyword values ...");
@@ -96,10 +96,12 @@ FixJkrflowHDF5::FixJkrflowHDF5(LAMMPS *lmp, int narg, char **arg) :
                  "'append yes' continues its series, or name another file; the file is left as it is",
                  filename, update->ntimestep);
   }
-  guarded("opening the file", [&] {
-    file = std::make_unique<jkrflow::h5::File>(filename, world,
-                                               append ? jkrflow::h5::File::Mode::append : jkrflow::h5::File::Mode::create);
-  });
+  // An existing file to append to is opened at setup, when the run's first step is known;
+  // any other is created now, so that a bad path is an error at this command.
+  int there = 0;
+  if (append && comm->me == 0) there = access(filename.c_str(), F_OK) == 0;
+  MPI_Bcast(&there, 1, MPI_INT, 0, world);
+  if (!there) guarded("opening the file", [&] { file = std::make_unique<jkrflow::h5::File>(filename, world); });
 }
 
 FixJkrflowHDF5::~FixJkrflowHDF5() = default;
@@ -129,7 +131,7 @@ void FixJkrflowHDF5::init()
 
 double FixJkrflowHDF5::sim_time() const
 {
-  return update->atime + double(update->ntimestep - update->atimestep) * update->dt;
+  return update->atime + double(update->ntimestep - update->atimestep) * update->dt + time_offset;
 }
 
 void FixJkrflowHDF5::open_layout()
@@ -188,9 +190,8 @@ void FixJkrflowHDF5::open_layout()
 // of that step and later (a killed run may have gone past its last restart file) are dropped,
 // the earlier ones kept. Everything is checked before anything is changed, so a file that does
 // not fit (another case's parameters, another layout) is left as it is.
-std::string FixJkrflowHDF5::continue_layout()
+std::string FixJkrflowHDF5::continue_layout(jkrflow::h5::File &f, std::uint64_t &keep)
 {
-  auto &f = *file;
   const bigint start = update->ntimestep;
   for (const auto &a : attributes) {
     if (!f.has_attribute("/parameters", a.first)) continue;
@@ -227,7 +228,7 @@ std::string FixJkrflowHDF5::continue_layout()
   } else if (f.exists("/stats")) {
     return "it has statistics (/stats) and this fix has no stats keyword";
   }
-  std::uint64_t keep = 0;
+  keep = 0;
   if (agg) {
     const std::vector<double> steps = f.read_series("/stats/step");
     keep = std::find_if(steps.begin(), steps.end(), [&](double s) { return s >= double(start); }) - steps.begin();
@@ -239,6 +240,17 @@ std::string FixJkrflowHDF5::continue_layout()
         return e.what();
       }
     }
+  }
+  // The time goes on from the last kept record at its step size (LAMMPS before 2023 restarts the
+  // time at 0 with read_restart; where it restores it, the offset is round-off).
+  bigint last_step = -1;
+  double last_time = 0.0, dt_before = f.has_attribute("/", "timestep") ? f.read_attribute("/", "timestep") : update->dt;
+  if (keep > 0) {
+    const std::vector<double> steps = f.read_series("/stats/step"), times = f.read_series("/stats/time");
+    last_step = bigint(steps[keep - 1]);
+    last_time = times[keep - 1];
+    if (keep > 1 && steps[keep - 1] > steps[keep - 2])
+      dt_before = (times[keep - 1] - times[keep - 2]) / (steps[keep - 1] - steps[keep - 2]);
   }
   // Checked: now the file is changed.
   for (const auto &s : series) f.truncate(s.first, keep);
@@ -252,6 +264,10 @@ std::string FixJkrflowHDF5::continue_layout()
         snaps.push_back({step, f.read_attribute(g, "time"), bigint(f.extent(g + "/id"))});
     }
     std::sort(snaps.begin(), snaps.end(), [](const Snap &a, const Snap &b) { return a.step < b.step; });
+    if (!snaps.empty() && snaps.back().step > last_step) {
+      last_step = snaps.back().step;
+      last_time = snaps.back().time;
+    }
   } else if (snapshot_every) {
     f.group("/snapshots");
     f.attribute("/snapshots", "every", double(snapshot_every));
@@ -265,21 +281,68 @@ std::string FixJkrflowHDF5::continue_layout()
       f.attribute("/parameters", a.first, a.second);
   }
   f.flush();
+  if (last_step >= 0) {
+    time_offset = 0.0;
+    time_offset = last_time + double(start - last_step) * dt_before - sim_time();
+  }
+  return "";
+}
+
+// Appending: rank 0 alone checks and shortens the file (a one-rank file: HDF5's parallel
+// shrinking of datasets was seen to hang two ranks), then every rank opens it and its series.
+void FixJkrflowHDF5::open_to_append()
+{
+  std::string why;
+  std::uint64_t keep = 0;
+  if (comm->me == 0) {
+    try {
+      jkrflow::h5::File solo(filename, MPI_COMM_SELF, jkrflow::h5::File::Mode::append);
+      why = continue_layout(solo, keep);
+    } catch (std::exception &e) {
+      why = e.what();
+    }
+  }
+  int n = int(why.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  why.resize(n);
+  MPI_Bcast(&why[0], n, MPI_CHAR, 0, world);
+  if (!why.empty())
+    error->all(FLERR, "fix jkrflow/hdf5: cannot append to {}: {}; the file is left as it is", filename, why);
+  std::vector<double> packed{double(keep), time_offset, double(snaps.size())};
+  for (const Snap &s : snaps) packed.insert(packed.end(), {double(s.step), s.time, double(s.n)});
+  int m = int(packed.size());
+  MPI_Bcast(&m, 1, MPI_INT, 0, world);
+  packed.resize(m);
+  MPI_Bcast(packed.data(), m, MPI_DOUBLE, 0, world);
+  time_offset = packed[1];
+  snaps.clear();
+  for (int k = 0; k < int(packed[2]); k++)
+    snaps.push_back({bigint(packed[3 + 3 * k]), packed[4 + 3 * k], bigint(packed[5 + 3 * k])});
+  guarded("opening the file to append to", [&] {
+    file = std::make_unique<jkrflow::h5::File>(filename, world, jkrflow::h5::File::Mode::append);
+    if (agg) {
+      file->open_series("/stats/step", 0, true);
+      file->open_series("/stats/time", 0);
+      for (int k = 0; k < ComputeAgglomerate::N_SCALARS; k++)
+        file->open_series(std::string("/stats/") + ComputeAgglomerate::vector_name(k), 0);
+      file->open_series("/stats/size_histogram", agg->histogram_bins());
+      if (agg->has_radial())
+        for (int c = ComputeAgglomerate::C_PARTICLES; c < ComputeAgglomerate::N_COLS; c++)
+          file->open_series(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c), agg->radial_sections().nbins);
+    }
+  });
   if (xdmf && comm->me == 0 && !snaps.empty()) write_xdmf();
   if (comm->me == 0)
     utils::logmesg(lmp, "fix jkrflow/hdf5: appending to {} from step {}: {} statistics records and {} snapshots "
-                   "before it kept\n", filename, start, keep, snaps.size());
-  return "";
+                   "before it kept; time {:.10g} (LAMMPS's + {:.10g})\n", filename, update->ntimestep, keep, snaps.size(),
+                   sim_time(), time_offset);
 }
 
 void FixJkrflowHDF5::setup(int)
 {
   if (!initialised) {
-    if (file->existed()) {
-      std::string why;
-      guarded("reading the file to append to", [&] { why = continue_layout(); });
-      if (!why.empty())
-        error->all(FLERR, "fix jkrflow/hdf5: cannot append to {}: {}; the file is left as it is", filename, why);
+    if (!file) {
+      open_to_append();
     } else {
       guarded("writing the layout", [&] { open_layout(); });
     }

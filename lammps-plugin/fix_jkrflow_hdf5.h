@@ -7,6 +7,7 @@
 
 #include "fix.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -38,6 +39,7 @@ class FixJkrflowHDF5 : public Fix {
   int stats_every, snapshot_every;
   bool xdmf;
   bool append;   // continue an existing file's series (a run continued from a restart file)
+  double time_offset;   // added to LAMMPS's time when appending (see continue_layout)
   std::vector<std::pair<std::string, std::string>> attributes;   // name, value as given
   bool initialised;
   bigint last_stats, last_snapshot;
@@ -45,7 +47,8 @@ class FixJkrflowHDF5 : public Fix {
   std::vector<Snap> snaps;
 
   void open_layout();
-  std::string continue_layout();   // append to an existing file: "" or why it cannot be
+  void open_to_append();
+  std::string continue_layout(jkrflow::h5::File &f, std::uint64_t &keep);   // "" or why it cannot be
   void write_stats();
   void write_snapshot();
   void write_xdmf() const;

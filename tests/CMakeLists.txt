@@ -119,8 +119,9 @@ if(_solver)
   # lesdemfoam_coupling: fix cfd/couple on a periodic box; lesdemfoam_settings: the same at the pipe
   # case's settings (backward, latestTime, PISO, implicit); pipe_environment: lmp -in pipe.in from a
   # shell without OpenFOAM's environment; pipe_demo: the main job shortened; sweep: a two-run micro
-  # sweep, killed and resumed.
-  foreach(name lesdemfoam_coupling lesdemfoam_settings pipe_environment pipe_demo sweep)
+  # sweep, killed and resumed; pipe_resume: pipe.in continued from its restart file against the
+  # whole run.
+  foreach(name lesdemfoam_coupling lesdemfoam_settings pipe_environment pipe_demo sweep pipe_resume)
     add_test(NAME lammps.${name}
              COMMAND ${PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_${name}.py)
     set_tests_properties(lammps.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT "${_solver_env}")

@@ -21,7 +21,8 @@ SWEEP.json (examples/pipe/sweeps/ holds the reproduction's):
   "reference", "seeds": a run and its realisations (the reference and other seeds or flows):
               table.md then compares every run with the realisations' mean at the last time, against a
               95 % prediction interval of one more realisation, and with the reference in cost;
-  "findings": the paper's findings checked on the summaries, into OUT/findings.md (jkrflow.findings).
+  "findings": the paper's findings checked on the summaries, into OUT/findings.md (jkrflow.findings);
+  "restart_plus": t+ between each run's restart files (default 5; 0: none), below.
 
 "defaults" are for the runs without a row (a row sets every group); the scale's eps, phi, length
 and mesh replace a row's (a scaled case keeps the row's Re, St_e, lambda, Ad and e). Runs of the same flow (Re, mesh, L/D, CFD solvers, spin-up) share one
@@ -31,7 +32,10 @@ Each run goes in OUT/runs/NAME (the case, pipe.h5, the logs: bulky, not for comm
 leaves OUT/summaries/NAME.json: its settings, the statistics series of compute agglomerate
 (thinned to at most MAX_RECORDS records), the radial C_r/C at those records, and its wall and CPU
 time. A run whose summary exists is skipped: the summaries are small, commit them, and a sweep
-that was stopped (or killed) resumes with the unfinished runs, which start over. A summary whose
+that was stopped (or killed) resumes with the unfinished runs. A run writes restart files every
+"restart_plus" t+ (default 5; 0: none) and continues from its latest complete one (pipe.in's
+resume: pipe.h5's series go on from it), else starts over; its summary lists the segments and
+their commits, and its wall time is theirs together. A summary whose
 settings differ from its sweep entry stops the sweep naming the keys. From the summaries: OUT/headline.csv
 (per run and time: fraction in agglomerates, mean and largest size, fraction deposited),
 OUT/figures/SET/*.png (jkrflow.plot's figures, overlaid), OUT/table.md. --report writes those from the
@@ -66,6 +70,7 @@ GROUP_KEYS = {f.name for f in dataclasses.fields(pipe.case.Groups)}
 MESHES = dict(pipe.mesh.PRESETS, demo=pipe.demo.DEMO_MESH)
 HEADLINE = ("fraction_in_agglomerates", "mean_size", "max_size", "fraction_deposited")
 MAX_RECORDS = 401
+RESTART_PLUS = 5.0   # t+ between a run's restart files (sweep key "restart_plus"; 0: none)
 
 
 class SweepError(RuntimeError):
@@ -89,7 +94,7 @@ def set_members(members):
 def expand(sweep):
     """The runs of a sweep: a list of dicts, each with every scale, group and run key resolved."""
     unknown = set(sweep) - {"scale", "defaults", "runs", "grid", "times", "label", "figures", "title", "about",
-                            "reference", "seeds", "findings"}
+                            "reference", "seeds", "findings", "restart_plus"}
     if unknown:
         raise SweepError(f"unknown sweep keys: {sorted(unknown)}")
     scale = dict(SCALE_KEYS)
@@ -251,17 +256,59 @@ def spinup(out, s, log):
     return folder
 
 
-def prepare(out, s, log):
-    """The run's case folder: its own pipe.in and particles, the spin-up's mesh and latest fields."""
+def _write_json(path, data):
+    tmp = path.with_name(f".{path.name}")
+    tmp.write_text(json.dumps(data, indent=None, separators=(",", ":")) + "\n")
+    tmp.replace(path)   # whole or absent
+
+
+@dataclasses.dataclass
+class Start:
+    """Where a run starts: a fresh start (restart None) or the restart file it continues from, its
+    step, and the run's progress record (resume.json: its settings and one entry per segment, a
+    start of LAMMPS, with the last step it printed and its wall time)."""
+    restart: object
+    step: int
+    state: dict
+
+
+def resume_point(run, s):
+    """The Start of an unfinished run that can continue, or None: the latest restart file at or
+    before the last step its progress record saw, the record made with the run's settings. LAMMPS
+    prints a step's thermo line after that step's restart file is written, and fix cfd/couple has
+    the fluid's fields written with it, so both are complete."""
+    try:
+        state = json.loads((run / "resume.json").read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+    if json.dumps(state.get("settings")) != json.dumps(settings_of(s)) or not (run / "params.json").exists():
+        return None
+    seen = max((g.get("last_step", -1) for g in state.get("segments", [])), default=-1)
+    steps = sorted((int(m.group(1)) for m in (re.fullmatch(r"restart\.(\d+)", f.name) for f in run.glob("restart.*"))
+                    if m), reverse=True)
+    for step in steps:
+        if 0 < step <= seen:
+            return Start(run / f"restart.{step}", step, state)
+    return None
+
+
+def prepare(out, s, log, restart_plus=RESTART_PLUS):
+    """The run's case folder and where it starts: an unfinished run with a restart file continues
+    from its latest one (resume_point); any other starts over in a new folder (its own pipe.in and
+    particles, the spin-up's mesh and latest fields). Returns (folder, physical values, Start)."""
     base = spinup(out, s, log)
     run = out / "runs" / s["name"]
+    start = resume_point(run, s) if run.exists() else None
+    if start:
+        p = json.loads((run / "params.json").read_text())["physical"]
+        return run, p, start
     if run.exists():
-        shutil.rmtree(run)   # an unfinished run starts over
+        shutil.rmtree(run)   # an unfinished run without a restart file starts over
     p, _ = pipe.case.write_case(run, pipe.case.Groups(**s["groups"]), mesh_of(s), ncfd=s["cfd"], tplus=s["tplus"],
                                 seed=int(s["seed"]), lift=bool(s["lift"]), title=f"sweep run {s['name']}",
                                 spinup_plus=s["spinup"], solvers=s["solvers"], cfd_per_tplus=s["cfd_per_tplus"],
                                 dem_per_cfd=s["dem_per_cfd"], coupling=s["coupling"], damping=s["damping"],
-                                volume_fraction=s["volume_fraction"])
+                                volume_fraction=s["volume_fraction"], restart_plus=restart_plus)
     cfd, src = run / "cfd", base / "cfd"
     shutil.rmtree(cfd / "constant" / "polyMesh", ignore_errors=True)
     shutil.copytree(src / "constant" / "polyMesh", cfd / "constant" / "polyMesh")
@@ -269,7 +316,7 @@ def prepare(out, s, log):
     shutil.rmtree(cfd / "0", ignore_errors=True)
     shutil.copytree(latest, cfd / latest.name)
     _decompose(cfd, s["cfd"], latest=True)
-    return run, p
+    return run, p, Start(None, 0, {"settings": settings_of(s), "segments": []})
 
 
 INTERRUPTING = (signal.SIGKILL, signal.SIGTERM, signal.SIGINT, signal.SIGHUP)   # an operator or the OOM killer
@@ -292,11 +339,24 @@ def interrupted(code, text):
     return bool(re.search(rf"(exited on signal|killed by signal) ({names})\b", text))
 
 
-def run_coupled(run, s, p, log, progress):
-    """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']); returns its wall time (s)."""
-    cmd = lammps.command("pipe.in", {"plugin": lammps.plugin_path(), "solver": foam.solver_executable()},
-                         nprocs=int(s["dem"]))
-    t0 = time.time()
+def run_coupled(run, s, p, log, progress, start):
+    """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']), from its Start;
+    returns this segment's wall time (s). The progress record (run/resume.json) is written at each
+    restart step and every 10 s; the logs of earlier segments are kept as log.lammps.K, log.run.K."""
+    variables = {"plugin": lammps.plugin_path(), "solver": foam.solver_executable()}
+    segments = start.state["segments"]
+    if start.restart is not None:
+        variables["resume"] = start.step
+        for name in ("log.lammps", "log.run"):
+            if (run / name).exists():
+                (run / name).replace(run / f"{name}.{len(segments) - 1}")
+    cmd = lammps.command("pipe.in", variables, nprocs=int(s["dem"]))
+    every = int(json.loads((run / "params.json").read_text()).get("restart_every", 0))
+    seg = {"from_step": start.step, "last_step": start.step, "wall_s": 0.0, "commit": code_version()["commit"],
+           "started": datetime.datetime.now().isoformat(timespec="seconds")}
+    segments.append(seg)
+    _write_json(run / "resume.json", start.state)
+    t0 = written = time.time()
     with open(run / "log.run", "w") as f:
         proc = subprocess.Popen(cmd, cwd=run, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                 preexec_fn=_die_with_parent)
@@ -305,12 +365,18 @@ def run_coupled(run, s, p, log, progress):
             f.write(line)
             w = line.split()
             if len(w) == 7 and w[0].isdigit():   # thermo: step t+ agglomerates fraction size deposited left
-                tp = float(w[1])
+                step, tp, now = int(w[0]), float(w[1]), time.time()
+                seg["last_step"], seg["wall_s"] = step, now - t0
+                if (every and step % every == 0) or now - written > 10:
+                    _write_json(run / "resume.json", start.state)
+                    written = now
                 if tp - shown >= 0.1 * max(1.0, s["tplus"] / 10) - 1e-9 or tp >= s["tplus"] - 1e-9:
                     shown = tp
-                    progress(tp, time.time() - t0, float(w[3]), float(w[4]))
+                    progress(tp, now - t0, float(w[3]), float(w[4]))
         code = proc.wait()
     wall = time.time() - t0
+    seg["wall_s"] = wall
+    _write_json(run / "resume.json", start.state)
     text = (run / "log.run").read_text() if code != 0 else ""
     if code != 0 and interrupted(code, text):   # the sweep was interrupted, the run did not fail
         raise SweepError(f"run {s['name']}: the coupled run was interrupted (exit {code}); rerun the sweep to resume it")
@@ -362,7 +428,13 @@ def code_version():
     return {"commit": commit, "plugin": lammps.plugin_path(), "lmp": lammps.lmp_executable()}
 
 
-def summarise(run, s, p, wall, times):
+def summarise(run, s, p, wall, times, segments=None):
+    """The run's summary. segments: its progress record's (a run continued from restart files has
+    several): the wall time is theirs together, work lost after the last restart file included;
+    the cost model takes the last segment's (cost_wall_s over cost_tplus)."""
+    segments = segments or [{"from_step": 0, "wall_s": wall, "commit": code_version()["commit"]}]
+    to_tplus = lambda step: step * p["dt_dem"] * p["U"] / p["D"]
+    wall = sum(g["wall_s"] for g in segments)
     r = h5.load(run / "pipe.h5")
     tp = r.t_plus()
     keep = [int(np.argmin(np.abs(tp - t))) for t in times if t <= tp[-1] * (1 + 1e-9)]
@@ -380,6 +452,9 @@ def summarise(run, s, p, wall, times):
             "spinup": {"key": flow_key(s), "wall_s": spin_wall, "cpu_s": spin_wall * min(spin_ranks, os.cpu_count() or 1)},
             "headline": headline(stats, times), "wall_s": wall, "cpu_s": core_seconds(s, wall),
             "wall_s_per_tplus": wall / s["tplus"], "cfd_wait_s": coupling_wait(run),
+            "cost_wall_s": segments[-1]["wall_s"], "cost_tplus": s["tplus"] - to_tplus(segments[-1]["from_step"]),
+            "segments": [{"from_tplus": to_tplus(g["from_step"]), "to_tplus": to_tplus(g.get("last_step", 0)) if i < len(segments) - 1
+                          else s["tplus"], "wall_s": g["wall_s"], "commit": g["commit"]} for i, g in enumerate(segments)],
             "code": code_version(), "finished": datetime.datetime.now().isoformat(timespec="seconds")}
 
 
@@ -554,9 +629,10 @@ def cost_model(summaries):
         if "failed" in sm or sm.get("cfd_wait_s") is None:
             continue
         st = sm["settings"]
-        steps = sm["settings"]["tplus"] * st["cfd_per_tplus"]
+        steps = sm.get("cost_tplus", st["tplus"]) * st["cfd_per_tplus"]   # the last segment's (a continued run)
+        wall = sm.get("cost_wall_s", sm["wall_s"])
         cfd.append(sm["cfd_wait_s"] / (sm["cells"] * steps))
-        dem.append(max(sm["wall_s"] - sm["cfd_wait_s"], 0.0) / (sm["n_p"] * steps * st["dem_per_cfd"]))
+        dem.append(max(wall - sm["cfd_wait_s"], 0.0) / (sm["n_p"] * steps * st["dem_per_cfd"]))
     return (float(np.median(cfd)), float(np.median(dem))) if cfd else None
 
 
@@ -640,14 +716,16 @@ def main(argv=None):
                 rest = pending[pending.index(s_now) + 1:]
                 return None if model is None else sum(predict(model, r, out) for r in rest)
 
-            run, p = prepare(out, s, log)
-            log(f"{p['n_p']} particles, {mesh_of(s).cells} cells, t+ = {s['tplus']:g} on {s['dem']} DEM + {s['cfd']} CFD ranks")
+            run, p, begin = prepare(out, s, log, float(sweep.get("restart_plus", RESTART_PLUS)))
+            tp0 = begin.step * p["dt_dem"] * p["U"] / p["D"]
+            log(f"{p['n_p']} particles, {mesh_of(s).cells} cells, t+ = {s['tplus']:g} on {s['dem']} DEM + {s['cfd']} CFD ranks"
+                + (f", continued from {begin.restart.name} (t+ = {tp0:.4g})" if begin.restart else ""))
 
-            def progress(tp, elapsed, frac, size, s=s, log=log):
-                if tp <= 0:
+            def progress(tp, elapsed, frac, size, s=s, log=log, tp0=tp0):
+                if tp <= tp0:
                     log(f"t+ = {tp:7.3f}/{s['tplus']:g}")
                     return
-                mine = elapsed * (s["tplus"] - tp) / tp
+                mine = elapsed * (s["tplus"] - tp) / (tp - tp0)
                 rest = left_after(s)
                 if rest is None:   # before any run has finished: at this run's pace
                     rest = sum(elapsed / tp * r["tplus"] for r in pending[pending.index(s) + 1:])
@@ -655,15 +733,14 @@ def main(argv=None):
                     f"run left {mine / 60:5.1f} min  sweep left {(mine + rest) / 3600:5.2f} h")
 
             try:
-                wall = run_coupled(run, s, p, log, progress)
-                sm = summarise(run, s, p, wall, times)
+                wall = run_coupled(run, s, p, log, progress, begin)
+                sm = summarise(run, s, p, wall, times, begin.state["segments"])
             except RunFailed as err:
                 sm = {"name": s["name"], "settings": settings_of(s), "failed": str(err),
                       "code": code_version(), "finished": datetime.datetime.now().isoformat(timespec="seconds")}
                 log(f"{err}: recorded in its summary (delete it to retry), the sweep goes on")
-            tmp = out / "summaries" / f".{s['name']}.json"
-            tmp.write_text(json.dumps(sm, indent=None, separators=(",", ":")) + "\n")
-            tmp.replace(out / "summaries" / f"{s['name']}.json")   # a summary is whole or absent
+            _write_json(out / "summaries" / f"{s['name']}.json", sm)
+            (run / "resume.json").unlink(missing_ok=True)   # finished: deleting the summary reruns it from the start
             done[s["name"]] = sm
             model = cost_model(done.values())
             if "failed" not in sm:

@@ -247,6 +247,9 @@ def test_continued_run_appends_from_its_first_step(tmp_path, nprocs):
     after = thermo_rows(tmp_path / "log.lammps")
     run = h5.load(tmp_path / "agglomeration.h5")
     assert run.stats["step"].tolist() == list(range(0, 10001, 500))
+    # The time goes on (this LAMMPS restarts it at 0 with read_restart): step x dt throughout.
+    assert run.stats["time"] == pytest.approx(run.stats["step"] * 1e-8, rel=1e-12, abs=1e-20)
+    assert [run.snapshot(s)["id"].size for s in run.snapshot_steps] == [1360] * 3
     assert after[0, 0] == 5000 and after[-1, 0] == 10000
     expected = np.vstack([before[before[:, 0] < 5000], after])
     for k, name in enumerate(h5.SCALARS):

@@ -12,7 +12,7 @@ import sys
 
 import pytest
 
-from jkrflow import pipe, sweep
+from jkrflow import h5, pipe, sweep
 
 LESDEMFOAM = os.environ.get("JKRFLOW_LESDEMFOAM", "")
 needs_solver = pytest.mark.skipif(not os.access(LESDEMFOAM, os.X_OK), reason="lesDemFoam not built")
@@ -33,26 +33,38 @@ def start(spec, out):
 def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
     out = tmp_path / "out"
     first = out / "summaries" / "Ad=0.json"
+    spec = dict(MICRO, restart_plus=0.05)   # restart files every 8 CFD steps of the 32
     # Killed (the whole process group: LAMMPS and the solver too) once the first run's summary
-    # is written and the second run is under way.
-    proc = start(MICRO, out)
+    # is written and the second run is half way, past its restart file at t+ = 0.1.
+    proc = start(spec, out)
     lines = []
     for line in proc.stdout:
         lines.append(line)
-        if "run 2/2 Ad=0.05" in line and "t+ =" in line:
+        if "run 2/2 Ad=0.05" in line and "t+ =   0.100" in line:
             os.killpg(proc.pid, signal.SIGKILL)
             break
     proc.wait()
     text = "".join(lines)
     assert first.exists() and not (out / "summaries" / "Ad=0.05.json").exists(), text
     assert text.count("spin-up Re10000_48x8x16") == 2          # started and done, once for both runs
+    assert not (out / "runs" / "Ad=0" / "resume.json").exists()   # finished: a deleted summary reruns it whole
     mtime = first.stat().st_mtime_ns
-    # Resumed: the first run is not run again, the second starts over and finishes.
-    proc = start(MICRO, out)
+    # Resumed: the first run is not run again, the second continues from its restart file at
+    # t+ = 0.1 and finishes; pipe.h5 holds each record once.
+    proc = start(spec, out)
     text = proc.communicate(timeout=900)[0]
     assert proc.returncode == 0, text
     assert "2 runs, 1 already done, 1 to run" in text and "Ad=0:" not in text and "spin-up" not in text
+    assert "continued from restart.8000 (t+ = 0.1)" in text, text   # 8000 DEM steps per 0.1 t+
     assert first.stat().st_mtime_ns == mtime
+    steps = h5.load(out / "runs" / "Ad=0.05" / "pipe.h5").stats["step"].tolist()
+    assert steps == [0, 8000, 16000]
+    sm = json.loads((out / "summaries" / "Ad=0.05.json").read_text())
+    segs = sm["segments"]
+    assert [s["from_tplus"] for s in segs] == [0.0, pytest.approx(0.1, rel=1e-9)] and segs[1]["to_tplus"] == 0.2
+    assert sm["wall_s"] == pytest.approx(segs[0]["wall_s"] + segs[1]["wall_s"], rel=1e-9)
+    assert sm["cost_tplus"] == pytest.approx(0.1, rel=1e-9) and sm["cost_wall_s"] == segs[1]["wall_s"]
+    assert (out / "runs" / "Ad=0.05" / "log.lammps.0").exists() and not (out / "runs" / "Ad=0.05" / "resume.json").exists()
     rows = list(csv.DictReader(open(out / "headline.csv")))
     assert [(r["run"], float(r["t_plus"])) for r in rows] == [("Ad=0", pytest.approx(0.1, abs=0.01)),
                                                              ("Ad=0", pytest.approx(0.2, abs=0.01)),
@@ -131,9 +143,9 @@ def test_a_run_that_fails_is_recorded_and_the_sweep_goes_on(tmp_path, monkeypatc
     real, prepare, current = sweep.lammps.plugin_path, sweep.prepare, [None]
     monkeypatch.setattr(sweep.lammps, "plugin_path", lambda: "/nonexistent/jkrflow.so" if current[0] == "bad" else real())
 
-    def tracking(out, s, log):   # the run being prepared is the one that runs next
+    def tracking(out, s, log, *args):   # the run being prepared is the one that runs next
         current[0] = s["name"]
-        return prepare(out, s, log)
+        return prepare(out, s, log, *args)
     monkeypatch.setattr(sweep, "prepare", tracking)
     out = tmp_path / "out"
     assert sweep.main([str(tmp_path / "sweep.json"), "-o", str(out)]) == 0
