@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <numeric>
 
@@ -188,13 +189,20 @@ void FixJkrflowHDF5::open_layout()
 
 // The series of an existing file continue at this run's first step: the records and snapshots
 // of that step and later (a killed run may have gone past its last restart file) are dropped,
-// the earlier ones kept. Everything is checked before anything is changed, so a file that does
-// not fit (another case's parameters, another layout) is left as it is.
-std::string FixJkrflowHDF5::continue_layout(jkrflow::h5::File &f, std::uint64_t &keep)
+// the earlier ones kept. Everything is read and checked before anything is changed, so a file
+// that does not fit (another case's parameters, another layout) is left as it is; `changing` is
+// set once the file is being changed.
+std::string FixJkrflowHDF5::continue_layout(jkrflow::h5::File &f, std::uint64_t &keep, bool &changing)
 {
   const bigint start = update->ntimestep;
+  changing = false;
+  auto number_text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.17g", v);
+    return std::string(buf);
+  };
   for (const auto &a : attributes) {
-    if (!f.has_attribute("/parameters", a.first)) continue;
+    if (!f.has_attribute("/parameters", a.first)) continue;   // a new one is added
     const bool number = utils::is_double(a.second);
     std::string theirs;
     bool same;
@@ -203,16 +211,22 @@ std::string FixJkrflowHDF5::continue_layout(jkrflow::h5::File &f, std::uint64_t 
       same = !number && theirs == a.second;
     } else {
       const double v = f.read_attribute("/parameters", a.first);
-      char buf[32];
-      std::snprintf(buf, sizeof(buf), "%.17g", v);
-      theirs = buf;
+      theirs = number_text(v);
       same = number && std::stod(a.second) == v;
     }
     if (!same) return "its parameter " + a.first + " is " + theirs + ", this run's is " + a.second;
   }
+  // A number the file holds that this fix would have written otherwise
+  auto differs = [&](const std::string &object, const std::string &name, double mine, const std::string &what) {
+    if (!f.has_attribute(object, name) || f.attribute_is_string(object, name)) return std::string();
+    const double v = f.read_attribute(object, name);
+    return v == mine ? std::string() : "its " + what + " is " + number_text(v) + ", this run's is " + number_text(mine);
+  };
   std::vector<std::pair<std::string, int>> series;   // path, width
   if (agg) {
     if (!f.exists("/stats")) return "it has no statistics (/stats) and this fix writes them (stats keyword)";
+    std::string why = differs("/stats", "every", stats_every, "statistics interval");
+    if (!why.empty()) return why;
     series.emplace_back("/stats/step", 0);
     series.emplace_back("/stats/time", 0);
     for (int k = 0; k < ComputeAgglomerate::N_SCALARS; k++)
@@ -221,16 +235,32 @@ std::string FixJkrflowHDF5::continue_layout(jkrflow::h5::File &f, std::uint64_t 
     if (agg->has_radial() != f.exists("/stats/radial"))
       return agg->has_radial() ? "it has no radial profiles and compute " + compute_id + " has radial sections"
                                : "it has radial profiles and compute " + compute_id + " has no radial sections";
-    if (agg->has_radial())
+    if (agg->has_radial()) {
+      const auto &r = agg->radial_sections();
+      for (const auto &c : {std::make_pair("R", r.R), std::make_pair("c1", r.c1), std::make_pair("c2", r.c2)}) {
+        why = differs("/stats/radial", c.first, c.second, std::string("radial sections' ") + c.first);
+        if (!why.empty()) return why;
+      }
+      const std::string norm = agg->normalised_by_volume() ? "volume" : "sections";
+      if (f.has_attribute("/stats/radial", "norm") && f.attribute_is_string("/stats/radial", "norm") &&
+          f.read_string_attribute("/stats/radial", "norm") != norm)
+        return "its radial profiles are normalised by " + f.read_string_attribute("/stats/radial", "norm") +
+               ", this run's by " + norm;
       for (int c = ComputeAgglomerate::C_PARTICLES; c < ComputeAgglomerate::N_COLS; c++)
-        series.emplace_back(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c),
-                            agg->radial_sections().nbins);
+        series.emplace_back(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c), r.nbins);
+    }
   } else if (f.exists("/stats")) {
     return "it has statistics (/stats) and this fix has no stats keyword";
   }
+  if (snapshot_every && f.exists("/snapshots")) {
+    const std::string why = differs("/snapshots", "every", snapshot_every, "snapshot interval");
+    if (!why.empty()) return why;
+  }
   keep = 0;
+  std::vector<double> steps, times;
   if (agg) {
-    const std::vector<double> steps = f.read_series("/stats/step");
+    steps = f.read_series("/stats/step");
+    times = f.read_series("/stats/time");
     keep = std::find_if(steps.begin(), steps.end(), [&](double s) { return s >= double(start); }) - steps.begin();
     for (const auto &s : series) {
       if (!f.exists(s.first)) return "it has no " + s.first;
@@ -240,35 +270,43 @@ std::string FixJkrflowHDF5::continue_layout(jkrflow::h5::File &f, std::uint64_t 
         return e.what();
       }
     }
+    keep = std::min<std::uint64_t>(keep, times.size());
+  }
+  // The snapshots: the step from the group's name (a group a kill left without its attributes
+  // or datasets is dropped as unfinished).
+  std::vector<std::string> drop;
+  if (f.exists("/snapshots")) {
+    for (const std::string &name : f.children("/snapshots")) {
+      const std::string g = "/snapshots/" + name;
+      char *end = nullptr;
+      const long long step = std::strtoll(name.c_str(), &end, 10);
+      const bool whole = end && *end == '\0' && f.has_attribute(g, "time") && f.exists(g + "/id");
+      if (!whole || step >= start)
+        drop.push_back(g);
+      else
+        snaps.push_back({bigint(step), f.read_attribute(g, "time"), bigint(f.extent(g + "/id"))});
+    }
+    std::sort(snaps.begin(), snaps.end(), [](const Snap &a, const Snap &b) { return a.step < b.step; });
   }
   // The time goes on from the last kept record at its step size (LAMMPS before 2023 restarts the
   // time at 0 with read_restart; where it restores it, the offset is round-off).
   bigint last_step = -1;
   double last_time = 0.0, dt_before = f.has_attribute("/", "timestep") ? f.read_attribute("/", "timestep") : update->dt;
   if (keep > 0) {
-    const std::vector<double> steps = f.read_series("/stats/step"), times = f.read_series("/stats/time");
     last_step = bigint(steps[keep - 1]);
     last_time = times[keep - 1];
     if (keep > 1 && steps[keep - 1] > steps[keep - 2])
       dt_before = (times[keep - 1] - times[keep - 2]) / (steps[keep - 1] - steps[keep - 2]);
   }
+  if (!snaps.empty() && snaps.back().step > last_step) {
+    last_step = snaps.back().step;
+    last_time = snaps.back().time;
+  }
   // Checked: now the file is changed.
+  changing = true;
   for (const auto &s : series) f.truncate(s.first, keep);
-  if (f.exists("/snapshots")) {
-    for (const std::string &name : f.children("/snapshots")) {
-      const std::string g = "/snapshots/" + name;
-      const bigint step = bigint(f.read_attribute(g, "step"));
-      if (step >= start)
-        f.remove(g);
-      else
-        snaps.push_back({step, f.read_attribute(g, "time"), bigint(f.extent(g + "/id"))});
-    }
-    std::sort(snaps.begin(), snaps.end(), [](const Snap &a, const Snap &b) { return a.step < b.step; });
-    if (!snaps.empty() && snaps.back().step > last_step) {
-      last_step = snaps.back().step;
-      last_time = snaps.back().time;
-    }
-  } else if (snapshot_every) {
+  for (const std::string &g : drop) f.remove(g);
+  if (snapshot_every && !f.exists("/snapshots")) {
     f.group("/snapshots");
     f.attribute("/snapshots", "every", double(snapshot_every));
   }
@@ -295,11 +333,17 @@ void FixJkrflowHDF5::open_to_append()
   std::string why;
   std::uint64_t keep = 0;
   if (comm->me == 0) {
+    bool changing = false;
     try {
       jkrflow::h5::File solo(filename, MPI_COMM_SELF, jkrflow::h5::File::Mode::append);
-      why = continue_layout(solo, keep);
+      if (update->ntimestep == 0 && solo.exists("/stats/step") && solo.extent("/stats/step") > 0)
+        why = "this run starts at step 0 and would drop every record of it: remove the file, or leave "
+              "'append yes' out to write a new one";
+      else
+        why = continue_layout(solo, keep, changing);
+      if (!why.empty()) why += "; the file is left as it is";
     } catch (std::exception &e) {
-      why = e.what();
+      why = std::string(e.what()) + (changing ? "; the file may have been changed" : "; the file is left as it is");
     }
   }
   int n = int(why.size());
@@ -307,7 +351,7 @@ void FixJkrflowHDF5::open_to_append()
   why.resize(n);
   MPI_Bcast(&why[0], n, MPI_CHAR, 0, world);
   if (!why.empty())
-    error->all(FLERR, "fix jkrflow/hdf5: cannot append to {}: {}; the file is left as it is", filename, why);
+    error->all(FLERR, "fix jkrflow/hdf5: cannot append to {}: {}", filename, why);
   std::vector<double> packed{double(keep), time_offset, double(snaps.size())};
   for (const Snap &s : snaps) packed.insert(packed.end(), {double(s.step), s.time, double(s.n)});
   int m = int(packed.size());
@@ -331,7 +375,7 @@ void FixJkrflowHDF5::open_to_append()
           file->open_series(std::string("/stats/radial/") + ComputeAgglomerate::array_name(c), agg->radial_sections().nbins);
     }
   });
-  if (xdmf && comm->me == 0 && !snaps.empty()) write_xdmf();
+  if (xdmf && comm->me == 0) write_xdmf();   // the snapshots kept (none: an empty collection)
   if (comm->me == 0)
     utils::logmesg(lmp, "fix jkrflow/hdf5: appending to {} from step {}: {} statistics records and {} snapshots "
                    "before it kept; time {:.10g} (LAMMPS's + {:.10g})\n", filename, update->ntimestep, keep, snaps.size(),

@@ -48,7 +48,7 @@ class FixJkrflowHDF5 : public Fix {
 
   void open_layout();
   void open_to_append();
-  std::string continue_layout(jkrflow::h5::File &f, std::uint64_t &keep);   // "" or why it cannot be
+  std::string continue_layout(jkrflow::h5::File &f, std::uint64_t &keep, bool &changing);   // "" or why not
   void write_stats();
   void write_snapshot();
   void write_xdmf() const;

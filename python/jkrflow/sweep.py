@@ -270,6 +270,13 @@ class Start:
     restart: object
     step: int
     state: dict
+    finished: bool = False   # its last segment reached the end (the sweep stopped before its summary)
+
+
+def total_steps(s, p):
+    """The DEM steps of a run's whole length (pipe.in's nsteps)."""
+    every = p["steps_per_exchange"]
+    return round(s["tplus"] * p["D"] / (p["U"] * p["dt_dem"]) / every) * every
 
 
 def resume_point(run, s):
@@ -284,6 +291,9 @@ def resume_point(run, s):
     if json.dumps(state.get("settings")) != json.dumps(settings_of(s)) or not (run / "params.json").exists():
         return None
     seen = max((g.get("last_step", -1) for g in state.get("segments", [])), default=-1)
+    p = json.loads((run / "params.json").read_text())["physical"]
+    if seen >= total_steps(s, p) and (run / "pipe.h5").exists():
+        return Start(None, seen, state, finished=True)
     steps = sorted((int(m.group(1)) for m in (re.fullmatch(r"restart\.(\d+)", f.name) for f in run.glob("restart.*"))
                     if m), reverse=True)
     for step in steps:
@@ -339,6 +349,20 @@ def interrupted(code, text):
     return bool(re.search(rf"(exited on signal|killed by signal) ({names})\b", text))
 
 
+def thermo_line(w, p):
+    """Whether the words of an output line are pipe.in's thermo line (step, t+, agglomerates,
+    fraction, size, deposited, time left): its step a whole number of exchanges and its t+ that
+    step's. The last step it shows bounds the restart files a resumed run may use."""
+    if len(w) != 7 or not w[0].isdigit():
+        return False
+    try:
+        tp = float(w[1])
+    except ValueError:
+        return False
+    step = int(w[0])
+    return step % p["steps_per_exchange"] == 0 and abs(tp - step * p["dt_dem"] * p["U"] / p["D"]) <= 1e-6 * max(1.0, tp)
+
+
 def run_coupled(run, s, p, log, progress, start):
     """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']), from its Start;
     returns this segment's wall time (s). The progress record (run/resume.json) is written at each
@@ -364,7 +388,7 @@ def run_coupled(run, s, p, log, progress, start):
         for line in proc.stdout:
             f.write(line)
             w = line.split()
-            if len(w) == 7 and w[0].isdigit():   # thermo: step t+ agglomerates fraction size deposited left
+            if thermo_line(w, p):   # thermo: step t+ agglomerates fraction size deposited left
                 step, tp, now = int(w[0]), float(w[1]), time.time()
                 seg["last_step"], seg["wall_s"] = step, now - t0
                 if (every and step % every == 0) or now - written > 10:
@@ -430,8 +454,10 @@ def code_version():
 
 def summarise(run, s, p, wall, times, segments=None):
     """The run's summary. segments: its progress record's (a run continued from restart files has
-    several): the wall time is theirs together, work lost after the last restart file included;
-    the cost model takes the last segment's (cost_wall_s over cost_tplus)."""
+    several): the wall time is theirs together, work lost after the last restart file included
+    (so wall_s_per_tplus and the table's cost ratios count that work too); cfd_wait_s is the last
+    segment's (only a LAMMPS that ends prints it), and the cost model takes that segment's wall
+    time over its t+ (cost_wall_s, cost_tplus)."""
     segments = segments or [{"from_step": 0, "wall_s": wall, "commit": code_version()["commit"]}]
     to_tplus = lambda step: step * p["dt_dem"] * p["U"] / p["D"]
     wall = sum(g["wall_s"] for g in segments)
@@ -626,7 +652,7 @@ def cost_model(summaries):
     CFD part is the time LAMMPS waited for the solver), or None before any run has finished."""
     cfd, dem = [], []
     for sm in summaries:
-        if "failed" in sm or sm.get("cfd_wait_s") is None:
+        if "failed" in sm or sm.get("cfd_wait_s") is None or sm.get("cost_tplus", 1.0) <= 0:
             continue
         st = sm["settings"]
         steps = sm.get("cost_tplus", st["tplus"]) * st["cfd_per_tplus"]   # the last segment's (a continued run)
@@ -728,19 +754,24 @@ def main(argv=None):
                 mine = elapsed * (s["tplus"] - tp) / (tp - tp0)
                 rest = left_after(s)
                 if rest is None:   # before any run has finished: at this run's pace
-                    rest = sum(elapsed / tp * r["tplus"] for r in pending[pending.index(s) + 1:])
+                    rest = sum(elapsed / (tp - tp0) * r["tplus"] for r in pending[pending.index(s) + 1:])
                 log(f"t+ = {tp:7.3f}/{s['tplus']:g}  in agglomerates {frac:.4f}  mean size {size:.2f}  "
                     f"run left {mine / 60:5.1f} min  sweep left {(mine + rest) / 3600:5.2f} h")
 
             try:
-                wall = run_coupled(run, s, p, log, progress, begin)
+                if begin.finished:   # the sweep stopped after the run's end, before its summary
+                    log("its run had reached its end: summarised from its folder")
+                    wall = begin.state["segments"][-1]["wall_s"]
+                else:
+                    wall = run_coupled(run, s, p, log, progress, begin)
                 sm = summarise(run, s, p, wall, times, begin.state["segments"])
             except RunFailed as err:
                 sm = {"name": s["name"], "settings": settings_of(s), "failed": str(err),
                       "code": code_version(), "finished": datetime.datetime.now().isoformat(timespec="seconds")}
                 log(f"{err}: recorded in its summary (delete it to retry), the sweep goes on")
             _write_json(out / "summaries" / f"{s['name']}.json", sm)
-            (run / "resume.json").unlink(missing_ok=True)   # finished: deleting the summary reruns it from the start
+            if "failed" not in sm:   # (a failed run keeps it: a retry continues from its last restart file)
+                (run / "resume.json").unlink(missing_ok=True)   # deleting the summary reruns it from the start
             done[s["name"]] = sm
             model = cost_model(done.values())
             if "failed" not in sm:

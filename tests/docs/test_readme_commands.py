@@ -51,11 +51,15 @@ SUBSTITUTIONS = [
      "long: the report of the sweep instead (none of its runs done: it says so)"),
     ("examples/pipe/README.md",
      "/usr/bin/python3 -m jkrflow.pipe.case --row 29 --mesh m60k -o runs/row29",
-     f"/usr/bin/python3 -m jkrflow.pipe.case --row 29 {TINY} -o runs/row29", "size: the tiny pipe"),
+     f"/usr/bin/python3 -m jkrflow.pipe.case --row 29 {TINY} --restart-plus 0.03 -o runs/row29",
+     "size: the tiny pipe, restart files every 5 exchanges"),
     ("examples/pipe/README.md", "/usr/bin/python3 -m jkrflow.pipe.flow runs/row29 --spinup",
      "/usr/bin/python3 -m jkrflow.pipe.flow runs/row29 --spinup", "long: as written, on the tiny pipe"),
     ("examples/pipe/README.md", "lmp -in pipe.in -var tplus 100 2>&1 | tee log.run",
      "lmp -in pipe.in -var tplus 0.07 2>&1 | tee log.run", "long: 100 t+ shortened to 0.07"),
+    ("examples/pipe/README.md", "lmp -in pipe.in -var tplus 100 -var resume 4000000 2>&1 | tee -a log.run",
+     "lmp -in pipe.in -var tplus 0.07 -var resume 5000 2>&1 | tee -a log.run",
+     "long: the tiny run's last exchange again, from its restart file at exchange 10"),
     ("examples/pipe/README.md",
      "/usr/bin/python3 -m jkrflow.pipe.case --cells 96 16 64 --length 2 --spinup 20 --average 30 -o runs/les",
      "/usr/bin/python3 -m jkrflow.pipe.case --cells 16 4 8 --length 2 --spinup 0.05 --average 0.1 -o runs/les",
@@ -78,7 +82,7 @@ OUTPUTS = [
     "CASE/pipe.in", "CASE/params.json", "CASE/pipe.h5", "CASE/log.run", "CASE/flow_stats.json",
     "CASE/fraction.png", "CASE/velocity_profile.png",
     "SWEEP/headline.csv", "SWEEP/table.md", "SWEEP/figures/all/fraction.png", "SWEEP/summaries/Ad=0.05.json",
-    "runs/row29/pipe.h5", "runs/row29/flow_stats.json", "runs/les/flow_stats.json", "runs/bench/pipe_demo_1x2_fast.md",
+    "runs/row29/pipe.h5", "runs/row29/restart.5000", "runs/row29/flow_stats.json", "runs/les/flow_stats.json", "runs/bench/pipe_demo_1x2_fast.md",
 ]
 
 

@@ -267,18 +267,23 @@ def test_continued_run_appends_from_its_first_step(tmp_path, nprocs):
     assert [g.get("Name") for g in grids] == ["step 0", "step 5000", "step 10000"]
 
 
-@pytest.mark.parametrize("change,message", [
-    (("append yes", "append no"), "agglomeration.h5 exists and this run starts at step 5000"),
-    (("attribute scene dry_pipe", "attribute scene wet_pipe"), "its parameter scene is dry_pipe, this run's is wet_pipe"),
-    (("histogram 10", "histogram 12"), "is not a series of rows of 12 values \\(found rows of 10 values\\)"),
-    (("radial x 0.0 0.0 ${R} 10 ", ""), "it has radial profiles and compute agg has no radial sections"),
+@pytest.mark.parametrize("change,message,nprocs", [
+    (("append yes", "append no"), "agglomeration.h5 exists and this run starts at step 5000", 1),
+    (("attribute scene dry_pipe", "attribute scene wet_pipe"), "its parameter scene is dry_pipe, this run's is wet_pipe", 1),
+    (("attribute scene dry_pipe", "attribute scene wet_pipe"), "its parameter scene is dry_pipe, this run's is wet_pipe", 2),
+    (("histogram 10", "histogram 12"), "is not a series of rows of 12 values \\(found rows of 10 values\\)", 1),
+    (("radial x 0.0 0.0 ${R} 10 ", ""), "it has radial profiles and compute agg has no radial sections", 1),
+    (("radial x 0.0 0.0 ${R} 10 ", "radial x 0.0 0.0 ${R} 10 norm volume "), "normalised by sections, this run.s by volume", 1),
+    (("stats agg ${every}", "stats agg 1000"), "its statistics interval is 500, this run's is 1000", 2),
+    (("read_restart restart.5000", "read_restart restart.5000\nreset_timestep 0"), "this run starts at step 0 and would drop every record", 1),
 ])
-def test_continued_run_that_does_not_fit_leaves_the_file(tmp_path, change, message):
+def test_continued_run_that_does_not_fit_leaves_the_file(tmp_path, change, message, nprocs):
     # A continued run without append, or one whose parameters or layout differ from the file's,
-    # is refused by name, and the file is left byte for byte as it was.
+    # or one from step 0, is refused by name (on 2 ranks too: rank 0 decides), and the file is
+    # left byte for byte as it was.
     first_part(tmp_path)
     data = (tmp_path / "agglomeration.h5").read_bytes()
     assert change[0] in RESUMED
     with pytest.raises(RuntimeError, match=message):
-        lammps.run(RESUMED.replace(*change), tmp_path, dict(nsteps=10000))
+        lammps.run(RESUMED.replace(*change), tmp_path, dict(nsteps=10000), nprocs=nprocs, timeout=120)
     assert (tmp_path / "agglomeration.h5").read_bytes() == data

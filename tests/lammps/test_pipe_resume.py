@@ -42,20 +42,21 @@ def test_pipe_run_continued_from_its_restart_equals_the_whole_run(tmp_path):
         (d / "pipe.in").write_text((d / "pipe.in").read_text() + FINAL)
     coupled(whole, {})
     # The first part goes on to t+ = 0.15 (24 exchanges), past the restart file at 0.1 (16) it is
-    # continued from, as a run killed after it would.
+    # continued from, as a run killed after it would (its particles and fluid; pipe.h5 has no
+    # record between, test_hdf5 drops records past the restart).
     coupled(split, {"tplus": 0.15})
     assert (split / "restart.8000").exists() and (split / "restart.12000").exists()
     text = coupled(split, {"resume": 8000})
     assert "appending to pipe.h5 from step 8000" in text
     a, b = dump(whole / "final.dump"), dump(split / "final.dump")
     assert np.array_equal(a[:, 0], b[:, 0]) and len(a) == 3000
-    # The restart holds the particles exactly and the fluid to 12 digits (writePrecision). The
-    # fluid's kinetic energy then differs by 1e-10 after the first CFD step (the linear solvers,
-    # converged to their tolerances, do not damp a change of the start to round-off) and stays
-    # there; after 16 exchanges (8 000 DEM steps) the particles differ by 2e-10 D in position and
-    # 4e-9 U in velocity (measured). For scale: the same whole run with only the CFD's output
-    # precision changed (17 digits) moves them by 8e-7 D and 6e-5 U over its 32 exchanges, and an
-    # identical rerun is bitwise equal. Limits: 25 times the measured difference.
+    # The restart holds the particles exactly and the fluid to 12 digits (writePrecision). Measured:
+    # after 16 exchanges (8 000 DEM steps) the particles differ by 2e-10 D in position and 4e-9 U
+    # in velocity; the fluid's kinetic energy differs by 6e-11 after the first CFD step and then
+    # stays near 1e-10. The same, to the digits shown, with the fluid written to 17 digits: the
+    # rounding is not what separates the two, the start state is equal, and the first CFD step
+    # after the start differs at the level of the linear solvers' tolerances (not traced further).
+    # An identical rerun of the whole run is bitwise equal. Limits: 25 times the measured ones.
     U, D = 75.0, 2.0e-3
     x_err = np.max(np.abs(a[:, 1:4] - b[:, 1:4])) / D
     v_err = np.max(np.abs(a[:, 4:7] - b[:, 4:7])) / U

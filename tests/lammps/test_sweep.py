@@ -182,3 +182,29 @@ def test_an_interruption_is_told_from_a_failure(code, text, expected):
     # Killed from outside (SIGKILL, SIGTERM, SIGINT, SIGHUP: an operator, the OOM killer): the sweep
     # stops and resumes the run later; a crash or an error of the run is its result.
     assert sweep.interrupted(code, text) is expected
+
+
+def test_resume_point_takes_the_latest_restart_file_the_run_reached(tmp_path):
+    # resume.json's last step bounds the restart files (LAMMPS prints a step's thermo line after
+    # its restart file); another run's record, or none, starts over; a run at its end is finished.
+    s = sweep.expand(dict(MICRO, grid={}, runs=[{"name": "r"}]))[0]
+    run = tmp_path / "r"
+    p, _ = pipe.case.write_case(run, pipe.case.Groups(**s["groups"]), sweep.mesh_of(s), tplus=s["tplus"],
+                                restart_plus=0.05)
+    for step in (4000, 8000, 12000):
+        (run / f"restart.{step}").write_text("")
+    state = {"settings": sweep.settings_of(s), "segments": [{"from_step": 0, "last_step": 11500, "wall_s": 1.0}]}
+    (run / "resume.json").write_text(json.dumps(state))
+    start = sweep.resume_point(run, s)
+    assert start.restart == run / "restart.8000" and start.step == 8000 and not start.finished
+    assert sweep.thermo_line("8000 0.1 0 0 0 0 0".split(), p) and not sweep.thermo_line("8000 0.2 0 0 0 0 0".split(), p)
+    assert not sweep.thermo_line("8100 0.10125 0 0 0 0 0".split(), p)   # not an exchange step
+    (run / "resume.json").write_text(json.dumps(dict(state, settings=dict(state["settings"], seed=1))))
+    assert sweep.resume_point(run, s) is None
+    total = sweep.total_steps(s, p)
+    assert total == 16000
+    state["segments"][0]["last_step"] = total
+    (run / "resume.json").write_text(json.dumps(state))
+    assert sweep.resume_point(run, s).restart == run / "restart.12000"   # no pipe.h5: not finished
+    (run / "pipe.h5").write_text("")
+    assert sweep.resume_point(run, s).finished
