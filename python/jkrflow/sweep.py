@@ -280,10 +280,11 @@ def total_steps(s, p):
 
 
 def resume_point(run, s):
-    """The Start of an unfinished run that can continue, or None: the latest restart file at or
-    before the last step its progress record saw, the record made with the run's settings. LAMMPS
-    prints a step's thermo line after that step's restart file is written, and fix cfd/couple has
-    the fluid's fields written with it, so both are complete."""
+    """The Start of an unfinished run that can continue, or None: the latest restart file before
+    the last step its progress record saw, the record made with the run's settings. A restart file
+    is known whole only once a later step's thermo line was printed: LAMMPS 2025 prints a step's
+    line before it writes that step's restart file (LAMMPS 2021 after), so a run killed at that
+    line leaves the file cut short. fix cfd/couple has the fluid's fields written before it."""
     try:
         state = json.loads((run / "resume.json").read_text())
     except (OSError, json.JSONDecodeError):
@@ -297,7 +298,7 @@ def resume_point(run, s):
     steps = sorted((int(m.group(1)) for m in (re.fullmatch(r"restart\.(\d+)", f.name) for f in run.glob("restart.*"))
                     if m), reverse=True)
     for step in steps:
-        if 0 < step <= seen:
+        if 0 < step < seen:
             return Start(run / f"restart.{step}", step, state)
     return None
 
@@ -365,8 +366,9 @@ def thermo_line(w, p):
 
 def run_coupled(run, s, p, log, progress, start):
     """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']), from its Start;
-    returns this segment's wall time (s). The progress record (run/resume.json) is written at each
-    restart step and every 10 s; the logs of earlier segments are kept as log.lammps.K, log.run.K."""
+    returns this segment's wall time (s). The progress record (run/resume.json) is written at the
+    line after each restart step (that file is whole then: resume_point) and every 10 s; the logs
+    of earlier segments are kept as log.lammps.K, log.run.K."""
     variables = {"plugin": lammps.plugin_path(), "solver": foam.solver_executable()}
     segments = start.state["segments"]
     if start.restart is not None:
@@ -384,16 +386,17 @@ def run_coupled(run, s, p, log, progress, start):
     with open(run / "log.run", "w") as f:
         proc = subprocess.Popen(cmd, cwd=run, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                 preexec_fn=_die_with_parent)
-        shown = -1.0
+        shown, restart_before = -1.0, False
         for line in proc.stdout:
             f.write(line)
             w = line.split()
             if thermo_line(w, p):   # thermo: step t+ agglomerates fraction size deposited left
                 step, tp, now = int(w[0]), float(w[1]), time.time()
                 seg["last_step"], seg["wall_s"] = step, now - t0
-                if (every and step % every == 0) or now - written > 10:
+                if restart_before or now - written > 10:
                     _write_json(run / "resume.json", start.state)
                     written = now
+                restart_before = bool(every) and step % every == 0 and step > start.step
                 if tp - shown >= 0.1 * max(1.0, s["tplus"] / 10) - 1e-9 or tp >= s["tplus"] - 1e-9:
                     shown = tp
                     progress(tp, now - t0, float(w[3]), float(w[4]))

@@ -9,6 +9,7 @@ import pathlib
 import signal
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -33,18 +34,29 @@ def start(spec, out):
 def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
     out = tmp_path / "out"
     first = out / "summaries" / "Ad=0.json"
-    spec = dict(MICRO, restart_plus=0.05)   # restart files every 8 CFD steps of the 32
+    spec = dict(MICRO, restart_plus=0.05)   # restart files every 8 CFD steps of the 32: 4000 DEM steps
     # Killed (the whole process group: LAMMPS and the solver too) once the first run's summary
-    # is written and the second run is half way, past its restart file at t+ = 0.1.
+    # is written and the second run's progress record is past its restart file at t+ = 0.1
+    # (stopped first, so that the record read is the one the resumed sweep finds).
     proc = start(spec, out)
     lines = []
     for line in proc.stdout:
         lines.append(line)
         if "run 2/2 Ad=0.05" in line and "t+ =   0.100" in line:
-            os.killpg(proc.pid, signal.SIGKILL)
             break
+    record = out / "runs" / "Ad=0.05" / "resume.json"
+    seen = lambda: json.loads(record.read_text())["segments"][-1]["last_step"]
+    while proc.poll() is None and seen() <= 8000:
+        time.sleep(0.01)
+    os.killpg(proc.pid, signal.SIGSTOP)
+    last = seen()
+    os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     text = "".join(lines)
+    assert 8000 < last < 16000, text
+    # The latest restart file before the last step seen: LAMMPS 2025 prints a step's thermo line
+    # before it writes that step's restart file, so one at the step seen may be cut short.
+    restart = max(r for r in (4000, 8000, 12000) if r < last)
     assert first.exists() and not (out / "summaries" / "Ad=0.05.json").exists(), text
     assert text.count("spin-up Re10000_48x8x16") == 2          # started and done, once for both runs
     assert not (out / "runs" / "Ad=0" / "resume.json").exists()   # finished: a deleted summary reruns it whole
@@ -55,15 +67,15 @@ def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
     text = proc.communicate(timeout=900)[0]
     assert proc.returncode == 0, text
     assert "2 runs, 1 already done, 1 to run" in text and "Ad=0:" not in text and "spin-up" not in text
-    assert "continued from restart.8000 (t+ = 0.1)" in text, text   # 8000 DEM steps per 0.1 t+
+    assert f"continued from restart.{restart} (t+ = {restart / 80000:g})" in text, text   # 8000 DEM steps per 0.1 t+
     assert first.stat().st_mtime_ns == mtime
     steps = h5.load(out / "runs" / "Ad=0.05" / "pipe.h5").stats["step"].tolist()
-    assert steps == [0, 8000, 16000]
+    assert steps == [0, 8000, 16000], text
     sm = json.loads((out / "summaries" / "Ad=0.05.json").read_text())
     segs = sm["segments"]
-    assert [s["from_tplus"] for s in segs] == [0.0, pytest.approx(0.1, rel=1e-9)] and segs[1]["to_tplus"] == 0.2
+    assert [s["from_tplus"] for s in segs] == [0.0, pytest.approx(restart / 80000, rel=1e-9)] and segs[1]["to_tplus"] == 0.2
     assert sm["wall_s"] == pytest.approx(segs[0]["wall_s"] + segs[1]["wall_s"], rel=1e-9)
-    assert sm["cost_tplus"] == pytest.approx(0.1, rel=1e-9) and sm["cost_wall_s"] == segs[1]["wall_s"]
+    assert sm["cost_tplus"] == pytest.approx(0.2 - restart / 80000, rel=1e-9) and sm["cost_wall_s"] == segs[1]["wall_s"]
     assert (out / "runs" / "Ad=0.05" / "log.lammps.0").exists() and not (out / "runs" / "Ad=0.05" / "resume.json").exists()
     rows = list(csv.DictReader(open(out / "headline.csv")))
     assert [(r["run"], float(r["t_plus"])) for r in rows] == [("Ad=0", pytest.approx(0.1, abs=0.01)),
@@ -185,8 +197,9 @@ def test_an_interruption_is_told_from_a_failure(code, text, expected):
 
 
 def test_resume_point_takes_the_latest_restart_file_the_run_reached(tmp_path):
-    # resume.json's last step bounds the restart files (LAMMPS prints a step's thermo line after
-    # its restart file); another run's record, or none, starts over; a run at its end is finished.
+    # A restart file before resume.json's last step (LAMMPS 2025 prints a step's thermo line before
+    # it writes that step's restart file); another run's record, or none, starts over; a run at its
+    # end is finished.
     s = sweep.expand(dict(MICRO, grid={}, runs=[{"name": "r"}]))[0]
     run = tmp_path / "r"
     p, _ = pipe.case.write_case(run, pipe.case.Groups(**s["groups"]), sweep.mesh_of(s), tplus=s["tplus"],
@@ -197,6 +210,12 @@ def test_resume_point_takes_the_latest_restart_file_the_run_reached(tmp_path):
     (run / "resume.json").write_text(json.dumps(state))
     start = sweep.resume_point(run, s)
     assert start.restart == run / "restart.8000" and start.step == 8000 and not start.finished
+    state["segments"][0]["last_step"] = 12000   # the line of the restart step: that file may be cut short
+    (run / "resume.json").write_text(json.dumps(state))
+    assert sweep.resume_point(run, s).restart == run / "restart.8000"
+    state["segments"][0]["last_step"] = 12500
+    (run / "resume.json").write_text(json.dumps(state))
+    assert sweep.resume_point(run, s).restart == run / "restart.12000"
     assert sweep.thermo_line("8000 0.1 0 0 0 0 0".split(), p) and not sweep.thermo_line("8000 0.2 0 0 0 0 0".split(), p)
     assert not sweep.thermo_line("8100 0.10125 0 0 0 0 0".split(), p)   # not an exchange step
     (run / "resume.json").write_text(json.dumps(dict(state, settings=dict(state["settings"], seed=1))))
