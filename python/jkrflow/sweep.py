@@ -284,7 +284,8 @@ def resume_point(run, s):
     the last step its progress record saw, the record made with the run's settings. A restart file
     is known whole only once a later step's thermo line was printed: LAMMPS 2025 prints a step's
     line before it writes that step's restart file (LAMMPS 2021 after), so a run killed at that
-    line leaves the file cut short. fix cfd/couple has the fluid's fields written before it."""
+    line leaves the file cut short. fix cfd/couple has the fluid's fields written before LAMMPS
+    opens the file (at end_of_step)."""
     try:
         state = json.loads((run / "resume.json").read_text())
     except (OSError, json.JSONDecodeError):
@@ -367,8 +368,9 @@ def thermo_line(w, p):
 def run_coupled(run, s, p, log, progress, start):
     """The coupled run (LAMMPS on s['dem'] ranks spawning lesDemFoam on s['cfd']), from its Start;
     returns this segment's wall time (s). The progress record (run/resume.json) is written at the
-    line after each restart step (that file is whole then: resume_point) and every 10 s; the logs
-    of earlier segments are kept as log.lammps.K, log.run.K."""
+    segment's start and end, at each restart step's thermo line and the line after it (that file
+    is whole then: resume_point), and every 10 s; the logs of earlier segments are kept as
+    log.lammps.K, log.run.K."""
     variables = {"plugin": lammps.plugin_path(), "solver": foam.solver_executable()}
     segments = start.state["segments"]
     if start.restart is not None:
@@ -393,10 +395,11 @@ def run_coupled(run, s, p, log, progress, start):
             if thermo_line(w, p):   # thermo: step t+ agglomerates fraction size deposited left
                 step, tp, now = int(w[0]), float(w[1]), time.time()
                 seg["last_step"], seg["wall_s"] = step, now - t0
-                if restart_before or now - written > 10:
+                at_restart = bool(every) and step % every == 0 and step > start.step
+                if at_restart or restart_before or now - written > 10:   # (the last step's line: finished)
                     _write_json(run / "resume.json", start.state)
                     written = now
-                restart_before = bool(every) and step % every == 0 and step > start.step
+                restart_before = at_restart
                 if tp - shown >= 0.1 * max(1.0, s["tplus"] / 10) - 1e-9 or tp >= s["tplus"] - 1e-9:
                     shown = tp
                     progress(tp, now - t0, float(w[3]), float(w[4]))

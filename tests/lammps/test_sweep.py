@@ -36,8 +36,8 @@ def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
     first = out / "summaries" / "Ad=0.json"
     spec = dict(MICRO, restart_plus=0.05)   # restart files every 8 CFD steps of the 32: 4000 DEM steps
     # Killed (the whole process group: LAMMPS and the solver too) once the first run's summary
-    # is written and the second run's progress record is past its restart file at t+ = 0.1
-    # (stopped first, so that the record read is the one the resumed sweep finds).
+    # is written and the second run's progress record is past its restart file at t+ = 0.1; the
+    # record read after the kill is the one the resumed sweep finds (only the sweep writes it).
     proc = start(spec, out)
     lines = []
     for line in proc.stdout:
@@ -46,12 +46,13 @@ def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
             break
     record = out / "runs" / "Ad=0.05" / "resume.json"
     seen = lambda: json.loads(record.read_text())["segments"][-1]["last_step"]
-    while proc.poll() is None and seen() <= 8000:
+    deadline = time.time() + 300
+    while proc.poll() is None and seen() <= 8000 and time.time() < deadline:
         time.sleep(0.01)
-    os.killpg(proc.pid, signal.SIGSTOP)
-    last = seen()
+    assert proc.poll() is None, "".join(lines) + proc.stdout.read()   # still in its second run
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
+    last = seen()
     text = "".join(lines)
     assert 8000 < last < 16000, text
     # The latest restart file before the last step seen: LAMMPS 2025 prints a step's thermo line
@@ -61,8 +62,8 @@ def test_micro_sweep_writes_its_outputs_and_resumes_after_a_kill(tmp_path):
     assert text.count("spin-up Re10000_48x8x16") == 2          # started and done, once for both runs
     assert not (out / "runs" / "Ad=0" / "resume.json").exists()   # finished: a deleted summary reruns it whole
     mtime = first.stat().st_mtime_ns
-    # Resumed: the first run is not run again, the second continues from its restart file at
-    # t+ = 0.1 and finishes; pipe.h5 holds each record once.
+    # Resumed: the first run is not run again, the second continues from restart.{restart}
+    # (t+ = 0.1, or 0.15 on a record that got that far) and finishes; pipe.h5 holds each record once.
     proc = start(spec, out)
     text = proc.communicate(timeout=900)[0]
     assert proc.returncode == 0, text
